@@ -1,0 +1,17 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(ingress_ros1)
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs sensor_msgs
+  actionlib_msgs trajectory_msgs visualization_msgs)
+
+catkin_python_setup()
+
+add_service_files(DIRECTORY srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs trajectory_msgs
+  visualization_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs actionlib_msgs
+  trajectory_msgs visualization_msgs)
+
+catkin_install_python(PROGRAMS nodes/kinect2_sim
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

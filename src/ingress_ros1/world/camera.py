@@ -1,0 +1,78 @@
+"""Pinhole camera: intrinsics, look-at pose, optical-frame rotation, projection, and pybullet matrices."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Dict, Sequence, Tuple
+
+import numpy as np
+
+
+@dataclass
+class Intrinsics:
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    def as_dict(self) -> Dict[str, float]:
+        return {"fx": self.fx, "fy": self.fy, "cx": self.cx, "cy": self.cy, "width": self.width, "height": self.height}
+
+    def K(self) -> np.ndarray:
+        return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1.0]])
+
+
+def look_at(eye: Sequence[float], target: Sequence[float], up: Sequence[float] = (0, 0, 1)) -> Tuple[np.ndarray, np.ndarray]:
+    """(R, t) of an optical frame (z forward, x right, y down) at `eye` looking at `target`, in the parent frame."""
+    eye, target = np.asarray(eye, float), np.asarray(target, float)
+    z = target - eye
+    z /= np.linalg.norm(z)
+    x = np.cross(z, np.asarray(up, float))
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    return np.stack([x, y, z], axis=1), eye
+
+
+def project(points_cam: np.ndarray, K: Intrinsics) -> np.ndarray:
+    """Optical-frame points (N, 3) to pixel coordinates (N, 2)."""
+    p = np.asarray(points_cam, float)
+    return np.stack([K.fx * p[:, 0] / p[:, 2] + K.cx, K.fy * p[:, 1] / p[:, 2] + K.cy], axis=1)
+
+
+def world_to_cam(points: np.ndarray, R: np.ndarray, t: np.ndarray) -> np.ndarray:
+    return (np.asarray(points, float) - t) @ R
+
+
+def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray) -> np.ndarray:
+    """Optical-frame 3-D points of the pixels in `mask` with valid depth."""
+    v, u = np.nonzero(mask & np.isfinite(depth) & (depth > 0))
+    z = depth[v, u]
+    return np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=1)
+
+
+def gl_view_matrix(R: np.ndarray, t: np.ndarray) -> list:
+    """pybullet (OpenGL, column-major) view matrix for an optical frame; GL cameras look along -z with y up."""
+    gl_from_opt = np.diag([1.0, -1.0, -1.0])
+    Rc = R @ gl_from_opt  # GL camera axes in world
+    V = np.eye(4)
+    V[:3, :3] = Rc.T
+    V[:3, 3] = -Rc.T @ t
+    return V.T.reshape(-1).tolist()
+
+
+def gl_projection_matrix(K: Intrinsics, near: float, far: float) -> list:
+    """OpenGL projection reproducing the pinhole intrinsics (row 0 of the image at the top)."""
+    w, h = K.width, K.height
+    P = np.array([
+        [2 * K.fx / w, 0, 1 - 2 * K.cx / w, 0],
+        [0, 2 * K.fy / h, 2 * K.cy / h - 1, 0],
+        [0, 0, -(far + near) / (far - near), -2 * far * near / (far - near)],
+        [0, 0, -1, 0],
+    ])
+    return P.T.reshape(-1).tolist()
+
+
+def depth_buffer_to_metres(d: np.ndarray, near: float, far: float) -> np.ndarray:
+    """pybullet's non-linear depth buffer in [0, 1] to metric depth along the optical axis."""
+    return (far * near / (far - (far - near) * d)).astype(np.float32)

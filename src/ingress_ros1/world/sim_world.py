@@ -1,0 +1,184 @@
+"""The pybullet tabletop: builds a SceneSpec into bodies, settles physics, renders the Kinect, reports ground truth."""
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple
+
+import cv2
+import numpy as np
+import pybullet as pb
+import pybullet_data
+
+from . import camera as C
+from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
+from .scene import ObjectSpec, SceneSpec, validate
+
+CACHE = Path(os.environ.get("INGRESS_CACHE", Path(tempfile.gettempdir()) / "ingress_ros1_cache"))
+
+
+@dataclass
+class Frame:
+    """One rendered camera frame: RGB (uint8, HxWx3), depth (float32 metres), segmentation (body ids)."""
+    rgb: np.ndarray
+    depth: np.ndarray
+    seg: np.ndarray
+    K: C.Intrinsics
+    R: np.ndarray  # optical frame in world
+    t: np.ndarray
+
+
+@dataclass
+class ObjectTruth:
+    category: str
+    colour: str
+    size: str
+    label: Optional[str]
+    position: List[float]  # world xyz of the body origin (m)
+    yaw: float
+    box: List[int]  # [x1, y1, x2, y2] in the image, from the segmentation mask
+    visible_pixels: int
+    body_id: int
+
+
+class SimWorld:
+    """A headless pybullet world with the table; `load(spec)` replaces the objects on it."""
+
+    def __init__(self, cfg: Dict[str, Any]):
+        self.cfg = cfg
+        self.client = pb.connect(pb.DIRECT)
+        pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
+        pb.setGravity(0, 0, -9.81, physicsClientId=self.client)
+        pb.setTimeStep(1.0 / cfg["physics_hz"], physicsClientId=self.client)
+        self.renderer = self._pick_renderer(cfg.get("renderer", "tiny"))
+        self.plane = pb.loadURDF("plane.urdf", physicsClientId=self.client)
+        self.table = pb.loadURDF(cfg["table_urdf"], [0, 0, 0], physicsClientId=self.client)
+        self.bodies: List[int] = []
+        self.spec: Optional[SceneSpec] = None
+        self._textures: Dict[str, int] = {}
+
+    def close(self) -> None:
+        if pb.isConnected(self.client):
+            pb.disconnect(self.client)
+
+    def _pick_renderer(self, name: str) -> int:
+        if name in ("egl", "auto"):
+            try:
+                import pkgutil
+                egl = pkgutil.get_loader("eglRenderer")
+                if egl and pb.loadPlugin(egl.get_filename(), "_eglRendererPlugin", physicsClientId=self.client) >= 0:
+                    return pb.ER_BULLET_HARDWARE_OPENGL
+            except Exception:
+                pass
+            if name == "egl":
+                raise RuntimeError("the EGL renderer was asked for but could not be loaded")
+        return pb.ER_TINY_RENDERER
+
+    # ---- building a scene -------------------------------------------------------------
+    def load(self, spec: SceneSpec) -> None:
+        validate(spec)
+        for b in self.bodies:
+            pb.removeBody(b, physicsClientId=self.client)
+        self.bodies = []
+        pb.changeVisualShape(self.table, -1, rgbaColor=list(spec.table_rgb) + [1], physicsClientId=self.client)
+        for o in spec.objects:
+            self.bodies.append(self._spawn(o))
+        for _ in range(int(self.cfg["settle_steps"])):
+            pb.stepSimulation(physicsClientId=self.client)
+        self.spec = spec
+
+    def _spawn(self, o: ObjectSpec) -> int:
+        cat = CATEGORIES[o.category]
+        s = SIZES[o.size]
+        z0 = self.cfg["table_top_z"] + 0.002
+        orn = pb.getQuaternionFromEuler([0, 0, o.yaw])
+        cid = self.client
+        if cat.urdf:
+            body = pb.loadURDF(cat.urdf, [o.x, o.y, z0 + 0.03 * s], pb.getQuaternionFromEuler([cat.urdf_roll, 0, o.yaw]),
+                               globalScaling=cat.urdf_scale * s, physicsClientId=cid)
+            pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], textureUniqueId=-1, physicsClientId=cid)
+        else:
+            path = self._mesh_file(o.category, o.size)
+            col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
+            vis = pb.createVisualShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
+            body = pb.createMultiBody(cat.mass * s ** 3, col, vis, [o.x, o.y, z0], orn, physicsClientId=cid)
+            if o.label:
+                pb.changeVisualShape(body, -1, rgbaColor=[1, 1, 1, 1], textureUniqueId=self._label_texture(o.colour, o.label),
+                                     physicsClientId=cid)
+            else:
+                pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], physicsClientId=cid)
+        pb.changeDynamics(body, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.002, physicsClientId=cid)
+        return body
+
+    def _mesh_file(self, category: str, size: str) -> Path:
+        obj = CATEGORIES[category].build(SIZES[size]).to_obj()
+        path = CACHE / f"{category.replace(' ', '_')}_{size}_{hashlib.sha1(obj.encode()).hexdigest()[:8]}.obj"
+        if not path.exists():
+            CACHE.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(obj)
+            os.replace(tmp, path)
+        return path
+
+    def _label_texture(self, colour: str, brand: str) -> int:
+        key = f"{colour}_{brand}"
+        if key not in self._textures:
+            path = CACHE / f"label_{key}.png"
+            if not path.exists():
+                CACHE.mkdir(parents=True, exist_ok=True)
+                img = np.zeros((128, 256, 3), np.uint8)
+                img[:] = np.array(COLOURS[colour])[::-1] * 255
+                band, text = BRANDS[brand]
+                img[40:88] = np.array(band)[::-1] * 255
+                for x0 in (8, 136):
+                    cv2.putText(img, brand.upper(), (x0, 76), cv2.FONT_HERSHEY_DUPLEX, 0.9, np.array(text)[::-1] * 255, 2, cv2.LINE_AA)
+                tmp = path.with_suffix(f".{os.getpid()}.png")
+                cv2.imwrite(str(tmp), img)
+                os.replace(tmp, path)
+            self._textures[key] = pb.loadTexture(str(path), physicsClientId=self.client)
+        return self._textures[key]
+
+    # ---- sensing ----------------------------------------------------------------------
+    def camera_pose(self, spec: Optional[SceneSpec] = None) -> Tuple[np.ndarray, np.ndarray]:
+        cam = self.cfg["camera"]
+        off = (spec or self.spec).camera_offset if (spec or self.spec) else [0.0] * 6
+        return C.look_at(np.add(cam["eye"], off[:3]), np.add(cam["target"], off[3:]))
+
+    def intrinsics(self) -> C.Intrinsics:
+        c = self.cfg["camera"]
+        return C.Intrinsics(int(c["width"]), int(c["height"]), float(c["fx"]), float(c["fy"]), float(c["cx"]), float(c["cy"]))
+
+    def render(self, rng: Optional[np.random.Generator] = None) -> Frame:
+        K, cam = self.intrinsics(), self.cfg["camera"]
+        R, t = self.camera_pose()
+        light = self.spec.light_direction if self.spec else [0.4, -0.6, 1.0]
+        _, _, rgba, dbuf, seg = pb.getCameraImage(
+            K.width, K.height, C.gl_view_matrix(R, t), C.gl_projection_matrix(K, cam["near"], cam["far"]),
+            lightDirection=light, shadow=1, lightAmbientCoeff=0.55, lightDiffuseCoeff=0.5, lightSpecularCoeff=0.05,
+            renderer=self.renderer, physicsClientId=self.client)
+        rgb = np.asarray(rgba, np.uint8).reshape(K.height, K.width, 4)[:, :, :3].copy()
+        depth = C.depth_buffer_to_metres(np.asarray(dbuf, np.float32).reshape(K.height, K.width), cam["near"], cam["far"])
+        noise = float(cam.get("depth_noise_m", 0.0))
+        if noise > 0:
+            depth = depth + (rng or np.random.default_rng()).normal(0, noise, depth.shape).astype(np.float32)
+        return Frame(rgb, depth, np.asarray(seg, np.int32).reshape(K.height, K.width), K, R, t)
+
+    def ground_truth(self, frame: Frame) -> List[ObjectTruth]:
+        """Per object: its spec, settled pose and tight box from the segmentation mask (evaluation only)."""
+        out = []
+        for o, b in zip(self.spec.objects, self.bodies):
+            pos, orn = pb.getBasePositionAndOrientation(b, physicsClientId=self.client)
+            mask = (frame.seg & ((1 << 24) - 1)) == b
+            ys, xs = np.nonzero(mask)
+            box = [int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1] if len(xs) else [0, 0, 0, 0]
+            out.append(ObjectTruth(o.category, o.colour, o.size, o.label, [round(float(v), 4) for v in pos],
+                                   float(pb.getEulerFromQuaternion(orn)[2]), box, int(len(xs)), b))
+        return out
+
+    def step(self, n: int = 1) -> None:
+        for _ in range(n):
+            pb.stepSimulation(physicsClientId=self.client)
