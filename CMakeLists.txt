@@ -13,5 +13,3 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs actionlib_msgs
   trajectory_msgs visualization_msgs)
 
-catkin_install_python(PROGRAMS nodes/kinect2_sim
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -8,10 +8,12 @@ from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from ..errors import InputError
+
 from .catalog import BRANDS, CATEGORIES, SIZES
 
 
-class SceneError(ValueError):
+class SceneError(InputError):
     """A scene request that cannot be met (bad count, unknown category, no room); the message says why."""
 
 

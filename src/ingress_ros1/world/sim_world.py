@@ -11,8 +11,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import cv2
 import numpy as np
-import pybullet as pb
-import pybullet_data
+from .bullet import pb, pybullet_data
 
 from . import camera as C
 from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
