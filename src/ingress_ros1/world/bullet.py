@@ -1,23 +1,29 @@
-"""Imports pybullet without its "pybullet build time" banner on stdout (it would pollute CLI and node output)."""
+"""pybullet without its "pybullet build time" banner on stdout (it would pollute CLI and node output)."""
+import contextlib
 import ctypes
 import os
 import sys
 
+import pybullet as pb
+import pybullet_data
 
-def _quiet_import():
+
+@contextlib.contextmanager
+def _stdout_silenced():
     sys.stdout.flush()
     saved = os.dup(1)
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
         os.dup2(devnull, 1)
-        import pybullet
-        import pybullet_data
+        yield
     finally:
         ctypes.CDLL(None).fflush(None)  # the banner sits in C's stdio buffer until flushed
         os.dup2(saved, 1)
         os.close(saved)
         os.close(devnull)
-    return pybullet, pybullet_data
 
 
-pb, pybullet_data = _quiet_import()
+def connect_direct() -> int:
+    """A headless (DIRECT) physics client id."""
+    with _stdout_silenced():
+        return pb.connect(pb.DIRECT)

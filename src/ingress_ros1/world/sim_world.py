@@ -11,7 +11,7 @@ from typing import Any, Dict, List, Optional, Tuple
 
 import cv2
 import numpy as np
-from .bullet import pb, pybullet_data
+from .bullet import connect_direct, pb, pybullet_data
 
 from . import camera as C
 from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
@@ -49,7 +49,7 @@ class SimWorld:
 
     def __init__(self, cfg: Dict[str, Any]):
         self.cfg = cfg
-        self.client = pb.connect(pb.DIRECT)
+        self.client = connect_direct()
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
         pb.setGravity(0, 0, -9.81, physicsClientId=self.client)
         pb.setTimeStep(1.0 / cfg["physics_hz"], physicsClientId=self.client)
