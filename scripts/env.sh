@@ -7,3 +7,5 @@ export NLTK_DATA="$_root/build/nltk_data"
 export ROS_HOME="${ROS_HOME:-$_root/build/ros_home}"
 export PYTHONDONTWRITEBYTECODE=1
 mkdir -p "$ROS_HOME"
+# Nodes run under /usr/bin/python3 (the venv's base interpreter): let it see the venv's packages too.
+export PYTHONPATH="$_root/.venv/lib/python3.11/site-packages:$PYTHONPATH"

@@ -1,29 +1,28 @@
-"""pybullet without its "pybullet build time" banner on stdout (it would pollute CLI and node output)."""
-import contextlib
+"""pybullet without its "pybullet build time" banner (printed on stderr at import; it clutters CLI and node output)."""
 import ctypes
 import os
 import sys
 
-import pybullet as pb
-import pybullet_data
 
-
-@contextlib.contextmanager
-def _stdout_silenced():
-    sys.stdout.flush()
-    saved = os.dup(1)
+def _import_quietly():
+    sys.stderr.flush()
+    saved = os.dup(2)
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
-        os.dup2(devnull, 1)
-        yield
+        os.dup2(devnull, 2)
+        import pybullet
+        import pybullet_data
+        ctypes.CDLL(None).fflush(None)
     finally:
-        ctypes.CDLL(None).fflush(None)  # the banner sits in C's stdio buffer until flushed
-        os.dup2(saved, 1)
+        os.dup2(saved, 2)
         os.close(saved)
         os.close(devnull)
+    return pybullet, pybullet_data
+
+
+pb, pybullet_data = _import_quietly()
 
 
 def connect_direct() -> int:
     """A headless (DIRECT) physics client id."""
-    with _stdout_silenced():
-        return pb.connect(pb.DIRECT)
+    return pb.connect(pb.DIRECT)

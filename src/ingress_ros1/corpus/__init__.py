@@ -1,0 +1,1 @@
+"""Referring-expression corpus: describable facts of rendered scenes, uniqueness-checked expressions, manifests."""

@@ -1,0 +1,1 @@
+"""Thin ROS adapters: parse params, convert messages, call the core, publish."""

@@ -1,0 +1,110 @@
+"""kinect2_sim node: hosts the pybullet tabletop, publishes the iai_kinect2 qhd topics, tf frames and scene services."""
+from __future__ import annotations
+
+import json
+import threading
+from dataclasses import asdict
+
+import numpy as np
+import rospy
+import tf2_ros
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header
+
+from .. import config
+from ..errors import InputError
+from ..world.camera import look_at
+from ..world.scene import SceneSpec, sample_scene
+from ..world.sim_world import SimWorld
+from .image_msgs import camera_info_msg, to_image_msg
+from .tf_frames import transform, yaw_matrix
+
+
+class Kinect2SimNode:
+    """Owns the SimWorld (guarded by `lock`: the arm driver steps the same world) and its camera publishers."""
+
+    def __init__(self):
+        self.cfg = config.load("world", overrides=rospy.get_param("~", {}))
+        self.lock = threading.RLock()
+        self.world = SimWorld(self.cfg)
+        self.frame_id = rospy.get_param("~camera_frame", "kinect2_rgb_optical_frame")
+        self.depth_encoding = rospy.get_param("~depth_encoding", "32FC1")
+        if self.depth_encoding not in ("32FC1", "16UC1"):
+            raise InputError(f"~depth_encoding must be 32FC1 or 16UC1, got {self.depth_encoding}")
+        ns = rospy.get_param("~topic_ns", "/kinect2/qhd")
+        self.pub_rgb = rospy.Publisher(f"{ns}/image_color_rect", Image, queue_size=1)
+        self.pub_depth = rospy.Publisher(f"{ns}/image_depth_rect", Image, queue_size=1)
+        self.pub_info = rospy.Publisher(f"{ns}/camera_info", CameraInfo, queue_size=1, latch=True)
+        seed = int(rospy.get_param("~seed", 0))
+        n = int(rospy.get_param("~num_objects", 0)) or self._default_count(seed)
+        spec_json = rospy.get_param("~scene_spec_json", "")
+        with self.lock:
+            self.world.load(SceneSpec.from_json(spec_json) if spec_json else sample_scene(seed, n, self.cfg))
+        self.tf_static = tf2_ros.StaticTransformBroadcaster()
+        self._publish_static_frames()
+        from ingress_ros1.srv import GetObjects, GetObjectsResponse, ResetScene, ResetSceneResponse
+        self._reset_resp, self._objects_resp = ResetSceneResponse, GetObjectsResponse
+        rospy.Service("/sim/reset_scene", ResetScene, self.on_reset)
+        rospy.Service("/sim/get_objects", GetObjects, self.on_get_objects)
+        self.rate = float(rospy.get_param("~rate", 1.0))
+        self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish_frame)
+        rospy.loginfo("kinect2_sim: %d objects, publishing %s at %.1f Hz", len(self.world.bodies), ns, self.rate)
+
+    def _default_count(self, seed: int) -> int:
+        lo, hi = self.cfg["default_objects"]
+        return int(np.random.default_rng(seed).integers(lo, hi + 1))
+
+    def _publish_static_frames(self) -> None:
+        stamp = rospy.Time.now()
+        c = self.cfg
+        I = np.eye(3)
+        tfs = [transform("world", "table", I, [0, 0, c["table_top_z"]], stamp),
+               transform("world", rospy.get_param("~robot_base_frame", "mico_base"), yaw_matrix(c["robot_base_yaw"]),
+                         c["robot_base_xyz"], stamp)]
+        R, t = self.world.camera_pose()
+        tfs.append(transform("world", self.frame_id, R, t, stamp))
+        for name, vp in c["viewpoints"].items():
+            Rv, tv = look_at(vp["eye"], vp["target"])
+            tfs.append(transform("world", name, Rv, tv, stamp))
+        self.tf_static.sendTransform(tfs)
+
+    def publish_frame(self, _event=None) -> None:
+        with self.lock:
+            frame = self.world.render()
+        header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
+        depth = frame.depth
+        if self.depth_encoding == "16UC1":
+            depth = np.clip(np.round(depth * 1000.0), 0, 65535)
+        self.pub_info.publish(camera_info_msg(frame.K, header))
+        self.pub_rgb.publish(to_image_msg(frame.rgb[:, :, ::-1], "bgr8", header))
+        self.pub_depth.publish(to_image_msg(depth, self.depth_encoding, header))
+
+    def on_reset(self, req):
+        try:
+            if req.scene_spec_json.strip():
+                spec = SceneSpec.from_json(req.scene_spec_json)
+            else:
+                spec = sample_scene(int(req.seed), int(req.num_objects) or self._default_count(req.seed), self.cfg)
+            with self.lock:
+                self.world.load(spec)
+        except InputError as e:
+            return self._reset_resp(False, str(e), "")
+        self.publish_frame()
+        return self._reset_resp(True, f"scene with {len(spec.objects)} objects", spec.to_json())
+
+    def on_get_objects(self, _req):
+        with self.lock:
+            frame = self.world.render()
+            truth = self.world.ground_truth(frame)
+        objs = [{k: v for k, v in asdict(o).items() if k != "body_id"} for o in truth]
+        return self._objects_resp(True, f"{len(objs)} objects", json.dumps(objs))
+
+
+def main() -> None:
+    rospy.init_node("kinect2_sim")
+    try:
+        Kinect2SimNode()
+    except InputError as e:
+        rospy.logfatal("kinect2_sim: %s", e)
+        raise SystemExit(2)
+    rospy.spin()
