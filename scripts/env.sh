@@ -1,7 +1,7 @@
 # Sourced by ./ingress, the Makefile and .ci/run: the catkin devel space, the venv, WordNet and a writable ROS_HOME.
 _root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 set +u
-source "$_root/build/catkin_ws/devel/setup.bash"
+source "$_root/build/.catkin_ws/devel/setup.bash"
 export PATH="$_root/.venv/bin:$PATH"
 export NLTK_DATA="$_root/build/nltk_data"
 export ROS_HOME="${ROS_HOME:-$_root/build/ros_home}"

@@ -5,7 +5,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 venv="$root/.venv"
-ws="$root/build/catkin_ws"
+ws="$root/build/.catkin_ws"  # a dot folder: roslaunch skips it when it searches the package (no symlink loop)
 t0=$(date +%s)
 say() { printf '[setup] %s\n' "$*"; }
 
