@@ -96,7 +96,7 @@
   </link>
   <joint name="mico_joint_finger_1" type="revolute">
     <parent link="mico_end_effector"/><child link="mico_link_finger_1"/>
-    <origin xyz="0 0.027 -0.045" rpy="-0.8 0 0"/>
+    <origin xyz="0 0.027 -0.045" rpy="-1 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="0.0" upper="1.51" effort="2.0" velocity="1.0"/>
   </joint>
@@ -118,7 +118,7 @@
   </link>
   <joint name="mico_joint_finger_2" type="revolute">
     <parent link="mico_end_effector"/><child link="mico_link_finger_2"/>
-    <origin xyz="0 -0.027 -0.045" rpy="-0.8 0 3.14159"/>
+    <origin xyz="0 -0.027 -0.045" rpy="-1 0 3.14159"/>
     <axis xyz="1 0 0"/>
     <limit lower="0.0" upper="1.51" effort="2.0" velocity="1.0"/>
   </joint>

@@ -27,7 +27,7 @@ RADII = {"mico_link_base": 0.042, "mico_link_1": 0.040, "mico_link_2": 0.035, "m
          "mico_link_4": 0.030, "mico_link_5": 0.030, "mico_link_6": 0.035}
 # Hand, in the end-effector frame (z = approach, out of the palm; y = closing direction).
 FINGER_PIVOT = (0.0, 0.027, -0.045)   # proximal joint of finger 1 (finger 2 mirrored in y)
-FINGER_OPEN_ANGLE = 0.8               # outward tilt of a finger at joint angle 0 (rad)
+FINGER_OPEN_ANGLE = 1.0               # outward tilt of a finger at joint angle 0 (rad)
 PROX_LEN, TIP_LEN = 0.05, 0.04        # finger segment lengths (m)
 FINGER_W, FINGER_T = 0.022, 0.010     # finger width (x) and thickness (y) (m)
 TCP_Z = 0.02                          # tool centre point between the fingers, along the approach axis (m)

@@ -1,0 +1,46 @@
+# Kinova MICO (m1n6s200) in simulation: limits, planning margins, grasping. Frames: "mico_link_base" = robot base.
+home_q: [2.928, 3.263, 1.704, 5.659, 1.928, 0.733]  # ready pose: TCP 0.25 m ahead, 0.3 m up, pointing down (rad)
+max_velocity: [0.8, 0.8, 0.8, 1.2, 1.2, 1.2]      # joint velocity limits used for timing (rad/s)
+max_acceleration: [2.0, 2.0, 2.0, 3.0, 3.0, 3.0]  # joint acceleration limits used for timing (rad/s^2)
+limit_margin: 0.05                    # plan at (1 - margin) of the limits; toppra overshoots slightly between gridpoints
+check_rate_hz: 1000                   # every timed trajectory is sampled at this rate and checked against the limits
+toppra_gridpoints: 100                # toppra discretisation (more = slower, tighter)
+sample_rate_hz: 100                   # rate of the points sent in a JointTrajectory (s^-1)
+baseline_speed: 0.5                   # untimed constant joint speed the benchmark compares against (rad/s)
+arm_force: [40, 40, 40, 20, 20, 20]   # motor force limits at the joints (N m)
+position_gain: 0.3                    # pybullet position-control gain of the arm motors
+velocity_gain: 1.0                    # pybullet velocity gain of the arm motors
+finger_open: 0.0                      # proximal finger angle when open (rad)
+finger_closed: 1.45                   # proximal finger angle commanded to close (stalls on the object) (rad)
+finger_force: 3.0                     # proximal finger motor force limit: the grip strength (N m)
+finger_velocity: 1.5                  # finger closing speed (rad/s)
+tip_angle: 0.0                        # the finger tips are held at this angle (rad)
+finger_friction: 1.5                  # lateral friction of the finger pads
+close_time: 1.0                       # time given to the fingers to close or open (s)
+table_margin: 0.012                   # every link and fingertip stays this far above the table top (m)
+ik_iterations: 30                     # rounds of pybullet IK per seed (reset to answer, solve again)
+ik_tolerance: 0.0003                  # IK position error accepted (m; 1 degree counts as 0.35 mm)
+cartesian_steps: 6                    # IK waypoints on a straight approach or lift line
+safe_height: 0.20                     # TCP height above the table for moves between objects (m)
+pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
+lift_height: 0.15                     # lift the object by this much after closing (m)
+grasp_depth: 0.035                    # top-down: TCP goes this far below the object's top (m)
+min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
+side_grasp_min_height: 0.14           # objects taller than this are grasped from the side (m)
+side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height
+side_standoff: 0.10                   # side grasp: straight approach of this length (m)
+max_grasp_width: 0.13                 # the open hand spans this much (m): wider objects are grasped by their rim
+rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
+hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
+lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
+place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)
+place_side_gap: 0.05                  # "left of the box": gap between the box side and the placed object (m)
+point_height: 0.25                    # PointAt: hand height above the target (m)
+point_offset: 0.10                    # PointAt: hand sits this far back from the target towards the robot (m)
+stop_time: 0.2                        # a cancel must stop the arm within this simulated time (s)
+settle_time: 0.15                     # after a trajectory ends, wait this long for the motors to settle (s)
+goal_tolerance: 0.02                  # arm joints must end within this of the trajectory's last point (rad)
+segment_min_points: 20                # fewest pixels inside a box that make an object (else the goal is rejected)
+segment_depth_band: 0.25              # pixels farther than this behind the nearest object surface in the box are background (m)
+table_band: 0.006                     # points lower than this above the table top are table, not object (m)
+joint_state_hz: 100                   # /joint_states rate of the simulated driver (Hz)

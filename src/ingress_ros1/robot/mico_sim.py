@@ -1,0 +1,165 @@
+"""The MICO in a SimWorld's pybullet client: position control at physics rate, a 2-finger gripper with real contacts.
+
+`tick()` is called once before every physics step by whoever steps the world (the offline executor or the ROS
+driver), so trajectory playback is identical in both.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Sequence
+
+import numpy as np
+
+from ..world.bullet import pb
+from . import kinematics as K
+
+
+@dataclass
+class Trajectory:
+    """Joint positions (and velocities) at times from the start; what FollowJointTrajectory carries."""
+    names: List[str]
+    t: np.ndarray    # (N,) seconds from start, increasing, t[0] = 0
+    q: np.ndarray    # (N, J)
+    qd: Optional[np.ndarray] = None  # (N, J)
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1])
+
+    def at(self, time: float) -> "tuple[np.ndarray, np.ndarray]":
+        """Linearly interpolated position and velocity at `time` (clamped to the ends; velocity 0 after the end)."""
+        if time >= self.t[-1]:
+            return self.q[-1], np.zeros(self.q.shape[1])
+        i = int(np.searchsorted(self.t, time, side="right")) - 1
+        i = max(0, min(i, len(self.t) - 2))
+        a = (time - self.t[i]) / max(self.t[i + 1] - self.t[i], 1e-9)
+        q = self.q[i] + a * (self.q[i + 1] - self.q[i])
+        if self.qd is not None:
+            qd = self.qd[i] + a * (self.qd[i + 1] - self.qd[i])
+        else:
+            qd = (self.q[i + 1] - self.q[i]) / max(self.t[i + 1] - self.t[i], 1e-9)
+        return q, qd
+
+
+@dataclass
+class _Active:
+    traj: Trajectory
+    idx: List[int]
+    elapsed: float = 0.0
+    stopping: bool = False
+
+
+class MicoSim:
+    """The arm as a body in `world`'s client, at the configured base pose; holds motor targets between steps."""
+
+    def __init__(self, world: Any, cfg: Dict[str, Any], world_cfg: Dict[str, Any]):
+        self.world, self.cfg, self.client = world, cfg, world.client
+        self.dt = 1.0 / float(world_cfg["physics_hz"])
+        base = world_cfg["robot_base_xyz"]
+        orn = pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])])
+        self.body = pb.loadURDF(str(K.URDF), base, orn, useFixedBase=True,
+                                flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client)
+        self.joints, self.links = K.link_indices(self.client, self.body)
+        self.arm = [self.joints[n] for n in K.ARM]
+        self.fingers = [self.joints[n] for n in K.FINGERS]
+        self.tips = [self.joints[n] for n in K.TIPS]
+        self.names = K.ARM + K.FINGERS + K.TIPS
+        self.all = [self.joints[n] for n in self.names]
+        self.finger_links = {self.links[n] for n in ("mico_link_finger_1", "mico_link_finger_2",
+                                                     "mico_link_finger_tip_1", "mico_link_finger_tip_2")}
+        for j in self.finger_links:
+            pb.changeDynamics(self.body, j, lateralFriction=float(cfg["finger_friction"]), spinningFriction=0.01,
+                              physicsClientId=self.client)
+        self.target = np.zeros(len(self.names))
+        self.target_vel = np.zeros(len(self.names))
+        self.active: Optional[_Active] = None
+        self.time = 0.0
+        self.reset(cfg["home_q"], cfg["finger_open"])
+
+    # ---- state -------------------------------------------------------------------------
+    def reset(self, q_arm: Sequence[float], finger: float) -> None:
+        """Teleports the joints (scene set-up only, never during a task) and holds them there."""
+        vals = list(q_arm) + [finger] * 2 + [float(self.cfg["tip_angle"])] * 2
+        for j, v in zip(self.all, vals):
+            pb.resetJointState(self.body, j, float(v), 0.0, physicsClientId=self.client)
+        self.target = np.array(vals, float)
+        self.target_vel[:] = 0
+        self.active = None
+        self._apply()
+
+    def positions(self) -> np.ndarray:
+        """All joint positions in `self.names` order."""
+        return np.array([s[0] for s in pb.getJointStates(self.body, self.all, physicsClientId=self.client)])
+
+    def velocities(self) -> np.ndarray:
+        return np.array([s[1] for s in pb.getJointStates(self.body, self.all, physicsClientId=self.client)])
+
+    def arm_q(self) -> np.ndarray:
+        return self.positions()[:6]
+
+    def efforts(self) -> np.ndarray:
+        return np.array([s[3] for s in pb.getJointStates(self.body, self.all, physicsClientId=self.client)])
+
+    def tcp_world(self) -> np.ndarray:
+        s = pb.getLinkState(self.body, self.links[K.TCP_LINK], computeForwardKinematics=True, physicsClientId=self.client)
+        return np.array(s[4])
+
+    def touching(self, body: int) -> set:
+        """Which fingers (1, 2) touch `body`."""
+        out = set()
+        for c in pb.getContactPoints(self.body, body, physicsClientId=self.client):
+            if c[3] in self.finger_links:
+                out.add(1 if c[3] in (self.links["mico_link_finger_1"], self.links["mico_link_finger_tip_1"]) else 2)
+        return out
+
+    def in_collision_with(self, body: int, exclude_fingers: bool = False) -> bool:
+        for c in pb.getContactPoints(self.body, body, physicsClientId=self.client):
+            if not (exclude_fingers and c[3] in self.finger_links):
+                return True
+        return False
+
+    # ---- commands ----------------------------------------------------------------------
+    def follow(self, traj: Trajectory) -> None:
+        """Starts playing `traj` (replacing any running one); joints it does not name keep their targets."""
+        unknown = [n for n in traj.names if n not in self.names]
+        if unknown:
+            raise ValueError(f"unknown joint(s) {', '.join(unknown)}")
+        self.active = _Active(traj, [self.names.index(n) for n in traj.names])
+
+    def stop(self) -> None:
+        """Cancels the running trajectory: every joint holds where it is now."""
+        self.active = None
+        q = self.positions()
+        self.target[:6] = q[:6]
+        self.target_vel[:] = 0
+
+    @property
+    def busy(self) -> bool:
+        return self.active is not None
+
+    def tick(self) -> None:
+        """Advances the running trajectory by one physics step and sets the motor targets; call before stepSimulation."""
+        a = self.active
+        if a is not None:
+            a.elapsed += self.dt
+            q, qd = a.traj.at(a.elapsed)
+            self.target[a.idx] = q
+            self.target_vel[a.idx] = qd
+            if a.elapsed >= a.traj.duration:
+                self.active = None
+        self._apply()
+        self.time += self.dt
+
+    def _apply(self) -> None:
+        c = self.cfg
+        pb.setJointMotorControlArray(self.body, self.arm, pb.POSITION_CONTROL, targetPositions=self.target[:6].tolist(),
+                                     targetVelocities=self.target_vel[:6].tolist(), forces=list(map(float, c["arm_force"])),
+                                     positionGains=[float(c["position_gain"])] * 6,
+                                     velocityGains=[float(c["velocity_gain"])] * 6, physicsClientId=self.client)
+        for k, j in enumerate(self.fingers):  # the gripper: force-limited, so it stalls on the object it grips
+            pb.setJointMotorControl2(self.body, j, pb.POSITION_CONTROL, targetPosition=float(self.target[6 + k]),
+                                     force=float(c["finger_force"]), maxVelocity=float(c["finger_velocity"]),
+                                     physicsClientId=self.client)
+        pb.setJointMotorControlArray(self.body, self.tips, pb.POSITION_CONTROL, targetPositions=self.target[8:10].tolist(),
+                                     forces=[float(c["finger_force"])] * 2, physicsClientId=self.client)
