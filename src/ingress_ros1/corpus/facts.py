@@ -48,3 +48,23 @@ def facts_from_truth(truth: Sequence, R: np.ndarray, t: np.ndarray) -> List[ObjF
         out.append(ObjFact(i, o.category, o.colour, o.size, o.label, float(lat), float(dep),
                            CATEGORIES[o.category].footprint * SIZES[o.size], list(o.box), int(o.visible_pixels)))
     return out
+
+
+def facts_from_spec(spec, world_cfg) -> List[ObjFact]:
+    """Approximate ObjFacts straight from a SceneSpec (no physics, no rendering): for tests and corpus statistics."""
+    from ..world import camera as C
+    cam = world_cfg["camera"]
+    R, t = C.look_at(cam["eye"], cam["target"])
+    K = C.Intrinsics(int(cam["width"]), int(cam["height"]), cam["fx"], cam["fy"], cam["cx"], cam["cy"])
+    axes = table_axes(R)
+    z = world_cfg["table_top_z"]
+    out = []
+    for i, o in enumerate(spec.objects):
+        r = CATEGORIES[o.category].footprint * SIZES[o.size]
+        p = np.array([o.x, o.y, z])
+        lat, dep = axes @ (p - t)
+        (u, v), = C.project(C.world_to_cam(p[None], R, t), K)
+        half = K.fx * r / max(float(C.world_to_cam(p[None], R, t)[0, 2]), 0.1)
+        out.append(ObjFact(i, o.category, o.colour, o.size, o.label, float(lat), float(dep), r,
+                           [u - half, v - 2 * half, u + half, v], int(4 * half * half)))
+    return out

@@ -1,0 +1,159 @@
+"""Turns a Meaning into a noun-phrase expression with synonyms and paraphrase templates; reports which template."""
+from __future__ import annotations
+
+from typing import Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from .attributes import COLOUR_WORDS, COMPARATIVE, GENERIC_NOUNS, NOUNS, SIZE_WORDS, Desc, shape_words
+from .uniqueness import Meaning
+
+NUMBERS = {2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight"}
+LABEL_POST = ("labelled {L}", "labeled {L}", "with the {L} label", "that says {L}", "with {L} written on it",
+              "with {L} printed on it", "of the {L} brand", "branded {L}", "with the word {L} on it")
+
+
+class Phrase:
+    """Words for one description, drawn once per expression so all templates agree (noun, plural, adjectives, label)."""
+
+    def __init__(self, desc: Desc, rng: np.random.Generator, kin: int = 0, shape_p: float = 0.2):
+        self.desc = desc
+        pair = (GENERIC_NOUNS if desc.category is None else NOUNS[desc.category])
+        self.noun, self.plural = pair[rng.integers(len(pair))]
+        self.colour = None if desc.colour is None else _pick(rng, COLOUR_WORDS[desc.colour])
+        words = COMPARATIVE if kin == 2 and rng.random() < 0.5 else SIZE_WORDS  # "the bigger mug" of two mugs
+        self.size = None if desc.size is None else _pick(rng, words[desc.size])
+        sw = shape_words(desc.category) if desc.category else ()
+        self.shape = _pick(rng, sw) if sw and rng.random() < shape_p else None
+        self.label = desc.label
+        self.label_pre = desc.label is not None and rng.random() < 0.35
+        self.label_post = _pick(rng, LABEL_POST).format(L=desc.label) if desc.label else None
+
+    def adjs(self, colour: bool = True) -> List[str]:
+        out = [w for w in (self.size, self.shape, self.colour if colour else None) if w]
+        return out + ([self.label] if self.label_pre else [])
+
+    def post(self) -> List[str]:
+        return [self.label_post] if self.label and not self.label_pre else []
+
+    def n(self) -> str:
+        """Adjectives + noun + label phrase, without a determiner."""
+        return " ".join(self.adjs() + [self.noun] + self.post())
+
+    def np(self) -> str:
+        return "the " + self.n()
+
+
+def _pick(rng: np.random.Generator, seq: Sequence[str]) -> str:
+    return seq[rng.integers(len(seq))]
+
+
+# ---- self-referential templates: (id, applicable(phrase), render(phrase)) -------------------------
+def _pred(p: Phrase) -> str:
+    parts = [w for w in (p.size, p.colour) if w]
+    return " and ".join(parts)
+
+
+SELF: List[Tuple[str, Callable[[Phrase], bool], Callable[[Phrase], str]]] = [
+    ("self:the", lambda p: True, lambda p: p.np()),
+    ("self:bare", lambda p: True, lambda p: p.n()),
+    ("self:that", lambda p: True, lambda p: "that " + p.n()),
+    ("self:on_table", lambda p: True, lambda p: p.np() + " on the table"),
+    ("self:that_is", lambda p: bool(p.size or p.colour), lambda p: " ".join(
+        ["the", p.noun] + ([f"with the {p.label} label"] if p.label else []) + ["that is", _pred(p)])),
+    ("self:which_is", lambda p: bool(p.size or p.colour), lambda p: " ".join(
+        ["the"] + ([p.label] if p.label else []) + [p.noun, "which is", _pred(p)])),
+    ("self:coloured", lambda p: bool(p.colour), lambda p: " ".join(
+        ["the"] + p.adjs(colour=False) + [p.colour, "coloured" if len(p.noun) % 2 else "colored", p.noun] + p.post())),
+    ("self:in_colour", lambda p: bool(p.colour), lambda p: " ".join(
+        ["the"] + p.adjs(colour=False) + [p.noun] + p.post() + ["in", p.colour])),
+    ("self:of_colour", lambda p: bool(p.colour) and not p.label, lambda p: " ".join(
+        ["the"] + p.adjs(colour=False) + [p.noun, "that is", p.colour, "in colour" if len(p.noun) % 2 else "in color"])),
+    ("self:label_post", lambda p: bool(p.label), lambda p: " ".join(
+        ["the"] + [w for w in (p.size, p.shape, p.colour) if w] + [p.noun, p.label_post])),
+    ("self:label_pre", lambda p: bool(p.label), lambda p: " ".join(
+        ["the"] + [w for w in (p.size, p.colour) if w] + [p.label, "brand" if len(p.noun) % 2 else "branded", p.noun])),
+]
+
+# ---- relational templates: {t} = target NP, {l}/{l2} = landmark NPs, {n} = target words without "the" ----------------
+_REL: Dict[str, Tuple[str, ...]] = {
+    "left_of": ("{t} to the left of {l}", "{t} left of {l}", "{t} on the left of {l}", "{t} that is to the left of {l}",
+                "{t} sitting to the left of {l}", "{t} on the left side of {l}"),
+    "right_of": ("{t} to the right of {l}", "{t} right of {l}", "{t} on the right of {l}", "{t} that is to the right of {l}",
+                 "{t} sitting to the right of {l}", "{t} on the right side of {l}"),
+    "in_front_of": ("{t} in front of {l}", "{t} that is in front of {l}", "{t} placed in front of {l}",
+                    "{t} closer to the camera than {l}", "{t} located in front of {l}"),
+    "behind": ("{t} behind {l}", "{t} that is behind {l}", "{t} in back of {l}", "{t} located behind {l}",
+               "{t} further back than {l}", "{t} standing behind {l}"),
+    "near": ("{t} next to {l}", "{t} beside {l}", "{t} near {l}", "{t} by {l}", "{t} close to {l}", "{t} that is next to {l}",
+             "{t} standing next to {l}"),
+    "between": ("{t} between {l} and {l2}", "{t} in between {l} and {l2}", "{t} that is between {l} and {l2}",
+                "{t} sitting between {l} and {l2}", "{t} located between {l} and {l2}"),
+    "closest_to": ("{t} closest to {l}", "{t} nearest to {l}", "{t} nearest {l}", "{t} that is closest to {l}",
+                   "{t} which is nearest to {l}"),
+    "farthest_from": ("{t} farthest from {l}", "{t} furthest from {l}", "{t} farthest away from {l}",
+                      "{t} that is furthest from {l}", "{t} most distant from {l}"),
+    "leftmost": ("the leftmost {n}", "the {n} on the far left", "the {n} furthest to the left", "the {n} farthest left",
+                 "the {n} on the left side of the table"),
+    "rightmost": ("the rightmost {n}", "the {n} on the far right", "the {n} furthest to the right", "the {n} farthest right",
+                  "the {n} on the right side of the table"),
+    "frontmost": ("the closest {n}", "the nearest {n}", "the frontmost {n}", "the {n} closest to the camera",
+                  "the {n} nearest to the camera", "the {n} at the front of the table"),
+    "backmost": ("the farthest {n}", "the furthest {n}", "the {n} at the back", "the {n} farthest from the camera",
+                 "the {n} furthest away", "the rearmost {n}", "the {n} at the far end of the table"),
+    "middle": ("the middle {n}", "the {n} in the middle", "the {n} in the center", "the {n} in the centre", "the central {n}"),
+    "second_left": ("the second {n} from the left", "the {n} second from the left", "the second {n} from left",
+                    "counting from the left, the second {n}"),
+    "second_right": ("the second {n} from the right", "the {n} second from the right", "the second {n} from right",
+                     "counting from the right, the second {n}"),
+    "third_left": ("the third {n} from the left", "the {n} third from the left", "counting from the left, the third {n}"),
+    "third_right": ("the third {n} from the right", "the {n} third from the right", "counting from the right, the third {n}"),
+}
+# Extra wordings that only fit when the target's kind has exactly two members, or k >= 2 members ({k} = number, {ns} = plural).
+_PAIR: Dict[str, Tuple[str, ...]] = {
+    "leftmost": ("the left {n}", "the {n} on the left", "the left one of the two {ns}"),
+    "rightmost": ("the right {n}", "the {n} on the right", "the right one of the two {ns}"),
+    "frontmost": ("the front {n}", "the nearer of the two {ns}", "the {n} in front"),
+    "backmost": ("the back {n}", "the farther of the two {ns}", "the {n} in the back"),
+}
+_COUNTED: Dict[str, Tuple[str, ...]] = {
+    "leftmost": ("the leftmost of the {k} {ns}",), "rightmost": ("the rightmost of the {k} {ns}",),
+    "frontmost": ("the closest of the {k} {ns}",), "backmost": ("the farthest of the {k} {ns}",),
+    "middle": ("the middle one of the {k} {ns}",), "second_left": ("the second of the {k} {ns} from the left",),
+    "second_right": ("the second of the {k} {ns} from the right",),
+}
+
+
+def _plural_phrase(p: Phrase) -> str:
+    return " ".join(p.adjs() + [p.plural] + p.post())
+
+
+def relational_choices(relation: str, pool: int) -> List[Tuple[str, str]]:
+    """(template id, pattern) pairs usable for `relation` when the target's description fits `pool` objects."""
+    out = [(f"{relation}:{i}", s) for i, s in enumerate(_REL[relation])]
+    if pool == 2:
+        out += [(f"{relation}:pair{i}", s) for i, s in enumerate(_PAIR.get(relation, ()))]
+    if pool >= 2 and pool in NUMBERS:
+        out += [(f"{relation}:count{i}", s) for i, s in enumerate(_COUNTED.get(relation, ()))]
+    return out
+
+
+def render(meaning: Meaning, rng: np.random.Generator, pool: int = 1, kin: int = 0) -> Tuple[str, str]:
+    """(expression, template id); `pool` = objects fitting the target's description, `kin` = objects of its category."""
+    p = Phrase(meaning.target, rng, kin)
+    if meaning.relation is None:
+        usable = [(tid, f) for tid, ok, f in SELF if ok(p)]
+        tid, f = usable[rng.integers(len(usable))]
+        return _tidy(f(p)), tid
+    tid, pattern = _pick_pair(rng, relational_choices(meaning.relation, pool))
+    lms = [Phrase(d, rng).np() for d in meaning.landmarks] + ["", ""]
+    text = pattern.format(t=p.np(), n=p.n(), l=lms[0], l2=lms[1], k=NUMBERS.get(pool, ""), ns=_plural_phrase(p))
+    return _tidy(text), tid
+
+
+def _pick_pair(rng: np.random.Generator, seq: List[Tuple[str, str]]) -> Tuple[str, str]:
+    return seq[rng.integers(len(seq))]
+
+
+def _tidy(text: str) -> str:
+    return " ".join(text.split())
