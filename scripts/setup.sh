@@ -53,7 +53,7 @@ else
   say "wordnet: present"
 fi
 
-src_hash=$(find CMakeLists.txt package.xml setup.py srv msg action nodes -type f -print0 | sort -z | xargs -0 cat | sha256sum | cut -c1-16)
+src_hash=$(find CMakeLists.txt package.xml setup.py $(ls -d srv msg action nodes 2>/dev/null) -type f -print0 | sort -z | xargs -0 cat | sha256sum | cut -c1-16)
 if [ ! -f "$ws/.stamp-$src_hash" ]; then
   say "catkin: building the workspace in $ws"
   mkdir -p "$ws/src"
