@@ -15,7 +15,7 @@ colour_weight: 3.0              # self descriptions naming the colour are this m
 relations:                      # thresholds on the table plane as seen from the camera (metres) and in the image (pixels)
   axis_margin_m: 0.04           # left/right/front/behind need at least this offset along the axis
   axis_pixels: 15               # ... and left/right at least this many pixels between box centres
-  dominance: 1.0                # ... and the offset must be this many times the offset along the other axis
+  dominance: 1.5                # ... and be this many times the offset along the other axis (false beyond 2x the other way)
   near_gap_m: 0.07              # next to/near: gap between footprints at most this ...
   far_gap_m: 0.16               # ... and clearly not near beyond this gap (in between: unclear, never used)
   between_perp_m: 0.07          # between: distance from the segment joining the two landmarks at most this

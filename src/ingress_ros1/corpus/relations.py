@@ -20,7 +20,7 @@ class RelCfg:
     """Thresholds of the predicates (config/corpus.yaml, relations)."""
     axis_margin_m: float = 0.04
     axis_pixels: float = 15.0
-    dominance: float = 1.0
+    dominance: float = 1.5
     near_gap_m: float = 0.07
     far_gap_m: float = 0.16
     between_perp_m: float = 0.07
@@ -33,7 +33,7 @@ class RelCfg:
 
 def _directional(along: float, across: float, pixels: Optional[float], cfg: RelCfg) -> Truth:
     """`along` = offset in the asked direction, `across` = offset on the other axis; pixels = image offset if lateral."""
-    if along <= cfg.axis_margin_m / 2 or abs(across) >= 2 * cfg.dominance * along or (pixels is not None and pixels <= 0):
+    if along <= cfg.axis_margin_m / 2 or abs(across) >= 2 * along or (pixels is not None and pixels <= 0):
         return False
     if along >= cfg.axis_margin_m and along >= cfg.dominance * abs(across) and (pixels is None or pixels >= cfg.axis_pixels):
         return True
@@ -131,5 +131,5 @@ def superlative(rel: str, pool: Sequence[ObjFact], cfg: RelCfg, landmark: Option
     if rel in ("frontmost", "backmost"):
         sign = 1.0 if rel == "frontmost" else -1.0
         return _ordered_pick(pool, [[sign * o.depth for o in pool]], [m], k)
-    sign = 1.0 if rel.endswith("left") or rel == "middle" else -1.0
+    sign = 1.0 if "left" in rel or rel == "middle" else -1.0
     return _ordered_pick(pool, [[sign * o.lateral for o in pool], [sign * o.u for o in pool]], [m, cfg.axis_pixels], k)
