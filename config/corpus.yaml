@@ -12,6 +12,7 @@ self_per_object: 2              # self-referential expressions written per targe
 relational_per_object: 2        # relational expressions written per target (at most; distinct strings)
 target_min_pixels: 250          # an object seen by fewer pixels is never a target or a landmark
 colour_weight: 3.0              # self descriptions naming the colour are this much likelier (the S-LSTM must learn colour)
+generic_weight: 0.3             # descriptions without the category ("the red one", "the blue toy") are this much rarer
 relations:                      # thresholds on the table plane as seen from the camera (metres) and in the image (pixels)
   axis_margin_m: 0.04           # left/right/front/behind need at least this offset along the axis
   axis_pixels: 15               # ... and left/right at least this many pixels between box centres

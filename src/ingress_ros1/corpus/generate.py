@@ -8,7 +8,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from . import relations as rel
-from .attributes import Desc, candidates, true_descs
+from .attributes import Desc, candidates, is_specific, true_descs
 from .facts import ObjFact
 from .templates import render
 from .uniqueness import Meaning, is_unique
@@ -21,12 +21,13 @@ class GenCfg:
     relational_per_object: int = 2
     target_min_pixels: int = 250
     colour_weight: float = 3.0
+    generic_weight: float = 0.3
     relations: rel.RelCfg = rel.RelCfg()
 
     @staticmethod
     def from_dict(d: Dict) -> "GenCfg":
         return GenCfg(int(d["self_per_object"]), int(d["relational_per_object"]), int(d["target_min_pixels"]),
-                      float(d["colour_weight"]), rel.RelCfg.from_dict(d["relations"]))
+                      float(d["colour_weight"]), float(d["generic_weight"]), rel.RelCfg.from_dict(d["relations"]))
 
 
 @dataclass(frozen=True)
@@ -40,7 +41,7 @@ class Expression:
 
 def landmark_desc(obj: ObjFact, objs: Sequence[ObjFact], rng: np.random.Generator) -> Optional[Desc]:
     """A short description that picks out `obj` alone (category first, then + colour/label/size), or None."""
-    unique = [d for d in true_descs(obj, objs) if d.category and len(candidates(d, objs)) == 1]
+    unique = [d for d in true_descs(obj, objs) if is_specific(d) and len(candidates(d, objs)) == 1]
     if not unique:
         return None
     fewest = min(_n_attrs(d) for d in unique)
@@ -86,7 +87,8 @@ def expressions_for_scene(objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.G
         seen = set()
         selfs = self_meanings(t, objs, cfg)
         if selfs:
-            w = np.array([cfg.colour_weight if m.target.colour else 1.0 for m in selfs])
+            w = np.array([(cfg.colour_weight if m.target.colour else 1.0) * (1.0 if is_specific(m.target) else cfg.generic_weight)
+                          for m in selfs])
             order = rng.choice(len(selfs), size=len(selfs), replace=False, p=w / w.sum())
             for m in _cycle([selfs[i] for i in order], cfg.self_per_object):
                 _add(out, seen, t, m, rng, objs, kin)
@@ -95,7 +97,7 @@ def expressions_for_scene(objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.G
         rng.shuffle(names)
         for name in _cycle(names, cfg.relational_per_object):
             opts = rels[name]
-            w = np.array([2.0 if m.target.colour is None and m.target.size is None and m.target.label is None else 1.0
+            w = np.array([(2.0 if _n_attrs(m.target) == 0 else 1.0) * (1.0 if is_specific(m.target) else cfg.generic_weight)
                           for m in opts])
             _add(out, seen, t, opts[rng.choice(len(opts), p=w / w.sum())], rng, objs, kin)
     return out

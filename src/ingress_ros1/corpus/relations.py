@@ -12,7 +12,7 @@ BINARY = ("left_of", "right_of", "in_front_of", "behind", "near")
 TERNARY = ("between",)
 RELATIVE_SUPERLATIVE = ("closest_to", "farthest_from")
 SET_SUPERLATIVE = ("leftmost", "rightmost", "frontmost", "backmost", "middle", "second_left", "second_right", "third_left",
-                   "third_right")
+                   "third_right", "fourth_left", "fourth_right")
 
 
 @dataclass(frozen=True)
@@ -96,7 +96,7 @@ def _rank(pool: Sequence[ObjFact], rel: str) -> Optional[int]:
     """Rank (0-based, in the rel's direction) that `rel` asks for, or None if the pool is too small for it."""
     n = len(pool)
     k = {"leftmost": 0, "rightmost": 0, "frontmost": 0, "backmost": 0, "second_left": 1, "second_right": 1,
-         "third_left": 2, "third_right": 2}.get(rel)
+         "third_left": 2, "third_right": 2, "fourth_left": 3, "fourth_right": 3}.get(rel)
     if rel == "middle":
         return (n - 1) // 2 if n >= 3 and n % 2 == 1 else None
     if k is None or n < max(2, k + 2):

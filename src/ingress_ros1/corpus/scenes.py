@@ -8,7 +8,7 @@ import numpy as np
 
 from ..world.catalog import CATEGORIES
 from ..world.scene import SceneError, SceneSpec, sample_scene
-from .attributes import candidates, true_descs
+from .attributes import candidates, is_specific, true_descs
 from .facts import ObjFact, facts_from_spec
 
 
@@ -20,7 +20,7 @@ def split_of(index: int, seed: int, cycle: Dict[str, int]) -> str:
 
 def describable(o: ObjFact, objs: List[ObjFact]) -> bool:
     """Whether some self-referential description (category, colour, size, label) picks out `o` alone."""
-    return any(d.category and len(candidates(d, objs)) == 1 for d in true_descs(o, objs))
+    return any(is_specific(d) and len(candidates(d, objs)) == 1 for d in true_descs(o, objs))
 
 
 def has_style(style: str, objs: List[ObjFact]) -> bool:
