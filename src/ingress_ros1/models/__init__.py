@@ -1,0 +1,1 @@
+"""The two grounding-by-generation networks (S-LSTM, R-LSTM), their shared region encoder, vocabulary and features."""

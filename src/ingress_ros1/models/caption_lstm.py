@@ -1,0 +1,101 @@
+"""CaptionLSTM: an LSTM language model conditioned on one vector per sample; the generator inside S- and R-LSTM.
+
+Scoring (teacher forcing) gives the per-word probability sequence S_i and the average cross-entropy of an
+expression; decoding gives the most likely expression (greedy or beam)."""
+from __future__ import annotations
+
+from typing import List, Sequence, Tuple
+
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+from .vocab import MAX_LEN
+
+
+class CaptionLSTM(nn.Module):
+    def __init__(self, vocab_size: int, cond_dim: int, emb: int = 128, hidden: int = 256):
+        super().__init__()
+        self.embed = nn.Embedding(vocab_size, emb, padding_idx=0)
+        self.init_h = nn.Linear(cond_dim, hidden)
+        self.init_c = nn.Linear(cond_dim, hidden)
+        self.lstm = nn.LSTM(emb + cond_dim, hidden, batch_first=True)
+        self.drop = nn.Dropout(0.2)
+        self.out = nn.Linear(hidden, vocab_size)
+
+    def _state(self, cond: torch.Tensor):
+        return torch.tanh(self.init_h(cond))[None], torch.tanh(self.init_c(cond))[None]
+
+    def logits(self, cond: torch.Tensor, tokens: torch.Tensor) -> torch.Tensor:
+        """cond (B, C), tokens (B, T) starting with <bos> -> logits (B, T, V) predicting tokens[:, 1:] and <eos>."""
+        x = torch.cat([self.embed(tokens), cond[:, None].expand(-1, tokens.shape[1], -1)], 2)
+        h, _ = self.lstm(self.drop(x), self._state(cond))
+        return self.out(self.drop(h))
+
+    def nll(self, cond: torch.Tensor, inputs: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
+        """Mean cross-entropy per sample over its non-pad target words: (B,). This is the paper's CEL."""
+        lg = self.logits(cond, inputs)
+        ce = F.cross_entropy(lg.transpose(1, 2), targets, ignore_index=0, reduction="none")
+        mask = (targets != 0).float()
+        return (ce * mask).sum(1) / mask.sum(1).clamp(min=1)
+
+    def word_probs(self, cond: torch.Tensor, inputs: torch.Tensor) -> torch.Tensor:
+        """The sequence of word-probability vectors S_i: (B, T, V)."""
+        return torch.softmax(self.logits(cond, inputs), -1)
+
+    @torch.no_grad()
+    def greedy(self, cond: torch.Tensor, bos: int, eos: int, max_len: int = MAX_LEN) -> List[List[int]]:
+        """Most likely word sequence per sample, decoded for the whole batch at once."""
+        B = cond.shape[0]
+        state = self._state(cond)
+        tok = torch.full((B, 1), bos, dtype=torch.long)
+        out = torch.zeros((B, max_len + 1), dtype=torch.long)
+        done = torch.zeros(B, dtype=torch.bool)
+        for t in range(max_len + 1):
+            x = torch.cat([self.embed(tok), cond[:, None]], 2)
+            h, state = self.lstm(x, state)
+            tok = self.out(h[:, -1]).argmax(-1, keepdim=True)
+            out[:, t] = tok[:, 0].masked_fill(done, 0)
+            done |= tok[:, 0] == eos
+            if done.all():
+                break
+        return [[int(i) for i in row if i != 0 and i != eos] for row in out]
+
+    @torch.no_grad()
+    def beam(self, cond: torch.Tensor, bos: int, eos: int, width: int = 3, max_len: int = MAX_LEN) -> List[List[int]]:
+        """Beam search, one sample at a time (used for questions, where a few words matter)."""
+        results = []
+        for b in range(cond.shape[0]):
+            c = cond[b:b + 1]
+            beams: List[Tuple[float, List[int], Tuple]] = [(0.0, [bos], self._state(c))]
+            finished: List[Tuple[float, List[int]]] = []
+            for _ in range(max_len + 1):
+                cand = []
+                for score, seq, state in beams:
+                    x = torch.cat([self.embed(torch.tensor([[seq[-1]]])), c[:, None]], 2)
+                    h, st = self.lstm(x, state)
+                    lp = F.log_softmax(self.out(h[:, -1]), -1)[0]
+                    top = lp.topk(width)
+                    for v, i in zip(top.values.tolist(), top.indices.tolist()):
+                        cand.append((score + v, seq + [i], st))
+                cand.sort(key=lambda s: -s[0])
+                beams = []
+                for s in cand[:width]:
+                    (finished.append((s[0] / len(s[1]), s[1])) if s[1][-1] == eos else beams.append(s))
+                if not beams:
+                    break
+            best = max(finished or [(s / len(q), q) for s, q, _ in beams])[1]
+            results.append([i for i in best[1:] if i != eos])
+        return results
+
+
+def pad_batch(seqs: Sequence[Sequence[int]], bos: int) -> Tuple[torch.Tensor, torch.Tensor]:
+    """Encoded expressions (each ending in <eos>) -> (inputs with <bos>, targets), zero-padded."""
+    T = max(len(s) for s in seqs)
+    inp = torch.zeros((len(seqs), T), dtype=torch.long)
+    tgt = torch.zeros((len(seqs), T), dtype=torch.long)
+    for i, s in enumerate(seqs):
+        inp[i, 0] = bos
+        inp[i, 1:len(s)] = torch.tensor(s[:-1])
+        tgt[i, :len(s)] = torch.tensor(s)
+    return inp, tgt

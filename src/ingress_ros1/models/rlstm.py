@@ -1,0 +1,35 @@
+"""R-LSTM: generates a relational expression for a (referred region, context region or whole image) pair."""
+from __future__ import annotations
+
+from typing import List
+
+import torch
+from torch import nn
+
+from .caption_lstm import CaptionLSTM, pad_batch
+from .pair_features import SPATIAL_DIM
+from .vocab import Vocab
+
+
+class RLSTM(nn.Module):
+    def __init__(self, vocab: Vocab, feat_dim: int = 256, cond_dim: int = 256, hidden: int = 256):
+        super().__init__()
+        self.vocab = vocab
+        self.cond = nn.Sequential(nn.Linear(2 * feat_dim + SPATIAL_DIM, cond_dim), nn.ReLU(inplace=True),
+                                  nn.Linear(cond_dim, cond_dim), nn.ReLU(inplace=True))
+        self.lm = CaptionLSTM(len(vocab), cond_dim, hidden=hidden)
+
+    def condition(self, f_ref: torch.Tensor, f_ctx: torch.Tensor, spatial: torch.Tensor) -> torch.Tensor:
+        """Region features of R and Rc (S-LSTM's encoder) + pair spatial features -> the LSTM's conditioning."""
+        return self.cond(torch.cat([f_ref, f_ctx, spatial], 1))
+
+    def cel(self, cond: torch.Tensor, expression: str) -> torch.Tensor:
+        """Average cross-entropy of one expression for every pair: (P,), one batched forward pass."""
+        inp, tgt = pad_batch([self.vocab.encode(expression)], self.vocab.bos)
+        n = cond.shape[0]
+        return self.lm.nll(cond, inp.expand(n, -1), tgt.expand(n, -1))
+
+    def captions(self, cond: torch.Tensor, beam: int = 1) -> List[str]:
+        ids = self.lm.greedy(cond, self.vocab.bos, self.vocab.eos) if beam <= 1 else \
+            self.lm.beam(cond, self.vocab.bos, self.vocab.eos, beam)
+        return [self.vocab.decode(s) for s in ids]

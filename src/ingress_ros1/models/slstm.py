@@ -1,0 +1,33 @@
+"""S-LSTM: generates a self-referential description of one image region (category, colour, size, label)."""
+from __future__ import annotations
+
+from typing import List
+
+import torch
+from torch import nn
+
+from .caption_lstm import CaptionLSTM, pad_batch
+from .encoder import RegionEncoder
+from .vocab import Vocab
+
+
+class SLSTM(nn.Module):
+    def __init__(self, vocab: Vocab, feat_dim: int = 256, hidden: int = 256):
+        super().__init__()
+        self.vocab = vocab
+        self.encoder = RegionEncoder(feat_dim)
+        self.lm = CaptionLSTM(len(vocab), feat_dim, hidden=hidden)
+
+    def features(self, crops: torch.Tensor, geom: torch.Tensor) -> torch.Tensor:
+        return self.encoder(crops, geom)
+
+    def cel(self, feats: torch.Tensor, expression: str) -> torch.Tensor:
+        """Average cross-entropy of one expression against every region: (N,), one batched forward pass."""
+        inp, tgt = pad_batch([self.vocab.encode(expression)], self.vocab.bos)
+        n = feats.shape[0]
+        return self.lm.nll(feats, inp.expand(n, -1), tgt.expand(n, -1))
+
+    def captions(self, feats: torch.Tensor, beam: int = 1) -> List[str]:
+        ids = self.lm.greedy(feats, self.vocab.bos, self.vocab.eos) if beam <= 1 else \
+            self.lm.beam(feats, self.vocab.bos, self.vocab.eos, beam)
+        return [self.vocab.decode(s) for s in ids]

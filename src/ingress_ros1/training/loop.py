@@ -1,0 +1,52 @@
+"""What both training loops share: seeding, resumable checkpoints, the loss-curve picture."""
+from __future__ import annotations
+
+import random
+from pathlib import Path
+from typing import Any, Dict, List
+
+import numpy as np
+import torch
+
+
+def seed_everything(seed: int) -> None:
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def save_state(path: Path, model, opt, epoch: int, history: List[Dict[str, float]], extra: Dict[str, Any]) -> None:
+    tmp = Path(str(path) + ".tmp")
+    torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch, "history": history,
+                "torch_rng": torch.get_rng_state(), "np_rng": np.random.get_state(), "extra": extra}, tmp)
+    tmp.replace(path)
+
+
+def resume_state(path: Path, model, opt):
+    """(next epoch, history) from a training checkpoint, restoring model, optimiser and RNG states."""
+    if not path.exists():
+        return 0, []
+    st = torch.load(path, map_location="cpu", weights_only=False)
+    model.load_state_dict(st["model"])
+    opt.load_state_dict(st["opt"])
+    torch.set_rng_state(st["torch_rng"])
+    np.random.set_state(st["np_rng"])
+    return st["epoch"] + 1, st["history"]
+
+
+def plot_losses(history: List[Dict[str, float]], path: Path, title: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ep = [h["epoch"] + 1 for h in history]
+    for key in ("train_loss", "val_loss"):
+        ax.plot(ep, [h[key] for h in history], marker="o", label=key.replace("_", " "))
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("loss")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

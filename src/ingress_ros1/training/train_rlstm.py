@@ -1,0 +1,152 @@
+"""Trains the R-LSTM on relational expressions with UMD Refexp's MIL negative-bag-margin loss.
+
+The context object is latent: an expression's positive bag is every (target, Rc) pair, Rc any other region
+or the whole image, scored by its best pair; each negative bag is the same expression against another
+referred region. Loss = NLL(best positive pair) + w * mean(relu(margin + NLL(pos) - NLL(best pair of neg)))."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Dict, List, Optional
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from ..models import checkpoint
+from ..models.caption_lstm import pad_batch
+from ..models.features import encode
+from ..models.pair_features import pair_features
+from ..models.rlstm import RLSTM
+from ..models.vocab import Vocab
+from . import loop
+from .regions import ImageRegions, RegionSet, load
+
+
+@dataclass
+class Bags:
+    """All pairs of a batch: referent / context region ids (dataset-wide; context -1 - i = image i), and slices."""
+    f_ref: torch.Tensor
+    f_ctx: torch.Tensor
+    spatial: torch.Tensor
+    item: np.ndarray  # which expression each pair belongs to
+    referent: np.ndarray  # 0 = the target, k > 0 = k-th negative
+
+
+def same_category(im: ImageRegions, target: int) -> List[int]:
+    if not im.truth:
+        return list(range(len(im.boxes)))
+    cat = im.truth[target]["category"]
+    return [i for i, o in enumerate(im.truth) if o["category"] == cat]
+
+
+def referents(im: ImageRegions, target: int, k: int, rng: np.random.Generator) -> List[int]:
+    same = [i for i in same_category(im, target) if i != target]
+    other = [i for i in range(len(im.boxes)) if i != target and i not in same]
+    rng.shuffle(same)
+    rng.shuffle(other)
+    return [target] + (same + other)[:k]
+
+
+def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, cfg, rng, augment: bool) -> Bags:
+    f_ref, f_ctx, sp, item_of, ref_of = [], [], [], [], []
+    for j, (ii, rec) in enumerate(items):
+        im = rs.images[ii]
+        n = len(im.boxes)
+        rel = same_category(im, rec.target)
+        if augment and n > len(rel) and rng.random() < cfg["extra_set_prob"]:
+            rel = rel + [int(rng.choice([i for i in range(n) if i not in rel]))]
+        refs, ctxs, rid = [], [], []
+        for k, r in enumerate(referents(im, rec.target, cfg["negatives"], rng)):
+            cs = [c for c in range(n) if c != r] + [-1]
+            refs += [r] * len(cs)
+            ctxs += cs
+            rid += [k] * len(cs)
+        g = rs.geom[im.first:im.first + n]
+        sp.append(pair_features(im.boxes, g, refs, ctxs, rel, im.width, im.height))
+        fr = feats[im.first + np.array(refs)]
+        ctx_idx = np.array(ctxs)
+        fc = feats[im.first + np.maximum(ctx_idx, 0)].clone()
+        fc[ctx_idx < 0] = whole[ii]
+        f_ref.append(fr)
+        f_ctx.append(fc)
+        item_of += [j] * len(refs)
+        ref_of += rid
+    return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of), np.array(ref_of))
+
+
+def mil_loss(nll: torch.Tensor, bags: Bags, n_items: int, margin: float, neg_weight: float) -> torch.Tensor:
+    """Generation loss of each positive bag's best pair plus the negative-bag margin term, averaged over items."""
+    losses = []
+    for j in range(n_items):
+        sel = bags.item == j
+        l, ref = nll[torch.from_numpy(sel)], bags.referent[sel]
+        pos = l[torch.from_numpy(ref == 0)].min()
+        negs = torch.stack([l[torch.from_numpy(ref == k)].min() for k in np.unique(ref[ref > 0])]) if (ref > 0).any() else None
+        losses.append(pos + (neg_weight * torch.relu(margin + pos - negs).mean() if negs is not None else 0.0))
+    return torch.stack(losses).mean()
+
+
+def relational_items(rs: RegionSet):
+    return [(ii, r) for ii, im in enumerate(rs.images) for r in im.records if r.kind == "relational"]
+
+
+def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=True, desc="") -> float:
+    order = rng.permutation(len(items)) if opt else np.arange(len(items))
+    model.train(opt is not None)
+    total, n = 0.0, 0
+    bar = tqdm(range(0, len(items), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
+    for s in bar:
+        chunk = [items[i] for i in order[s:s + cfg["batch"]]]
+        bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None)
+        enc = [model.vocab.encode(rec.expression) for _, rec in chunk]
+        inp, tgt = pad_batch(enc, model.vocab.bos)
+        with torch.set_grad_enabled(opt is not None):
+            cond = model.condition(bags.f_ref, bags.f_ctx, bags.spatial)
+            nll = model.lm.nll(cond, inp[bags.item], tgt[bags.item])
+            loss = mil_loss(nll, bags, len(chunk), cfg["margin"], cfg["neg_weight"])
+        if opt:
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            opt.step()
+        total += loss.item() * len(chunk)
+        n += len(chunk)
+        bar.set_postfix(loss=f"{total / n:.3f}")
+    return total / max(n, 1)
+
+
+def region_features(slstm, rs: RegionSet):
+    return encode(slstm.encoder, rs.crops, rs.geom), encode(slstm.encoder, rs.whole, rs.whole_geom)
+
+
+def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, progress: bool = True,
+          epochs: Optional[int] = None, max_images: Optional[int] = None) -> Dict:
+    loop.seed_everything(seed)
+    rng = np.random.default_rng(seed)
+    slstm, _ = checkpoint.load(slstm_path, "slstm")
+    train_rs, val_rs = load(data_dir, ["train"], progress=progress), load(data_dir, ["val"], progress=progress)
+    if max_images:
+        train_rs.images = train_rs.images[:max_images]
+    items, val_items = relational_items(train_rs), relational_items(val_rs)
+    feats, whole = region_features(slstm, train_rs)
+    vfeats, vwhole = region_features(slstm, val_rs)
+    vocab = Vocab.build([r.expression for _, r in items])
+    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"])
+    opt = torch.optim.SGD(model.parameters(), lr=cfg["lr"], momentum=cfg["momentum"])
+    state = Path(str(out) + ".state")
+    start, history = loop.resume_state(state, model, opt)
+    n_epochs = epochs or cfg["epochs"]
+    for ep in range(start, n_epochs):
+        tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}")
+        vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation") \
+            if val_items else float("nan")
+        history.append({"epoch": ep, "train_loss": tl, "val_loss": vl})
+        print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
+        loop.save_state(state, model, opt, ep, history, {})
+    extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"]},
+             "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
+             "slstm_hash": checkpoint.file_hash(slstm_path)}
+    checkpoint.save(out, model, "rlstm", extra)
+    loop.plot_losses(history, out.with_suffix(".png"), "R-LSTM (MIL negative-bag margin)")
+    return extra
