@@ -1,7 +1,9 @@
 # Sourced by ./ingress, the Makefile and .ci/run: the catkin devel space, the venv, WordNet and a writable ROS_HOME.
 _root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 set +u
-source "$_root/build/.catkin_ws/devel/setup.bash"
+# Sourced inside a function so that the caller's arguments (e.g. `./ingress x --help`) do not reach setup.bash.
+_ingress_catkin_env() { source "$_root/build/.catkin_ws/devel/setup.bash"; }
+_ingress_catkin_env
 export PATH="$_root/.venv/bin:$PATH"
 export NLTK_DATA="$_root/build/nltk_data"
 export ROS_HOME="${ROS_HOME:-$_root/build/ros_home}"
