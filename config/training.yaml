@@ -3,7 +3,7 @@ seed: 7                      # seeds Python, numpy and torch: the same data give
 threads: 2                   # torch CPU threads
 slstm:
   epochs: 12                 # passes over the training regions
-  batch: 128                 # (region, description) pairs per step
+  batch: 96                  # regions per step (each with all its descriptions)
   lr: 0.002                  # Adam learning rate (the paper used a pretrained DenseCap; we train from scratch)
   weight_decay: 0.00001      # Adam L2
   variants_per_region: 2     # paraphrased descriptions per region per epoch, besides the canonical one
@@ -18,7 +18,7 @@ rlstm:
   momentum: 0.9              # SGD momentum (not stated in the paper; plain SGD is too slow on a CPU budget)
   margin: 0.3                # negative-bag margin (mean per-word nats) of the MIL loss
   neg_weight: 1.0            # weight of the margin term against the generation term
-  negatives: 4               # negative referents per expression (same-category distractors first)
+  negatives: 2               # negative referents per expression (same-category distractors first)
   extra_set_prob: 0.5        # chance of adding a random other object to the relevant set R' (robustness to stage 1)
-  cond_dim: 256              # conditioning vector size
-  hidden: 256                # LSTM hidden size
+  cond_dim: 128              # conditioning vector size
+  hidden: 192                # LSTM hidden size

@@ -16,6 +16,7 @@ def add_parser(subs) -> str:
     p.add_argument("--epochs", type=int, default=None, help="override config/training.yaml")
     p.add_argument("--seed", type=int, default=None, help="override config/training.yaml")
     p.add_argument("--max-images", type=int, default=None, help="train on the first N training images only (smoke runs)")
+    p.add_argument("--fresh", action="store_true", help="ignore FILE.state and start from scratch")
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs)")
     return "train"
 
@@ -34,11 +35,12 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"output folder '{out.parent}' does not exist")
     if args.model == "slstm":
         from ..training.train_slstm import train
-        extra = train(args.data, out, cfg["slstm"], seed, not args.no_progress, args.epochs, args.max_images)
+        extra = train(args.data, out, cfg["slstm"], seed, not args.no_progress, args.epochs, args.max_images,
+                      args.fresh)
     else:
         from ..training.train_rlstm import train
         extra = train(args.data, out, Path(args.slstm), cfg["rlstm"], seed, not args.no_progress, args.epochs,
-                      args.max_images)
+                      args.max_images, args.fresh)
     h = extra["history"][-1]
     print(f"wrote {out} (vocabulary {extra['vocab_size']} words; final train loss {h['train_loss']:.4f}, "
           f"val loss {h['val_loss']:.4f}) and {out.with_suffix('.png')}")

@@ -8,6 +8,8 @@ from typing import Any, Dict, List
 import numpy as np
 import torch
 
+from ..errors import InputError
+
 
 def seed_everything(seed: int) -> None:
     random.seed(seed)
@@ -22,11 +24,16 @@ def save_state(path: Path, model, opt, epoch: int, history: List[Dict[str, float
     tmp.replace(path)
 
 
-def resume_state(path: Path, model, opt):
-    """(next epoch, history) from a training checkpoint, restoring model, optimiser and RNG states."""
+def resume_state(path: Path, model, opt, fingerprint: Dict[str, Any]):
+    """(next epoch, history) from a training checkpoint, restoring model, optimiser and RNG states.
+
+    `fingerprint` (vocabulary, settings) must match the one saved, or resuming would mix two runs."""
     if not path.exists():
         return 0, []
     st = torch.load(path, map_location="cpu", weights_only=False)
+    if st["extra"].get("fingerprint") != fingerprint:
+        raise InputError(f"'{path}' is the state of a different training run (data or settings changed); "
+                         "delete it or pass --fresh")
     model.load_state_dict(st["model"])
     opt.load_state_dict(st["opt"])
     torch.set_rng_state(st["torch_rng"])

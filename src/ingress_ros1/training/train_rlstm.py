@@ -121,7 +121,7 @@ def region_features(slstm, rs: RegionSet):
 
 
 def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, progress: bool = True,
-          epochs: Optional[int] = None, max_images: Optional[int] = None) -> Dict:
+          epochs: Optional[int] = None, max_images: Optional[int] = None, fresh: bool = False) -> Dict:
     loop.seed_everything(seed)
     rng = np.random.default_rng(seed)
     slstm, _ = checkpoint.load(slstm_path, "slstm")
@@ -135,7 +135,10 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"])
     opt = torch.optim.SGD(model.parameters(), lr=cfg["lr"], momentum=cfg["momentum"])
     state = Path(str(out) + ".state")
-    start, history = loop.resume_state(state, model, opt)
+    if fresh and state.exists():
+        state.unlink()
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
+    start, history = loop.resume_state(state, model, opt, fingerprint)
     n_epochs = epochs or cfg["epochs"]
     for ep in range(start, n_epochs):
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}")
@@ -143,7 +146,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
             if val_items else float("nan")
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl})
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
-        loop.save_state(state, model, opt, ep, history, {})
+        loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"]},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "slstm_hash": checkpoint.file_hash(slstm_path)}

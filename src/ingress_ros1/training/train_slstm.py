@@ -17,16 +17,18 @@ from . import loop, region_captions
 from .regions import RegionSet, load
 
 
-def examples(rs: RegionSet, rng: np.random.Generator, variants: int) -> List[Tuple[int, str]]:
-    """(region index, text) pairs: canonical + paraphrased descriptions of every region, and 'self' expressions."""
-    out = []
+def examples(rs: RegionSet, rng: np.random.Generator, variants: int) -> List[Tuple[int, List[str]]]:
+    """Per region: its texts (canonical + paraphrased descriptions, and the 'self' expressions naming it)."""
+    texts: Dict[int, List[str]] = {}
     for im in rs.images:
         if im.truth:
             for i in range(len(im.boxes)):
-                out.append((im.first + i, region_captions.canonical(i, im.truth)))
-                out += [(im.first + i, t) for t in region_captions.variants(i, im.truth, rng, variants)]
-        out += [(im.first + r.target, r.expression) for r in im.records if r.kind in (None, "self")]
-    return out
+                texts[im.first + i] = [region_captions.canonical(i, im.truth)] + \
+                    region_captions.variants(i, im.truth, rng, variants)
+        for r in im.records:
+            if r.kind in (None, "self"):
+                texts.setdefault(im.first + r.target, []).append(r.expression)
+    return sorted(texts.items())
 
 
 def batch_inputs(rs: RegionSet, idx: np.ndarray, rng, shift: int = 0, depth_dropout: float = 0.0):
@@ -41,6 +43,7 @@ def batch_inputs(rs: RegionSet, idx: np.ndarray, rng, shift: int = 0, depth_drop
 
 
 def _epoch_loss(model: SLSTM, rs: RegionSet, ex, cfg, rng, opt=None, progress=True, desc="") -> float:
+    """One pass over the regions; the CNN runs once per region, the LSTM once per (region, text)."""
     order = rng.permutation(len(ex)) if opt else np.arange(len(ex))
     total, n = 0.0, 0
     model.train(opt is not None)
@@ -49,22 +52,23 @@ def _epoch_loss(model: SLSTM, rs: RegionSet, ex, cfg, rng, opt=None, progress=Tr
         chunk = [ex[i] for i in order[s:s + cfg["batch"]]]
         idx = np.array([r for r, _ in chunk])
         crops, geom = batch_inputs(rs, idx, rng, cfg["shift_px"] if opt else 0, cfg["depth_dropout"] if opt else 0)
-        inp, tgt = pad_batch([model.vocab.encode(t) for _, t in chunk], model.vocab.bos)
+        owner = torch.tensor([k for k, (_, texts) in enumerate(chunk) for _ in texts])
+        inp, tgt = pad_batch([model.vocab.encode(t) for _, texts in chunk for t in texts], model.vocab.bos)
         with torch.set_grad_enabled(opt is not None):
-            loss = model.lm.nll(model.features(crops, geom), inp, tgt).mean()
+            loss = model.lm.nll(model.features(crops, geom)[owner], inp, tgt).mean()
         if opt:
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             opt.step()
-        total += loss.item() * len(chunk)
-        n += len(chunk)
+        total += loss.item() * len(owner)
+        n += len(owner)
         bar.set_postfix(loss=f"{total / n:.3f}")
     return total / max(n, 1)
 
 
 def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True, epochs: int = None,
-          max_images: int = None) -> Dict:
+          max_images: int = None, fresh: bool = False) -> Dict:
     loop.seed_everything(seed)
     rng = np.random.default_rng(seed)
     train_rs = load(data_dir, ["train"], progress=progress)
@@ -73,11 +77,14 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
         train_rs.images = train_rs.images[:max_images]
     ex = examples(train_rs, rng, cfg["variants_per_region"])
     val_ex = examples(val_rs, np.random.default_rng(0), 1)
-    vocab = Vocab.build([t for _, t in ex])
+    vocab = Vocab.build([t for _, texts in ex for t in texts])
     model = SLSTM(vocab, cfg["feat_dim"], cfg["hidden"])
     opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"], weight_decay=cfg["weight_decay"])
     state = Path(str(out) + ".state")
-    start, history = loop.resume_state(state, model, opt)
+    if fresh and state.exists():
+        state.unlink()
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
+    start, history = loop.resume_state(state, model, opt, fingerprint)
     n_epochs = epochs or cfg["epochs"]
     for ep in range(start, n_epochs):
         ex = examples(train_rs, rng, cfg["variants_per_region"])  # fresh paraphrases each epoch
@@ -85,9 +92,9 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
         vl = _epoch_loss(model, val_rs, val_ex, cfg, rng, None, progress, "validation") if val_ex else float("nan")
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl})
         print(f"S-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
-        loop.save_state(state, model, opt, ep, history, {})
+        loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     arch = {"feat_dim": cfg["feat_dim"], "hidden": cfg["hidden"]}
-    extra = {"arch": arch, "history": history, "train_examples": len(ex), "vocab_size": len(vocab), "seed": seed}
+    extra = {"arch": arch, "history": history, "train_regions": len(ex), "vocab_size": len(vocab), "seed": seed}
     checkpoint.save(out, model, "slstm", extra)
     loop.plot_losses(history, out.with_suffix(".png"), "S-LSTM")
     return extra
