@@ -1,0 +1,63 @@
+"""The manifest contract: round trip, and one clear error per kind of bad line."""
+import json
+
+import pytest
+
+from ingress_ros1.corpus import manifest
+from ingress_ros1.corpus.manifest import ManifestError, Record
+
+
+def _rec(**kw):
+    d = dict(id="a", image="scenes/0/rgb.png", depth="scenes/0/depth.npy", camera={"fx": 540.0, "fy": 540.0, "cx": 480.0, "cy": 270.0},
+             boxes=[[1, 2, 30, 40], [50, 60, 70, 80]], target=1, expression="the red mug", split="testB", kind="self")
+    d.update(kw)
+    return d
+
+
+def test_round_trip(tmp_path):
+    recs = [Record(**_rec()), Record(**_rec(id="b", depth=None, camera=None, kind=None, split="train"))]
+    p = tmp_path / "manifest.jsonl"
+    assert manifest.write(str(p), recs) == 2
+    back = manifest.read(str(p))
+    assert back == recs
+    assert "kind" not in json.loads(p.read_text().splitlines()[1])  # kind is optional and left out when unknown
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"target": 2}, "target must index boxes"),
+    ({"target": True}, "target must index boxes"),
+    ({"boxes": [[10, 10, 5, 20]]}, "is not \\[x1, y1, x2, y2\\]"),
+    ({"boxes": []}, "non-empty list"),
+    ({"split": "test"}, "split must be one of"),
+    ({"kind": "spatial"}, "kind must be one of"),
+    ({"image": "/abs/rgb.png"}, "relative"),
+    ({"depth": "scenes/0/depth.png"}, ".npy"),
+    ({"camera": {"fx": 1}}, "camera must be null"),
+    ({"expression": "  "}, "expression must be"),
+    ({"colour": "red"}, "unknown field"),
+])
+def test_validation_errors(tmp_path, change, message):
+    p = tmp_path / "m.jsonl"
+    p.write_text(json.dumps(_rec()) + "\n" + json.dumps(_rec(id="b", **change)) + "\n")
+    with pytest.raises(ManifestError, match=message) as e:
+        manifest.read(str(p))
+    assert ":2:" in str(e.value) and "\n" not in str(e.value)
+
+
+def test_missing_field_duplicate_id_bad_json_and_missing_files(tmp_path):
+    p = tmp_path / "m.jsonl"
+    d = _rec()
+    del d["target"]
+    p.write_text(json.dumps(d) + "\n")
+    with pytest.raises(ManifestError, match="missing field"):
+        manifest.read(str(p))
+    p.write_text(json.dumps(_rec()) + "\n" + json.dumps(_rec()) + "\n")
+    with pytest.raises(ManifestError, match="appears twice"):
+        manifest.read(str(p))
+    p.write_text("{not json\n")
+    with pytest.raises(ManifestError, match="not valid JSON"):
+        manifest.read(str(p))
+    p.write_text(json.dumps(_rec()) + "\n")
+    assert len(manifest.read(str(p))) == 1
+    with pytest.raises(ManifestError, match="does not exist"):
+        manifest.read(str(p), check_files=True)
