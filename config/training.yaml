@@ -14,6 +14,7 @@ slstm:
 rlstm:
   epochs: 14                 # passes over the relational expressions
   batch: 16                  # expressions per step (the paper's batch size)
+  items_per_epoch: 6000      # expressions sampled per epoch (the CPU budget; all are seen over the epochs)
   lr: 0.01                   # SGD learning rate (the paper's)
   momentum: 0.9              # SGD momentum (not stated in the paper; plain SGD is too slow on a CPU budget)
   margin: 0.3                # negative-bag margin (mean per-word nats) of the MIL loss

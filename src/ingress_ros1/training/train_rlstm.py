@@ -92,10 +92,11 @@ def relational_items(rs: RegionSet):
 
 
 def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=True, desc="") -> float:
-    order = rng.permutation(len(items)) if opt else np.arange(len(items))
+    """One epoch: a random `items_per_epoch` sample of the expressions when training, all of them when validating."""
+    order = rng.permutation(len(items))[:cfg["items_per_epoch"]] if opt else np.arange(len(items))
     model.train(opt is not None)
     total, n = 0.0, 0
-    bar = tqdm(range(0, len(items), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
+    bar = tqdm(range(0, len(order), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
     for s in bar:
         chunk = [items[i] for i in order[s:s + cfg["batch"]]]
         bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None)
