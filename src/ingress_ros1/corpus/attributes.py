@@ -46,9 +46,9 @@ COLOUR_WORDS: Dict[str, Tuple[str, ...]] = {c: (c,) for c in ("red", "green", "b
                                                                 "pink", "white", "black", "brown")}
 COLOUR_WORDS["grey"] = ("grey", "gray")
 COLOUR_WORDS["purple"] = ("purple", "violet")
-SIZE_WORDS: Dict[str, Tuple[str, ...]] = {"big": ("big", "large"), "small": ("small", "little", "tiny")}
+SIZE_WORDS: Dict[str, Tuple[str, ...]] = {"big": ("big", "large"), "small": ("small", "little")}
 COMPARATIVE: Dict[str, Tuple[str, ...]] = {"big": ("bigger", "larger"), "small": ("smaller",)}  # of two
-SUPERLATIVE: Dict[str, Tuple[str, ...]] = {"big": ("biggest", "largest"), "small": ("smallest", "tiniest")}  # of three or more
+SUPERLATIVE: Dict[str, Tuple[str, ...]] = {"big": ("biggest", "largest"), "small": ("smallest",)}  # of three or more
 
 
 @dataclass(frozen=True)
