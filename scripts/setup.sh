@@ -44,10 +44,11 @@ fi
 
 # WordNet for nltk's METEOR: Debian's WordNet 3.0 plus the lexnames file that Debian lacks.
 wn="$root/build/nltk_data/corpora/wordnet"
-if [ ! -f "$wn/lexnames" ]; then
-  say "wordnet: linking /usr/share/wordnet into $wn"
+if [ ! -f "$wn/lexnames" ] || [ -L "$wn/data.noun" ]; then
+  say "wordnet: copying /usr/share/wordnet into $wn (nltk refuses symlinks that leave its data folder)"
+  rm -rf "$wn"
   mkdir -p "$wn"
-  for f in /usr/share/wordnet/*; do ln -sf "$f" "$wn/"; done
+  cp -r /usr/share/wordnet/. "$wn/"
   cp "$root/config/wordnet_lexnames.txt" "$wn/lexnames"
 else
   say "wordnet: present"
