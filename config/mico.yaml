@@ -1,5 +1,5 @@
 # Kinova MICO (m1n6s200) in simulation: limits, planning margins, grasping. Frames: "mico_link_base" = robot base.
-home_q: [2.928, 3.263, 1.704, 5.659, 1.928, 0.733]  # ready pose: TCP 0.25 m ahead, 0.3 m up, pointing down (rad)
+home_q: [1.11, 3.742, 1.053, 6.15, 0.524, -2.165]  # rest pose, folded to the robot's left and low (TCP at base (-0.05, 0.25, 0.10)) to hide little of the table from the camera (rad)
 max_velocity: [0.8, 0.8, 0.8, 1.2, 1.2, 1.2]      # joint velocity limits used for timing (rad/s)
 max_acceleration: [2.0, 2.0, 2.0, 3.0, 3.0, 3.0]  # joint acceleration limits used for timing (rad/s^2)
 limit_margin: 0.05                    # plan at (1 - margin) of the limits; toppra overshoots slightly between gridpoints
@@ -24,6 +24,7 @@ cartesian_steps: 6                    # IK waypoints on a straight approach or l
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
 lift_height: 0.15                     # lift the object by this much after closing (m)
+top_tilts: [0.0, 0.35, 0.7]             # top grasps lean this much away from the robot when upright is out of reach (rad)
 grasp_depth: 0.035                    # top-down: TCP goes this far below the object's top (m)
 min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
 side_grasp_min_height: 0.14           # objects taller than this are grasped from the side (m)
@@ -41,6 +42,6 @@ stop_time: 0.2                        # a cancel must stop the arm within this s
 settle_time: 0.15                     # after a trajectory ends, wait this long for the motors to settle (s)
 goal_tolerance: 0.02                  # arm joints must end within this of the trajectory's last point (rad)
 segment_min_points: 20                # fewest pixels inside a box that make an object (else the goal is rejected)
-segment_depth_band: 0.25              # pixels farther than this behind the nearest object surface in the box are background (m)
+self_filter_radius: 0.075             # depth points this close to the arm's own links (at its current joints) are the robot, not the object (m)
 table_band: 0.006                     # points lower than this above the table top are table, not object (m)
 joint_state_hz: 100                   # /joint_states rate of the simulated driver (Hz)

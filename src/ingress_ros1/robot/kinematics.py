@@ -35,6 +35,15 @@ def dh_fk(q: Sequence[float]) -> np.ndarray:
     return T
 
 
+def _rotvec(R: np.ndarray) -> np.ndarray:
+    """Axis * angle of a rotation matrix."""
+    ang = math.acos(max(-1.0, min(1.0, (np.trace(R) - 1) / 2)))
+    if ang < 1e-9:
+        return np.zeros(3)
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return v * ang / (2 * math.sin(ang)) if ang < math.pi - 1e-6 else v * 0 + np.sqrt(np.maximum(np.diag(R) + 1, 0) / 2) * ang
+
+
 def within_limits(q: Sequence[float], tol: float = 0.0) -> bool:
     q = np.asarray(q, float)[:6]
     return bool(np.all(q[~CONTINUOUS] >= LOWER[~CONTINUOUS] - tol) and np.all(q[~CONTINUOUS] <= UPPER[~CONTINUOUS] + tol))
@@ -105,6 +114,9 @@ class Kinematics:
                                                     residualThreshold=1e-6, physicsClientId=self.client)
                 q = np.array(sol[:6])
                 err = self._error(q, pos, quat)
+                if err < 0.02:  # close: Newton steps converge faster than more pybullet rounds
+                    q = self._refine(q, pos, quat)
+                    err = self._error(q, pos, quat)
                 if err < self.tol:
                     break
             q = self._wrap(q, seed)
@@ -117,6 +129,22 @@ class Kinematics:
                 continue
             return IKResult(q, err, "")
         return IKResult(best, best_err, reason)
+
+    def _refine(self, q: np.ndarray, pos: Sequence[float], quat: Sequence[float], rounds: int = 15) -> np.ndarray:
+        """Damped least-squares steps on the full 6-D pose error with pybullet's Jacobian."""
+        Rt = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
+        zeros = [0.0] * len(self.movable)
+        for _ in range(rounds):
+            T = self.fk(q)
+            e = np.r_[np.asarray(pos) - T[:3, 3], _rotvec(Rt @ T[:3, :3].T)]
+            if np.linalg.norm(e[:3]) < 2e-5 and np.linalg.norm(e[3:]) < 2e-4:
+                break
+            full = [pb.getJointState(self.body, j, physicsClientId=self.client)[0] for j in self.movable]
+            lin, ang = pb.calculateJacobian(self.body, self.tcp, [0, 0, 0], full, zeros, zeros, physicsClientId=self.client)
+            J = np.r_[np.asarray(lin)[:, :6], np.asarray(ang)[:, :6]]
+            dq = J.T @ np.linalg.solve(J @ J.T + 1e-4 * np.eye(6), e)
+            q = q + np.clip(dq, -0.3, 0.3)
+        return q
 
     def _error(self, q: np.ndarray, pos: Sequence[float], quat: Sequence[float]) -> float:
         T = self.fk(q)

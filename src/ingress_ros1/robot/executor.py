@@ -1,0 +1,369 @@
+"""PickUp / PutIt / PointAt as plain Python: perceive, plan every segment (IK, toppra, checks), then execute.
+
+ROS-free: the arm is anything with `ArmInterface`'s methods (the in-process sim arm, or the joint-trajectory
+action client in ingress_ros1.ros). Every plan is complete and checked before the arm moves.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from . import kinematics as K
+from . import trajectory as TR
+from .grasp import Grasp, GoalError, ObjectEstimate, candidates, estimate, segment
+from .mico_sim import Trajectory
+from ..world.camera import Intrinsics
+
+Feedback = Callable[[str], None]
+Cancelled = Callable[[], bool]
+RELATIONS = ("on", "left", "right", "front", "behind")
+
+
+class ArmInterface:
+    """What the executor needs from an arm: joint readings and blocking trajectory execution with a cancel hook."""
+
+    def arm_positions(self) -> np.ndarray:  # 6 arm joints (rad)
+        raise NotImplementedError
+
+    def finger_positions(self) -> np.ndarray:  # 2 proximal finger joints (rad)
+        raise NotImplementedError
+
+    def execute(self, traj: Trajectory, cancelled: Cancelled) -> str:
+        """Plays `traj` to the end: "" when done, "cancelled" after a cancel stopped the arm, else an error."""
+        raise NotImplementedError
+
+
+@dataclass
+class ImageTarget:
+    """An object seen in an image: its box, the depth frame it came from, intrinsics, and the camera pose in base."""
+    box: Sequence[float]
+    depth: np.ndarray
+    K: Intrinsics
+    T_base_cam: np.ndarray  # 4x4
+
+
+@dataclass
+class PickGoal:
+    """Either `image` (box + depth), or `point` (object centre, base frame) with `extents` (dx, dy, dz) and `yaw`."""
+    image: Optional[ImageTarget] = None
+    point: Optional[Sequence[float]] = None
+    extents: Optional[Sequence[float]] = None
+    yaw: float = 0.0
+
+
+@dataclass
+class PutGoal:
+    """Either `point` (where the held object's bottom centre goes, base frame) or `image` + `relation` to it."""
+    point: Optional[Sequence[float]] = None
+    image: Optional[ImageTarget] = None
+    relation: str = "on"  # on | left | right | front | behind, in the robot's base frame (left = +y)
+
+
+@dataclass
+class PointGoal:
+    point: Optional[Sequence[float]] = None
+    image: Optional[ImageTarget] = None
+
+
+@dataclass
+class Result:
+    """Outcome of an action: success, a message saying why not, the grasp used, and timing figures."""
+    success: bool
+    message: str
+    grasp: Optional[Grasp] = None
+    estimate: Optional[ObjectEstimate] = None
+    planning_time: float = 0.0     # wall seconds spent planning
+    trajectory_time: float = 0.0   # total timed duration of the arm trajectories (s)
+    baseline_time: float = 0.0     # the same paths at the untimed constant baseline speed (s)
+    target: Optional[np.ndarray] = None  # PutIt / PointAt: the resolved target (base frame)
+
+
+@dataclass
+class _Plan:
+    steps: List[Tuple[str, Trajectory]] = field(default_factory=list)  # (phase, trajectory)
+    baseline: float = 0.0
+
+    @property
+    def duration(self) -> float:
+        return sum(t.duration for _, t in self.steps)
+
+
+def _finite(v: Optional[Sequence[float]], n: int, what: str) -> np.ndarray:
+    if v is None or len(v) != n:
+        raise GoalError(f"{what} must have {n} numbers")
+    a = np.asarray(v, float)
+    if not np.all(np.isfinite(a)):
+        raise GoalError(f"{what} has a NaN or infinite value: {list(map(float, a))}")
+    return a
+
+
+class Executor:
+    """Plans and runs the three arm actions on `arm`; `kin` is the planning model (created if not given)."""
+
+    def __init__(self, arm: ArmInterface, cfg: Dict[str, Any], kin: Optional[K.Kinematics] = None):
+        self.arm, self.cfg = arm, cfg
+        self.kin = kin or K.Kinematics(int(cfg["ik_iterations"]), float(cfg["ik_tolerance"]))
+        self.lim = TR.Limits.from_cfg(cfg)
+        self.held: Optional[Grasp] = None
+        self.home = np.asarray(cfg["home_q"], float)
+
+    # ---- perception -------------------------------------------------------------------
+    def perceive(self, goal: PickGoal) -> ObjectEstimate:
+        if goal.image is not None:
+            im = goal.image
+            T = _finite(np.asarray(im.T_base_cam, float).ravel(), 16, "camera pose").reshape(4, 4)
+            return estimate(segment(im.depth, im.K, im.box, T, self.cfg, self.robot_segments()))
+        if goal.point is None:
+            raise GoalError("the goal has neither a box with depth nor a 3-D point")
+        p = _finite(goal.point, 3, "the point")
+        ext = _finite(goal.extents, 3, "the extents")
+        if np.any(ext <= 0):
+            raise GoalError(f"the extents must be positive, got {list(map(float, ext))}")
+        if not math.isfinite(goal.yaw):
+            raise GoalError("the yaw is NaN")
+        ext = np.sort(ext[:2])[::-1].tolist() + [float(ext[2])]
+        return ObjectEstimate(np.array([p[0], p[1], ext[2] / 2]), np.array(ext), float(goal.yaw), float(ext[2]))
+
+    def robot_segments(self) -> List[tuple]:
+        """The arm's links as 3-D segments at its current joints (to cut the robot out of the depth points)."""
+        q = np.asarray(self.arm.arm_positions(), float)
+        names = ["mico_link_base", "mico_link_1", "mico_link_2", "mico_link_3", "mico_link_4", "mico_link_5",
+                 "mico_link_6", "mico_end_effector", "mico_tcp"]
+        pts = [np.zeros(3)] + [self.kin.fk(q, n)[:3, 3] for n in names[1:]]
+        return list(zip(pts[:-1], pts[1:]))
+
+    # ---- planning helpers -------------------------------------------------------------
+    def _ik(self, pos: np.ndarray, R: np.ndarray, seeds: Sequence[np.ndarray]) -> K.IKResult:
+        return self.kin.ik(pos, Rotation.from_matrix(R).as_quat(), list(seeds) + [self.home])
+
+    def _line(self, q0: np.ndarray, p0: np.ndarray, p1: np.ndarray, R: np.ndarray, what: str) -> List[np.ndarray]:
+        """Joint waypoints moving the TCP on the straight line p0 -> p1 at fixed orientation, each seeded by the last."""
+        qs, q = [q0], q0
+        n = int(self.cfg["cartesian_steps"])
+        for i in range(1, n + 1):
+            r = self.kin.ik(p0 + (p1 - p0) * i / n, Rotation.from_matrix(R).as_quat(), [q])
+            if r.q is None:
+                raise TR.PlanningError(f"{what}: {r.reason}")
+            if np.max(np.abs(r.q - q)) > 0.6:
+                raise TR.PlanningError(f"{what}: the straight line passes a wrist flip")
+            qs.append(r.q)
+            q = r.q
+        return qs
+
+    def _timed(self, plan: _Plan, phase: str, waypoints: List[np.ndarray]) -> np.ndarray:
+        wp = np.asarray(waypoints)
+        traj = TR.plan(wp, self.lim, self.cfg, self.kin)
+        plan.steps.append((phase, traj))
+        plan.baseline += TR.constant_speed_duration(wp, float(self.cfg["baseline_speed"]))
+        return wp[-1]
+
+    def _transit(self, plan: _Plan, phase: str, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+        """A joint-space move q0 -> q1; if that would sweep too near the table, go up to the safe height first."""
+        try:
+            return self._timed(plan, phase, [q0, q1])
+        except TR.PlanningError as e:
+            if "table" not in str(e) and "fingertips" not in str(e):
+                raise
+        T0, T1 = self.kin.fk(q0), self.kin.fk(q1)
+        safe = float(self.cfg["safe_height"])
+        up0 = T0[:3, 3].copy()
+        up0[2] = max(up0[2], safe)
+        up1 = T1[:3, 3].copy()
+        up1[2] = max(up1[2], safe)
+        wp = self._line(q0, T0[:3, 3], up0, T0[:3, :3], f"{phase} (rising to a safe height)") if up0[2] > T0[2, 3] + 1e-3 else [q0]
+        r = self._ik(up1, T1[:3, :3], [q1, wp[-1]])
+        if r.q is None:
+            raise TR.PlanningError(f"{phase}: {r.reason}")
+        self._timed(plan, phase, wp)
+        self._timed(plan, phase, [wp[-1], r.q])
+        down = self._line(r.q, up1, T1[:3, 3], T1[:3, :3], phase) if up1[2] > T1[2, 3] + 1e-3 else [r.q]
+        return self._timed(plan, phase, down)
+
+    def _gripper(self, close: bool) -> Trajectory:
+        c = self.cfg
+        now = np.asarray(self.arm.finger_positions(), float)
+        goal = float(c["finger_closed"] if close else c["finger_open"])
+        T = float(c["close_time"])
+        ts = np.linspace(0, T, 11)
+        ramp = np.clip(ts / max(abs(goal - now.mean()) / float(c["finger_velocity"]), 1e-3), 0, 1)
+        q = np.stack([now + (goal - now) * a for a in ramp])
+        return Trajectory(list(K.FINGERS), ts, q)
+
+    def _run(self, plan: _Plan, feedback: Feedback, cancelled: Cancelled) -> str:
+        for phase, traj in plan.steps:
+            feedback(phase)
+            err = self.arm.execute(traj, cancelled)
+            if err:
+                return err
+        return ""
+
+    def _run_gripper(self, close: bool, feedback: Feedback, cancelled: Cancelled) -> str:
+        feedback("closing" if close else "opening")
+        return self.arm.execute(self._gripper(close), cancelled)
+
+    # ---- actions ----------------------------------------------------------------------
+    def plan_pick(self, est: ObjectEstimate) -> Tuple[Grasp, _Plan, _Plan]:
+        """The first grasp candidate whose whole motion plans: (grasp, approach plan, lift plan)."""
+        q0 = np.asarray(self.arm.arm_positions(), float)
+        reasons = []
+        for g in candidates(est, self.cfg):
+            try:
+                R = g.rotation()
+                pre = self._ik(g.pregrasp, R, [q0])
+                if pre.q is None:
+                    raise TR.PlanningError(f"pre-grasp: {pre.reason}")
+                approach = _Plan()
+                self._transit(approach, "moving to pre-grasp", q0, pre.q)
+                line = self._line(pre.q, g.pregrasp, g.position, R, "approach")
+                self._timed(approach, "approaching", line)
+                lift = _Plan()
+                self._timed(lift, "lifting", self._line(line[-1], g.position, g.lift, R, "lift"))
+                return g, approach, lift
+            except TR.PlanningError as e:
+                reasons.append(f"{g.kind} grasp: {e}")
+        raise TR.PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
+
+    def pick_up(self, goal: PickGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
+        """Perceive, plan pre-grasp -> approach -> close -> lift, execute; success if the fingers hold something."""
+        t0 = time.perf_counter()
+        feedback("planning")
+        try:
+            est = self.perceive(goal)
+            if self.held is not None:
+                raise GoalError("the hand already holds an object: put it down first")
+            g, approach, lift = self.plan_pick(est)
+        except (GoalError, TR.PlanningError) as e:
+            return Result(False, str(e), planning_time=time.perf_counter() - t0)
+        res = Result(False, "", g, est, time.perf_counter() - t0, approach.duration + lift.duration,
+                     approach.baseline + lift.baseline)
+        err = self._run_gripper(False, feedback, cancelled) or self._run(approach, feedback, cancelled) \
+            or self._run_gripper(True, feedback, cancelled) or self._run(lift, feedback, cancelled)
+        if err:
+            res.message = err
+            return res
+        if not self.holding():
+            res.message = "the fingers closed on nothing: the grasp missed or the object slipped"
+            return res
+        self.held = g
+        res.success, res.message = True, f"picked with a {g.kind} grasp"
+        feedback("done")
+        return res
+
+    def holding(self) -> bool:
+        """Something is between the fingers if they stalled short of their closed angle."""
+        f = np.asarray(self.arm.finger_positions(), float)
+        return bool(np.all(f < float(self.cfg["finger_closed"]) - 0.08))
+
+    def resolve_place(self, goal: PutGoal) -> np.ndarray:
+        if goal.image is not None:
+            if goal.relation not in RELATIONS:
+                raise GoalError(f"unknown relation '{goal.relation}' (known: {', '.join(RELATIONS)})")
+            est = self.perceive(PickGoal(image=goal.image))
+            c = est.centroid.copy()
+            if goal.relation == "on":
+                return np.array([c[0], c[1], est.top])
+            half = float(max(est.extents[:2])) / 2 + float(self.cfg["place_side_gap"])
+            d = {"left": (0, 1), "right": (0, -1), "front": (-1, 0), "behind": (1, 0)}[goal.relation]
+            return np.array([c[0] + d[0] * half, c[1] + d[1] * half, 0.0])
+        if goal.point is None:
+            raise GoalError("the goal has neither a point nor a box with depth")
+        return _finite(goal.point, 3, "the point")
+
+    def put_it(self, goal: PutGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
+        """Move above the target, lower until the held object is just above the surface, open, retreat up."""
+        t0 = time.perf_counter()
+        feedback("planning")
+        try:
+            target = self.resolve_place(goal)
+            if self.held is None:
+                raise GoalError("the hand holds nothing to put down")
+            g = self.held
+            z = target[2] + g.position[2] + float(self.cfg["place_clearance"])
+            q0 = np.asarray(self.arm.arm_positions(), float)
+            plan, reasons = None, []
+            for R in self._place_rotations(g, target):
+                try:
+                    plan = _Plan()
+                    p = np.array([target[0], target[1], z])
+                    above = p + [0, 0, float(self.cfg["pregrasp_height"])]
+                    if g.kind == "side":
+                        above = p - R[:, 2] * float(self.cfg["side_standoff"]) + [0, 0, 0.03]
+                    r = self._ik(above, R, [q0])
+                    if r.q is None:
+                        raise TR.PlanningError(f"above the target: {r.reason}")
+                    self._transit(plan, "moving above the target", q0, r.q)
+                    line = self._line(r.q, above, p, R, "lowering")
+                    self._timed(plan, "lowering", line)
+                    retreat = _Plan()
+                    self._timed(retreat, "retreating", self._line(line[-1], p, p + [0, 0, float(self.cfg["pregrasp_height"])] - (R[:, 2] * 0.05 if g.kind == "side" else 0), R, "retreat"))
+                    break
+                except TR.PlanningError as e:
+                    plan = None
+                    reasons.append(str(e))
+            if plan is None:
+                raise TR.PlanningError("the target cannot be reached (" + "; ".join(reasons) + ")")
+        except (GoalError, TR.PlanningError) as e:
+            return Result(False, str(e), planning_time=time.perf_counter() - t0)
+        res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
+                     plan.baseline + retreat.baseline, target)
+        err = self._run(plan, feedback, cancelled) or self._run_gripper(False, feedback, cancelled)
+        if not err:
+            self.held = None
+            err = self._run(retreat, feedback, cancelled)
+        if err:
+            res.message = err
+            return res
+        res.success, res.message = True, "placed"
+        feedback("done")
+        return res
+
+    def _place_rotations(self, g: Grasp, target: np.ndarray) -> List[np.ndarray]:
+        if g.kind == "side":
+            radial = np.array([target[0], target[1], 0.0])
+            radial /= max(np.linalg.norm(radial), 1e-9)
+            y = np.array([-radial[1], radial[0], 0.0])
+            return [np.stack([np.cross(y, radial), y, radial], axis=1)]
+        R = g.rotation()
+        flip = R @ np.diag([-1.0, -1.0, 1.0])
+        return [R, flip]
+
+    def point_at(self, goal: PointGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
+        """Move the hand to a safe height above and behind the target, its approach axis aimed at the target."""
+        t0 = time.perf_counter()
+        feedback("planning")
+        try:
+            if goal.image is not None:
+                est = self.perceive(PickGoal(image=goal.image))
+                target = np.array([est.centroid[0], est.centroid[1], est.top])
+            elif goal.point is not None:
+                target = _finite(goal.point, 3, "the point")
+            else:
+                raise GoalError("the goal has neither a point nor a box with depth")
+            radial = np.array([target[0], target[1], 0.0])
+            radial /= max(np.linalg.norm(radial), 1e-9)
+            hand = target - radial * float(self.cfg["point_offset"]) + [0, 0, float(self.cfg["point_height"])]
+            z = (target - hand) / np.linalg.norm(target - hand)
+            y = np.cross(z, radial)
+            y /= np.linalg.norm(y)
+            R = np.stack([np.cross(y, z), y, z], axis=1)
+            q0 = np.asarray(self.arm.arm_positions(), float)
+            r = self._ik(hand, R, [q0])
+            if r.q is None:
+                raise TR.PlanningError(f"cannot point there: {r.reason}")
+            plan = _Plan()
+            self._transit(plan, "moving to point", q0, r.q)
+        except (GoalError, TR.PlanningError) as e:
+            return Result(False, str(e), planning_time=time.perf_counter() - t0)
+        res = Result(False, "", None, None, time.perf_counter() - t0, plan.duration, plan.baseline, target)
+        err = self._run(plan, feedback, cancelled)
+        if err:
+            res.message = err
+            return res
+        res.success, res.message = True, "pointing"
+        feedback("done")
+        return res

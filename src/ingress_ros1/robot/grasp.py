@@ -1,0 +1,162 @@
+"""From a 2-D box and a depth frame to an object estimate (base frame), and from that to ordered grasp candidates."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Sequence
+
+import cv2
+import numpy as np
+
+from ..errors import InputError
+from ..world.camera import Intrinsics
+from . import urdf_gen as U
+
+
+class GoalError(InputError):
+    """A goal the arm cannot act on (bad box, no depth, NaN point, out of reach); the message says why."""
+
+
+@dataclass
+class ObjectEstimate:
+    """An object as seen from depth, in the robot base frame (z = 0 is the table top)."""
+    centroid: np.ndarray     # (3,) centre of the footprint at half height (m)
+    extents: np.ndarray      # (3,) length along the major axis, width along the minor axis, height (m)
+    yaw: float               # angle of the major axis in the base xy plane (rad)
+    top: float               # z of the highest point (m)
+    n_points: int = 0
+
+
+@dataclass
+class Grasp:
+    """A grasp: where the TCP closes, how the hand is turned, and the straight lines in and out."""
+    kind: str                # "top" | "side" | "rim"
+    position: np.ndarray     # (3,) TCP at closing, base frame
+    approach: np.ndarray     # (3,) unit approach direction (TCP z)
+    closing: np.ndarray      # (3,) unit closing direction (TCP y)
+    pregrasp: np.ndarray     # (3,) TCP before the straight approach
+    lift: np.ndarray         # (3,) TCP after lifting
+    width: float             # object width between the fingers (m)
+
+    def rotation(self) -> np.ndarray:
+        z, y = self.approach, self.closing
+        return np.stack([np.cross(y, z), y, z], axis=1)
+
+
+def check_box(box: Sequence[float], width: int, height: int) -> tuple:
+    """The box as ints (x1, y1, x2, y2), or GoalError if it is not a non-empty box inside the image."""
+    if box is None or len(box) != 4 or not all(math.isfinite(float(v)) for v in box):
+        raise GoalError("the box must be 4 finite numbers x1, y1, x2, y2")
+    x1, y1, x2, y2 = (int(round(float(v))) for v in box)
+    if x2 <= x1 or y2 <= y1:
+        raise GoalError(f"the box [{x1}, {y1}, {x2}, {y2}] is empty")
+    if x1 < 0 or y1 < 0 or x2 > width or y2 > height:
+        raise GoalError(f"the box [{x1}, {y1}, {x2}, {y2}] is outside the {width}x{height} image")
+    return x1, y1, x2, y2
+
+
+def near_segments(points: np.ndarray, segments: Sequence[tuple], radius: float) -> np.ndarray:
+    """Mask of points within `radius` of any of the 3-D segments (a, b): the robot's own body in the view."""
+    mask = np.zeros(points.shape[:-1], bool)
+    for a, b in segments:
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        d = b - a
+        t = np.clip(((points - a) @ d) / max(d @ d, 1e-12), 0, 1)
+        mask |= np.linalg.norm(points - (a + t[..., None] * d), axis=-1) < radius
+    return mask
+
+
+def segment(depth: np.ndarray, K: Intrinsics, box: Sequence[float], T_base_cam: np.ndarray,
+            cfg: Dict[str, Any], robot: Sequence[tuple] = ()) -> np.ndarray:
+    """Base-frame points of the object inside the box: valid depth, above the table, not the robot's own links
+    (`robot` = segments of its body), largest connected blob."""
+    if depth is None or getattr(depth, "ndim", 0) != 2 or depth.size == 0:
+        raise GoalError("no depth image came with the goal")
+    x1, y1, x2, y2 = check_box(box, depth.shape[1], depth.shape[0])
+    crop = np.asarray(depth[y1:y2, x1:x2], np.float64)
+    valid = np.isfinite(crop) & (crop > 0)
+    if not valid.any():
+        raise GoalError("the depth image has no valid depth inside the box")
+    v, u = np.mgrid[y1:y2, x1:x2]
+    z = np.where(valid, crop, 0.0)
+    pc = np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=-1)
+    pb_ = pc @ T_base_cam[:3, :3].T + T_base_cam[:3, 3]
+    above = valid & (pb_[..., 2] > float(cfg["table_band"]))
+    if len(robot):
+        above &= ~near_segments(pb_, robot, float(cfg["self_filter_radius"]))
+    n, labels = cv2.connectedComponents(above.astype(np.uint8), connectivity=8)
+    if n <= 1:
+        raise GoalError("there is no object above the table inside the box")
+    sizes = np.bincount(labels.ravel())[1:]
+    keep = labels == (1 + int(np.argmax(sizes)))
+    if keep.sum() < int(cfg["segment_min_points"]):
+        raise GoalError(f"only {int(keep.sum())} object pixels inside the box: too few to grasp")
+    return pb_[keep]
+
+
+def estimate(points: np.ndarray) -> ObjectEstimate:
+    """Footprint centre, extents and major-axis yaw from the points' xy spread (PCA), top from the highest points."""
+    xy = points[:, :2]
+    mean = xy.mean(axis=0)
+    w, vecs = np.linalg.eigh(np.cov((xy - mean).T) + 1e-12 * np.eye(2))
+    major = vecs[:, int(np.argmax(w))]
+    minor = np.array([-major[1], major[0]])
+    a, b = (xy - mean) @ major, (xy - mean) @ minor
+    lo_a, hi_a = np.percentile(a, [1, 99])
+    lo_b, hi_b = np.percentile(b, [1, 99])
+    top = float(np.percentile(points[:, 2], 99.5))
+    c = mean + major * (lo_a + hi_a) / 2 + minor * (lo_b + hi_b) / 2
+    return ObjectEstimate(np.array([c[0], c[1], top / 2]), np.array([hi_a - lo_a, hi_b - lo_b, top]),
+                          float(math.atan2(major[1], major[0])), top, len(points))
+
+
+def _depth_limit(half_width: float) -> float:
+    """How far below an object's top the TCP may go before the open fingers' inner faces would land on it."""
+    tilt = U.FINGER_OPEN_ANGLE
+    reach = U.TCP_Z - U.FINGER_PIVOT[2]
+    return reach - (half_width + 0.005 - U.FINGER_PIVOT[1] + U.FINGER_T / 2 / math.cos(tilt)) / math.tan(tilt)
+
+
+def _tilted(down: np.ndarray, closing: np.ndarray, radial: np.ndarray, tilt: float) -> np.ndarray:
+    """The approach `down` leaned by `tilt` about the closing axis, away from the robot (for far objects)."""
+    side = np.cross(closing, down)
+    if side @ radial < 0:
+        side = -side
+    return math.cos(tilt) * down + math.sin(tilt) * side
+
+
+def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
+    """Grasps to try, best first: a side grasp for tall objects, then top-down across the narrow side, else rim."""
+    out: List[Grasp] = []
+    c = est.centroid
+    down = np.array([0.0, 0.0, -1.0])
+    lift = np.array([0.0, 0.0, float(cfg["lift_height"])])
+    floor = float(cfg["min_tcp_height"])
+    pre = float(cfg["pregrasp_height"])
+    h = float(est.extents[2])
+    radial = np.array([c[0], c[1], 0.0])
+    radial /= max(np.linalg.norm(radial), 1e-9)
+    if h >= float(cfg["side_grasp_min_height"]):
+        p = np.array([c[0], c[1], max(h * float(cfg["side_grasp_height_ratio"]), floor + 0.03)])
+        closing = np.array([-radial[1], radial[0], 0.0])
+        out.append(Grasp("side", p, radial.copy(), closing, p - radial * float(cfg["side_standoff"]), p + lift,
+                         float(min(est.extents[:2]))))
+    minor_yaw = est.yaw + math.pi / 2
+    width = float(est.extents[1])
+    depth = min(float(cfg["grasp_depth"]), _depth_limit(width / 2), h - 0.008)
+    if width <= float(cfg["max_grasp_width"]) and depth > 0.004 or h < floor:
+        z = max(est.top - max(depth, 0.0), floor)
+        p = np.array([c[0], c[1], z])
+        for tilt in cfg["top_tilts"]:
+            for yaw in (minor_yaw, minor_yaw + math.pi):
+                closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+                out.append(Grasp("top", p, _tilted(down, closing, radial, float(tilt)), closing,
+                                 p - _tilted(down, closing, radial, float(tilt)) * pre, p + lift, width))
+    if out and out[-1].kind == "top":
+        return out
+    r = float(max(est.extents[:2])) / 2
+    rim = np.array([c[0], c[1], 0.0]) - radial * (r - float(cfg["rim_inset"]))
+    z = max(est.top - 0.012, floor)
+    p = np.array([rim[0], rim[1], z])
+    out.append(Grasp("rim", p, down, radial.copy(), p + [0, 0, pre], p + lift, 2 * float(cfg["rim_inset"])))
+    return out
