@@ -18,7 +18,7 @@ apt_pkgs=(catkin ros-message-generation ros-std-msgs ros-geometry-msgs ros-senso
   python3-message-filters python3-image-geometry python3-cv-bridge python3-venv
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libactionlib-msgs-dev libtrajectory-msgs-dev
   libvisualization-msgs-dev libstd-srvs-dev
-  ros-robot-state-publisher rosbash rospack-tools wordnet-base)
+  ros-robot-state-publisher rosbash rospack-tools wordnet-base wordnet-sense-index)
 missing=()
 for p in "${apt_pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -44,7 +44,7 @@ fi
 
 # WordNet for nltk's METEOR: Debian's WordNet 3.0 plus the lexnames file that Debian lacks.
 wn="$root/build/nltk_data/corpora/wordnet"
-if [ ! -f "$wn/lexnames" ] || [ -L "$wn/data.noun" ]; then
+if [ ! -f "$wn/lexnames" ] || [ ! -f "$wn/index.sense" ]; then
   say "wordnet: copying /usr/share/wordnet into $wn (nltk refuses symlinks that leave its data folder)"
   rm -rf "$wn"
   mkdir -p "$wn"
