@@ -7,6 +7,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 catkin_python_setup()
 
 add_service_files(DIRECTORY srv)
+add_action_files(DIRECTORY action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs trajectory_msgs
   visualization_msgs)
 
