@@ -39,7 +39,7 @@ CLASS_NOUNS: Dict[str, Tuple[Tuple[str, str], ...]] = {
 EXTRA_SHAPES: Dict[str, Tuple[str, ...]] = {
     "can": ("cylindrical",), "jar": ("cylindrical",), "cup": ("conical",), "ball": ("spherical",), "orange": ("spherical",),
     "box": ("rectangular",), "book": ("rectangular", "thick"), "banana": ("curved", "long"), "marker": ("long", "slim"),
-    "block": ("cubic",), "teddy bear": ("fluffy", "furry", "soft"), "plate": ("shallow",), "bowl": ("deep",),
+    "teddy bear": ("fluffy", "furry", "soft"), "plate": ("shallow",), "bowl": ("deep",),
     "bottle": ("narrow",)}
 GENERIC_NOUNS: Tuple[Tuple[str, str], ...] = (("one", "ones"), ("object", "objects"), ("thing", "things"), ("item", "items"))
 COLOUR_WORDS: Dict[str, Tuple[str, ...]] = {c: (c,) for c in ("red", "green", "blue", "yellow", "orange", "purple",
