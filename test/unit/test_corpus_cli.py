@@ -35,6 +35,7 @@ def _cli(*args):
     (["--scenes", "0"], "--scenes must be at least 1"),
     (["--scenes", "2", "--workers", "0"], "--workers must be at least 1"),
     ([], "give --scenes N"),
+    (["--scenes", "2", "--from-refcoco", "a", "b", "c"], "not both"),
     (["--from-refcoco", "/nonexistent/refs.p", "/nonexistent/instances.json", "/nonexistent"], "does not exist"),
 ])
 def test_bad_input_is_one_line_exit_2(tmp_path, args, message):

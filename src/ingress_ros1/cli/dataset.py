@@ -21,6 +21,8 @@ def add_parser(subs) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.from_refcoco and args.scenes is not None:
+        raise InputError("give either --scenes N (render) or --from-refcoco (convert), not both")
     if args.from_refcoco:
         from ..corpus.refcoco import convert
         out = writable_dir(args.out)
