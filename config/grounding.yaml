@@ -1,0 +1,39 @@
+# INGRESS grounding pipeline (./ingress ground, grounding_server node). Paper constants are marked (paper).
+slstm_model: models/slstm.pt          # S-LSTM checkpoint (relative to the package root)
+rlstm_model: models/rlstm.pt          # R-LSTM checkpoint
+threads: 2                            # torch CPU threads
+max_expression_chars: 300             # longer expressions are refused (the networks read at most 15 words anyway)
+max_proposals: 100                    # more boxes than this are refused
+min_box_side: 2                       # boxes narrower or shorter than this (pixels) are refused
+min_known_word_share: 0.01            # an expression none of whose words the S-LSTM knows is refused
+proposals:                            # automatic proposals (when no boxes are given)
+  nms_iou: 0.7                        # non-maximum suppression between proposals (paper)
+  score_threshold: 0.05               # final output threshold on a proposal's score (paper)
+  plane_distance_m: 0.012             # RANSAC inlier distance to the table plane (m)
+  plane_iterations: 200               # RANSAC iterations for the table plane
+  min_height_m: 0.004                 # points at least this high above the plane belong to objects (m)
+  edge_m: 0.03                        # depth steps larger than this between neighbouring pixels separate objects (m)
+  max_height_m: 0.5                   # ... and at most this high (m)
+  min_pixels: 150                     # connected regions with fewer pixels are dropped
+  merge_m: 0.060                      # regions whose centres are closer than this on the table plane are one object (m)
+  max_depth_m: 2.5                    # ignore depth readings beyond this (m)
+  rgb_colour_distance: 38.0           # RGB-only: Lab distance from the table/background colour that counts as object
+  rgb_border_px: 8                    # RGB-only: image border used to estimate the background colour
+self_stage:
+  cel_scale: 1.0                      # CEL is divided by this before clustering (nats per word)
+  meteor_weight: 1.0                  # METEOR's weight against CEL in clustering and ranking
+  min_cluster_gap: 0.35               # K-means clusters closer than this (normalised units) are merged: all relevant
+  beam: 1                             # decoding width of the captions compared by METEOR (1 = greedy)
+relational_stage:
+  context_regions: all                # contexts Rc: "relevant" (R' only, the paper) or "all" regions, plus the whole image
+  cel_scale: 1.0                      # as self_stage
+  meteor_weight: 1.0                  # as self_stage
+  min_cluster_gap: 0.35               # as self_stage
+questions:
+  informative_meteor: 0.25            # a caption is informative if its mean METEOR against the others' is below this (paper)
+  beam: 3                             # decoding width for the captions used in questions
+  template: "Do you mean {}?"         # question template (paper)
+perspective:
+  user_words: [my, mine, me, our, ours, i]        # possessives selecting the user's viewpoint (user_view frame)
+  robot_words: [your, yours, you]                 # possessives selecting the robot's viewpoint (robot_view frame)
+  centroid_inner: 0.5                 # share of the box (centred) whose depth points give the 3-D centroid

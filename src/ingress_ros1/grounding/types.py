@@ -1,0 +1,49 @@
+"""What goes into and comes out of grounding (dataclasses shared by the CLI, the ROS node and the evaluator)."""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from ..world.camera import Intrinsics
+
+
+@dataclass
+class GroundingRequest:
+    rgb: np.ndarray                                 # HxWx3 uint8, RGB
+    expression: str
+    depth: Optional[np.ndarray] = None              # HxW float32 metres (0 / NaN = no reading)
+    camera: Optional[Intrinsics] = None
+    boxes: Optional[np.ndarray] = None              # (N, 4) x1 y1 x2 y2; None -> automatic proposals
+    candidate_idxs: List[int] = field(default_factory=list)  # restrict the referred object to these (empty = all)
+    excluded_idxs: List[int] = field(default_factory=list)   # never return these (rejected by the user)
+    viewpoints: Dict[str, np.ndarray] = field(default_factory=dict)  # name -> 4x4 camera-optical -> viewpoint transform
+
+
+@dataclass
+class GroundingResult:
+    referred_idx: int                               # -1 when nothing was found
+    is_ambiguous: bool
+    candidate_idxs: List[int]                       # best first
+    question: str                                   # "" when unambiguous
+    question_idx: int                               # which candidate the question is about (-1 if none)
+    boxes: List[List[float]]                        # the boxes used (given or proposed)
+    captions: List[str]                             # S-LSTM caption per box
+    cel: List[float]                                # S-LSTM CEL of the expression per box
+    meteor: List[float]                             # METEOR(caption, expression) per box
+    relevant_idxs: List[int]                        # the relevant cluster R'
+    viewpoint: str                                  # "camera", "user_view" or "robot_view"
+    expression_used: str                            # the expression after perspective words were stripped
+    point: Optional[List[float]] = None             # referred object's 3-D centroid in the camera frame (m)
+    message: str = ""
+    timings: Dict[str, float] = field(default_factory=dict)  # seconds per stage
+
+    @property
+    def referred_box(self) -> Optional[List[float]]:
+        return self.boxes[self.referred_idx] if self.referred_idx >= 0 else None
+
+    def to_dict(self) -> Dict:
+        d = asdict(self)
+        d["referred_box"] = self.referred_box
+        return d
