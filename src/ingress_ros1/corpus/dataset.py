@@ -114,7 +114,7 @@ def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: boo
     tmp.replace(out / "manifest.jsonl")
     elapsed = time.time() - t0
     info = {
-        "command": " ".join(sys.argv),
+        "command": " ".join(["ingress"] + sys.argv[1:]),
         "seed": job.seed, "scenes": scenes, "workers": workers, "depth": job.depth,
         "expressions": n_rec, "seconds": round(elapsed, 1), "scenes_per_second": round(scenes / max(elapsed, 1e-9), 3),
         "scenes_per_split": dict(scene_splits), "expressions_per_split": dict(splits),

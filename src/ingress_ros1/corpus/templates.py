@@ -14,6 +14,7 @@ LABEL_POST = ("labelled {L}", "labeled {L}", "with the {L} label", "that says {L
               "with the text {L}", "reading {L}", "marked {L}", "with {L} on the label", "that reads {L}",
               "with the {L} branding")
 FINITE = ("sits", "stands", "rests", "is placed", "is located", "is positioned", "is set")
+UNPAINTED = ("apple", "orange", "banana", "fruit", "teddy bear")  # nobody paints fruit or a teddy
 PARTICIPLES = ("sitting", "standing", "placed", "located", "resting", "positioned", "set", "kept")
 
 
@@ -67,8 +68,8 @@ SELF: List[Tuple[str, Callable[[Phrase], bool], Callable[[Phrase], str]]] = [
     ("self:that", lambda p: True, lambda p: "that " + p.n()),
     ("self:this", lambda p: True, lambda p: "this " + p.n()),
     ("self:there", lambda p: True, lambda p: p.np() + (" over there" if len(p.noun) % 2 else " here")),
-    ("self:only", lambda p: True, lambda p: "the only " + p.n() + ("" if len(p.noun) % 2 else " on the table")),
-    ("self:painted", lambda p: bool(p.colour), lambda p: " ".join(
+    ("self:only", lambda p: not p.size, lambda p: "the only " + p.n() + ("" if len(p.noun) % 2 else " on the table")),
+    ("self:painted", lambda p: bool(p.colour) and p.desc.category not in UNPAINTED, lambda p: " ".join(
         ["the"] + p.adjs(colour=False) + [p.noun] + p.post() + ["painted", p.colour])),
     ("self:whose", lambda p: bool(p.colour) and not p.label, lambda p: " ".join(
         ["the"] + p.adjs(colour=False) + [p.noun, "whose", "colour" if len(p.noun) % 2 else "color", "is", p.colour])),
