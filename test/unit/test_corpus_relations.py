@@ -61,3 +61,20 @@ def test_closest_and_farthest_to_a_landmark():
     assert R.superlative("farthest_from", [a, b, c], CFG, lm)[0] is c
     assert R.superlative("frontmost", [a, b, c], CFG)[0] is None  # a and b are at the same depth
     assert R.superlative("backmost", [a, b, c], CFG)[0] is c
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+coord = st.floats(-0.3, 0.3, allow_nan=False)
+
+
+@settings(max_examples=200, deadline=None)
+@given(coord, coord, coord, coord)
+def test_converse_relations_agree_and_opposites_exclude(x1, d1, x2, d2):
+    a, b = scene(("cup", "red", x1, 0.6 + d1), ("bowl", "red", x2, 0.6 + d2))
+    for rel, conv, opp in (("left_of", "right_of", "right_of"), ("in_front_of", "behind", "behind")):
+        v = R.binary(rel, a, b, CFG)
+        assert R.binary(conv, b, a, CFG) == v  # a left of b  <=>  b right of a
+        if v is True:
+            assert R.binary(opp, a, b, CFG) is False and R.binary(rel, b, a, CFG) is False
+    assert R.near(a, b, CFG) == R.near(b, a, CFG)
