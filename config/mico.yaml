@@ -1,4 +1,4 @@
-# Kinova MICO (m1n6s200) in simulation: limits, planning margins, grasping. Frames: "mico_link_base" = robot base.
+# Kinova MICO (m1n6s200) in simulation: limits, planning margins, grasping. Frames: "mico_base" = robot base.
 home_q: [1.11, 3.742, 1.053, 6.15, 0.524, -2.165]  # rest pose, folded to the robot's left and low (TCP at base (-0.05, 0.25, 0.10)) to hide little of the table from the camera (rad)
 max_velocity: [0.8, 0.8, 0.8, 1.2, 1.2, 1.2]      # joint velocity limits used for timing (rad/s)
 max_acceleration: [2.0, 2.0, 2.0, 3.0, 3.0, 3.0]  # joint acceleration limits used for timing (rad/s^2)

@@ -3,7 +3,7 @@
 <robot name="mico">
   <material name="arm"><color rgba="0.15 0.15 0.17 1"/></material>
   <material name="finger"><color rgba="0.6 0.6 0.62 1"/></material>
-  <link name="mico_link_base">
+  <link name="mico_base">
     <inertial><origin xyz="0 0 0.078375" rpy="0 0 0"/><mass value="0.468"/><inertia ixx="1.165e-03" ixy="0" ixz="0" iyy="1.165e-03" iyz="0" izz="4.128e-04"/></inertial>
     <visual><origin xyz="0 0 0.078375" rpy="0 0 0"/><geometry><cylinder radius="0.042" length="0.15675"/></geometry><material name="arm"/></visual>
     <collision><origin xyz="0 0 0.078375" rpy="0 0 0"/><geometry><cylinder radius="0.042" length="0.15675"/></geometry></collision>
@@ -39,7 +39,7 @@
     <collision><origin xyz="0 0 -0.0525" rpy="0 3.14159 0"/><geometry><cylinder radius="0.035" length="0.105"/></geometry></collision>
   </link>
   <joint name="mico_joint_1" type="continuous">
-    <parent link="mico_link_base"/><child link="mico_link_1"/>
+    <parent link="mico_base"/><child link="mico_link_1"/>
     <origin xyz="0 0 0.15675" rpy="0 3.14159 0"/>
     <axis xyz="0 0 1"/>
     <limit effort="40.0" velocity="1.0"/>

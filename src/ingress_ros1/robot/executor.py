@@ -132,7 +132,7 @@ class Executor:
     def robot_segments(self) -> List[tuple]:
         """The arm's links as 3-D segments at its current joints (to cut the robot out of the depth points)."""
         q = np.asarray(self.arm.arm_positions(), float)
-        names = ["mico_link_base", "mico_link_1", "mico_link_2", "mico_link_3", "mico_link_4", "mico_link_5",
+        names = ["mico_base", "mico_link_1", "mico_link_2", "mico_link_3", "mico_link_4", "mico_link_5",
                  "mico_link_6", "mico_end_effector", "mico_tcp"]
         pts = [np.zeros(3)] + [self.kin.fk(q, n)[:3, 3] for n in names[1:]]
         return list(zip(pts[:-1], pts[1:]))

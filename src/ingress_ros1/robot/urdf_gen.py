@@ -13,7 +13,7 @@ import numpy as np
 PI = math.pi
 # (name, parent, child, xyz, rpy, type, lower, upper): Kinova's published m1n6s200 joint origins.
 ARM_JOINTS = [
-    ("mico_joint_1", "mico_link_base", "mico_link_1", (0, 0, 0.15675), (0, PI, 0), "continuous", None, None),
+    ("mico_joint_1", "mico_base", "mico_link_1", (0, 0, 0.15675), (0, PI, 0), "continuous", None, None),
     ("mico_joint_2", "mico_link_1", "mico_link_2", (0, 0.0016, -0.11875), (-PI / 2, 0, PI), "revolute", 0.873, 5.411),
     ("mico_joint_3", "mico_link_2", "mico_link_3", (0, -0.290, 0), (0, PI, 0), "revolute", 0.611, 5.672),
     ("mico_joint_4", "mico_link_3", "mico_link_4", (0, 0.1231, -0.0086), (-PI / 2, 0, PI), "continuous", None, None),
@@ -21,9 +21,9 @@ ARM_JOINTS = [
     ("mico_joint_6", "mico_link_5", "mico_link_6", (0, -0.03703, -0.06414), (PI / 3, 0, PI), "continuous", None, None),
 ]
 EE_JOINT = ((0, 0, -0.16), (PI, 0, PI / 2))  # link 6 -> end effector (fixed)
-MASSES = {"mico_link_base": 0.468, "mico_link_1": 0.748, "mico_link_2": 0.441, "mico_link_3": 0.441,
+MASSES = {"mico_base": 0.468, "mico_link_1": 0.748, "mico_link_2": 0.441, "mico_link_3": 0.441,
           "mico_link_4": 0.179, "mico_link_5": 0.179, "mico_link_6": 0.363}
-RADII = {"mico_link_base": 0.042, "mico_link_1": 0.040, "mico_link_2": 0.035, "mico_link_3": 0.032,
+RADII = {"mico_base": 0.042, "mico_link_1": 0.040, "mico_link_2": 0.035, "mico_link_3": 0.032,
          "mico_link_4": 0.030, "mico_link_5": 0.030, "mico_link_6": 0.035}
 # Hand, in the end-effector frame (z = approach, out of the palm; y = closing direction).
 FINGER_PIVOT = (0.0, 0.027, -0.045)   # proximal joint of finger 1 (finger 2 mirrored in y)

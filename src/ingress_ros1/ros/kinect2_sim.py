@@ -40,6 +40,10 @@ class Kinect2SimNode:
         spec_json = rospy.get_param("~scene_spec_json", "")
         with self.lock:
             self.world.load(SceneSpec.from_json(spec_json) if spec_json else sample_scene(seed, n, self.cfg))
+        self.arm = None
+        if rospy.get_param("~with_arm", True):  # the simulated MICO driver steps this world's physics under self.lock
+            from .mico_sim_driver import MicoSimDriver
+            self.arm = MicoSimDriver(self.world, self.lock, self.cfg)
         self.tf_static = tf2_ros.StaticTransformBroadcaster()
         self._publish_static_frames()
         from ingress_ros1.srv import GetObjects, GetObjectsResponse, ResetScene, ResetSceneResponse

@@ -1,0 +1,218 @@
+"""mico_executor node: actionlib servers /mico/pick_up, /mico/put_it, /mico/point_at over the core Executor.
+
+The arm is reached only through /mico/follow_joint_trajectory and /joint_states (hardware-agnostic); camera poses
+come from tf2 (frame mico_base <- the depth image's frame).
+"""
+from __future__ import annotations
+
+import threading
+import time
+from typing import Optional
+
+import actionlib
+import numpy as np
+import rospy
+import tf2_ros
+from geometry_msgs.msg import PointStamped, PoseStamped
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from .. import config
+from ..errors import InputError
+from ..robot import kinematics as K
+from ..robot.executor import ArmInterface, Executor, ImageTarget, PickGoal, PointGoal, PutGoal, Result
+from ..robot.grasp import GoalError
+from ..robot.mico_sim import Trajectory
+from .image_msgs import depth_from_msg, intrinsics_from_msg
+
+BASE = "mico_base"
+
+
+def _matrix(tf) -> np.ndarray:
+    q, t = tf.transform.rotation, tf.transform.translation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    T = np.eye(4)
+    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    T[:3, 3] = [t.x, t.y, t.z]
+    return T
+
+
+class RosArm(ArmInterface):
+    """The arm behind /mico/follow_joint_trajectory, with joint readings from /joint_states."""
+
+    def __init__(self):
+        from ingress_ros1.msg import FollowJointTrajectoryAction
+        self._q: dict = {}
+        self._lock = threading.Lock()
+        rospy.Subscriber("/joint_states", JointState, self._on_joints, queue_size=5)
+        self.client = actionlib.SimpleActionClient("/mico/follow_joint_trajectory", FollowJointTrajectoryAction)
+
+    def wait(self, timeout: float) -> bool:
+        end = time.monotonic() + timeout
+        ok = self.client.wait_for_server(rospy.Duration(timeout))
+        while ok and not rospy.is_shutdown() and time.monotonic() < end:
+            with self._lock:
+                if all(n in self._q for n in K.ARM + K.FINGERS):
+                    return True
+            time.sleep(0.05)
+        return False
+
+    def _on_joints(self, msg: JointState) -> None:
+        with self._lock:
+            self._q.update(zip(msg.name, msg.position))
+
+    def _read(self, names) -> np.ndarray:
+        with self._lock:
+            return np.array([self._q[n] for n in names])
+
+    def arm_positions(self) -> np.ndarray:
+        return self._read(K.ARM)
+
+    def finger_positions(self) -> np.ndarray:
+        return self._read(K.FINGERS)
+
+    def execute(self, traj: Trajectory, cancelled) -> str:
+        from ingress_ros1.msg import FollowJointTrajectoryGoal
+        jt = JointTrajectory(joint_names=list(traj.names))
+        for i, t in enumerate(traj.t):
+            p = JointTrajectoryPoint(positions=traj.q[i].tolist(), time_from_start=rospy.Duration(float(t)))
+            if traj.qd is not None:
+                p.velocities = traj.qd[i].tolist()
+            jt.points.append(p)
+        self.client.send_goal(FollowJointTrajectoryGoal(trajectory=jt))
+        while not self.client.wait_for_result(rospy.Duration(0.01)):
+            if rospy.is_shutdown():
+                return "shutting down"
+            if cancelled():
+                self.client.cancel_goal()
+                self.client.wait_for_result(rospy.Duration(2.0))
+                return "cancelled"
+        res = self.client.get_result()
+        if self.client.get_state() != actionlib.GoalStatus.SUCCEEDED:
+            return res.error_string if res and res.error_string else "the trajectory action failed"
+        return ""
+
+
+class MicoExecutorNode:
+    """The three task actions; each goal is converted, handed to the Executor, and its phases sent as feedback."""
+
+    def __init__(self):
+        from ingress_ros1.msg import PickUpAction, PointAtAction, PutItAction
+        self.cfg = config.load("mico", overrides=rospy.get_param("~", {}) or None)
+        self.tf = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf)
+        self.arm = RosArm()
+        if not self.arm.wait(float(rospy.get_param("~wait_for_driver", 30.0))):
+            raise InputError("no /mico/follow_joint_trajectory server or /joint_states: is the simulated world running?")
+        self.executor = Executor(self.arm, self.cfg)
+        self.busy = threading.Lock()
+        self.servers = [
+            actionlib.SimpleActionServer("/mico/pick_up", PickUpAction, execute_cb=self.on_pick, auto_start=False),
+            actionlib.SimpleActionServer("/mico/put_it", PutItAction, execute_cb=self.on_put, auto_start=False),
+            actionlib.SimpleActionServer("/mico/point_at", PointAtAction, execute_cb=self.on_point, auto_start=False)]
+        for s in self.servers:
+            s.start()
+        rospy.loginfo("mico_executor: /mico/pick_up, /mico/put_it, /mico/point_at ready")
+
+    # ---- goal conversion --------------------------------------------------------------
+    def _transform(self, frame: str, stamp) -> np.ndarray:
+        try:
+            tf = self.tf.lookup_transform(BASE, frame, rospy.Time(0), rospy.Duration(2.0))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException) as e:
+            raise GoalError(f"no transform from '{frame}' to {BASE}: {e}") from None
+        return _matrix(tf)
+
+    def _image(self, box, depth_msg, info) -> Optional[ImageTarget]:
+        if len(box) == 0:
+            return None
+        if depth_msg.width == 0 or depth_msg.height == 0:
+            raise GoalError("no depth image came with the box")
+        depth = depth_from_msg(depth_msg)
+        K_ = intrinsics_from_msg(info)
+        return ImageTarget(list(box), depth, K_, self._transform(depth_msg.header.frame_id, depth_msg.header.stamp))
+
+    def _point(self, ps: PointStamped) -> np.ndarray:
+        p = np.array([ps.point.x, ps.point.y, ps.point.z, 1.0])
+        if not np.all(np.isfinite(p)):
+            raise GoalError(f"the point has a NaN or infinite value: {p[:3].tolist()}")
+        frame = ps.header.frame_id or BASE
+        return (p if frame == BASE else self._transform(frame, ps.header.stamp) @ p)[:3]
+
+    def _run(self, server, fn, make_goal, fill, feedback_cls, result_cls):
+        res = result_cls()
+        if not self.busy.acquire(blocking=False):
+            res.success, res.message = False, "the arm is busy with another action"
+            server.set_aborted(res, res.message)
+            return
+        try:
+            try:
+                goal = make_goal()
+            except InputError as e:
+                res.success, res.message = False, str(e)
+                server.set_aborted(res, res.message)
+                return
+            out: Result = fn(goal, feedback=lambda s: server.publish_feedback(feedback_cls(phase=s)),
+                             cancelled=server.is_preempt_requested)
+            fill(res, out)
+            res.success, res.message = out.success, out.message
+            if out.message == "cancelled":
+                server.set_preempted(res, out.message)
+            elif out.success:
+                server.set_succeeded(res, out.message)
+            else:
+                server.set_aborted(res, out.message)
+        finally:
+            self.busy.release()
+
+    def on_pick(self, g) -> None:
+        def make():
+            im = self._image(g.box, g.depth, g.camera_info)
+            if im is not None:
+                return PickGoal(image=im)
+            return PickGoal(point=self._point(g.point), extents=[g.extents.x, g.extents.y, g.extents.z], yaw=g.yaw)
+
+        def fill(res, out: Result):
+            res.planning_time = out.planning_time
+            if out.grasp is not None:
+                from scipy.spatial.transform import Rotation
+                gr = out.grasp
+                res.grasp_kind, res.grasp_width = gr.kind, gr.width
+                ps = PoseStamped()
+                ps.header.frame_id = BASE
+                ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = gr.position.tolist()
+                x, y, z, w = Rotation.from_matrix(gr.rotation()).as_quat()
+                ps.pose.orientation.x, ps.pose.orientation.y, ps.pose.orientation.z, ps.pose.orientation.w = x, y, z, w
+                res.grasp_pose = ps
+        from ingress_ros1.msg import PickUpFeedback, PickUpResult
+        self._run(self.servers[0], self.executor.pick_up, make, fill, PickUpFeedback, PickUpResult)
+
+    def _target(self, res, out: Result) -> None:
+        if out.target is not None:
+            res.target.header.frame_id = BASE
+            res.target.point.x, res.target.point.y, res.target.point.z = map(float, out.target)
+
+    def on_put(self, g) -> None:
+        def make():
+            im = self._image(g.box, g.depth, g.camera_info)
+            return PutGoal(image=im, relation=g.relation or "on") if im is not None else PutGoal(point=self._point(g.point))
+        from ingress_ros1.msg import PutItFeedback, PutItResult
+        self._run(self.servers[1], self.executor.put_it, make, self._target, PutItFeedback, PutItResult)
+
+    def on_point(self, g) -> None:
+        def make():
+            im = self._image(g.box, g.depth, g.camera_info)
+            return PointGoal(image=im) if im is not None else PointGoal(point=self._point(g.point))
+        from ingress_ros1.msg import PointAtFeedback, PointAtResult
+        self._run(self.servers[2], self.executor.point_at, make, self._target, PointAtFeedback, PointAtResult)
+
+
+def main() -> None:
+    rospy.init_node("mico_executor")
+    try:
+        MicoExecutorNode()
+    except InputError as e:
+        rospy.logfatal("mico_executor: %s", e)
+        raise SystemExit(2)
+    rospy.spin()
