@@ -25,6 +25,12 @@ def test_two_scenes_render_into_a_valid_manifest(tmp_path):
     depth = np.load(out / r.depth)
     assert depth.dtype == np.float32 and depth.shape == (540, 960)
     assert {rec.split for rec in recs if rec.image == r.image} == {r.split}
+    notes = {n["id"]: n for n in json.loads((out / os.path.dirname(r.image) / "expressions.json").read_text())}
+    for rec in recs:
+        if rec.image == r.image:
+            n = notes[rec.id]
+            assert (n["relation"] is None) == (rec.kind == "self")
+            assert all(0 <= i < len(rec.boxes) and i != rec.target for i in n["landmarks"])
 
 
 def _cli(*args):

@@ -15,6 +15,7 @@ import numpy as np
 from tqdm import tqdm
 
 from . import manifest
+from .attributes import candidates
 from .facts import facts_from_truth
 from .generate import GenCfg, expressions_for_scene
 from .scenes import scene_for, split_of
@@ -87,6 +88,10 @@ def _render_scene(world, job: Job, index: int) -> SceneResult:
     cam = {"fx": K.fx, "fy": K.fy, "cx": K.cx, "cy": K.cy}
     records = [manifest.Record(f"{index:06d}_{e.target}_{k}", f"{rel_dir}/rgb.png", f"{rel_dir}/depth.npy" if job.depth else None,
                                cam, boxes, box_of[e.target], e.text, split, e.kind) for k, e in enumerate(exprs)]
+    notes = [{"id": r.id, "template": e.template, "relation": e.meaning.relation,
+              "landmarks": [box_of.get(candidates(d, objs)[0].index) for d in e.meaning.landmarks]}
+             for r, e in zip(records, exprs)]
+    (d / "expressions.json").write_text(json.dumps(notes, indent=1))
     return SceneResult(index, split, records, [e.template for e in exprs])
 
 
@@ -123,6 +128,8 @@ def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: boo
         "template_shares": {k: round(v / max(n_rec, 1), 4) for k, v in tmpl.most_common()},
         "objects_json": "scenes/{scene:06d}/objects.json (per object: category, colour, size, label, position, yaw, box, "
                         "visible_pixels, box_index = index into the manifest's boxes or null)",
+        "expressions_json": "scenes/{scene:06d}/expressions.json (per manifest id: template, relation, landmarks = box "
+                            "indices of the context objects the expression names)",
         "manifest": "manifest.jsonl", "vocabulary": sorted(words),
     }
     (out / "info.json").write_text(json.dumps(info, indent=1))
