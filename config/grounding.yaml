@@ -31,7 +31,7 @@ relational_stage:
   min_cluster_gap: 0.35               # as self_stage
 questions:
   informative_meteor: 0.25            # a caption is informative if its mean METEOR against the others' is below this (paper)
-  beam: 3                             # decoding width for the captions used in questions
+  beam: 1                             # decoding width for the captions used in questions (1 = greedy, batched)
   template: "Do you mean {}?"         # question template (paper)
 perspective:
   user_words: [my, mine, me, our, ours, i]        # possessives selecting the user's viewpoint (user_view frame)

@@ -1,0 +1,163 @@
+"""Grounder: the INGRESS pipeline end to end. Loads both networks once; `ground()` answers one request.
+
+Stages: proposals -> region features (one batched CNN pass) -> S-LSTM CEL + captions + METEOR -> relevancy
+clustering (R') -> R-LSTM on all pairs (R in R', Rc in contexts + whole image) -> unique or question."""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Dict, List, Optional
+
+import numpy as np
+import torch
+
+from .. import config
+from ..errors import InputError
+from ..models import checkpoint
+from ..models import region_features as RF
+from ..models.pair_features import pair_features
+from ..models.vocab import tokenize
+from . import perspective, proposals, questions, relevancy_clustering
+from .meteor import meteor, warm_up
+from .types import GroundingRequest, GroundingResult
+from .validation import check_indices, check_request
+
+ROOT = Path(__file__).resolve().parents[3]
+METHODS = ("ingress", "s-ingress", "exhaustive")
+
+
+class Grounder:
+    def __init__(self, cfg: Optional[Dict] = None, slstm_path: Optional[str] = None, rlstm_path: Optional[str] = None):
+        self.cfg = cfg or config.load("grounding")
+        torch.set_num_threads(int(self.cfg["threads"]))
+        self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
+        self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
+        warm_up()
+        # one throw-away query so that the first real request pays for nothing (lazy torch/sklearn set-up)
+        self.ground(GroundingRequest(np.full((64, 64, 3), 128, np.uint8), "the red cup",
+                                     boxes=np.array([[4, 4, 30, 30], [32, 32, 60, 60]], np.float32)))
+
+    @staticmethod
+    def _path(p: str) -> Path:
+        q = Path(p)
+        return q if q.is_absolute() or q.exists() else ROOT / q
+
+    def known_words(self, text: str) -> List[str]:
+        return [w for w in tokenize(text) if w in self.slstm.vocab.stoi or w in self.rlstm.vocab.stoi]
+
+    @torch.no_grad()
+    def ground(self, req: GroundingRequest, method: str = "ingress") -> GroundingResult:
+        if method not in METHODS:
+            raise InputError(f"unknown method '{method}' (use {', '.join(METHODS)})")
+        t = {}
+        t0 = time.perf_counter()
+        req = check_request(req, self.cfg)
+        H, W = req.rgb.shape[:2]
+        view, expr = perspective.detect(req.expression, self.cfg["perspective"])
+        if not self.known_words(expr):
+            raise InputError(f"none of the words in '{req.expression[:60]}' are known to the grounding networks")
+        if req.depth is None and view != "camera":
+            perspective.apply(view, np.zeros((0, 4)), None, None, {}, self.cfg["perspective"])  # raises the message
+        boxes = req.boxes if req.boxes is not None else \
+            proposals.propose(req.rgb, req.depth, req.camera, self.cfg["proposals"]).astype(np.float32)
+        if len(boxes) > int(self.cfg["max_proposals"]):
+            boxes = boxes[: int(self.cfg["max_proposals"])]
+        t["proposals"] = time.perf_counter() - t0
+        n = len(boxes)
+        cands = check_indices("candidate", req.candidate_idxs, n)
+        excl = set(check_indices("excluded", req.excluded_idxs, n))
+        empty = lambda msg: GroundingResult(-1, False, [], "", -1, boxes.tolist(), [""] * n, [], [], [], view, expr,
+                                            message=msg, timings=t)
+        if n == 0:
+            return empty("no objects found")
+        allowed = [i for i in (cands or range(n)) if i not in excl]
+        if not allowed:
+            return empty("every candidate object has been excluded")
+        geo_boxes = perspective.apply(view, boxes, req.depth, req.camera, req.viewpoints, self.cfg["perspective"])
+
+        t1 = time.perf_counter()
+        fx, fy = (req.camera.fx, req.camera.fy) if req.camera else (None, None)
+        crops = RF.normalise_crops(RF.crops(req.rgb, boxes))
+        geom = RF.geometry(geo_boxes, W, H, req.depth, fx, fy)
+        feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(geom))
+        cel = self.slstm.cel(feats, expr).numpy()
+        captions = self.slstm.captions(feats, self.cfg["self_stage"]["beam"])
+        t["self_stage"] = time.perf_counter() - t1
+        t2 = time.perf_counter()
+        met = np.array([meteor(c, expr) for c in captions])
+        t["meteor"] = time.perf_counter() - t2
+
+        t3 = time.perf_counter()
+        sc = self.cfg["self_stage"]
+        a = np.array(allowed)
+        if method == "s-ingress":
+            order = list(a[np.argsort(cel[a], kind="stable")])
+            relevant = order
+        elif method == "exhaustive":
+            relevant = list(a[np.argsort(cel[a], kind="stable")])
+        else:
+            relevant = [allowed[i] for i in relevancy_clustering.relevant(
+                cel[a], met[a], sc["cel_scale"], sc["meteor_weight"], sc["min_cluster_gap"])]
+        t["clustering"] = time.perf_counter() - t3
+
+        t4 = time.perf_counter()
+        if method == "s-ingress" or len(relevant) == 1:
+            ranked, ambiguous = relevant, False
+        else:
+            ranked, ambiguous = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant, W, H)
+        t["relational_stage"] = time.perf_counter() - t4
+
+        question, q_idx = "", -1
+        if ambiguous:
+            t5 = time.perf_counter()
+            caps = self.slstm.captions(feats[ranked], self.cfg["questions"]["beam"])
+            question, q_idx, _ = questions.ask(
+                ranked, caps, lambda r: self._relational_caption(r, ranked, boxes, geo_boxes, geom, feats, req.rgb, W, H),
+                self.cfg["questions"])
+            t["question"] = time.perf_counter() - t5
+        referred = ranked[0]
+        point = None
+        if req.depth is not None:
+            c = perspective.centroids(req.depth, req.camera, boxes[referred:referred + 1], self.cfg["perspective"]["centroid_inner"])[0]
+            point = c.tolist() if np.isfinite(c).all() else None
+        t["total"] = time.perf_counter() - t0
+        return GroundingResult(int(referred), bool(ambiguous), [int(i) for i in ranked], question, int(q_idx),
+                               boxes.tolist(), captions, cel.tolist(), met.tolist(), [int(i) for i in relevant], view,
+                               expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t)
+
+    def _whole(self, rgb: np.ndarray, W: int, H: int) -> torch.Tensor:
+        g = RF.geometry(np.array([[0, 0, W, H]]), W, H)
+        return self.slstm.features(torch.from_numpy(RF.normalise_crops(RF.whole_image(rgb))), torch.from_numpy(g))[0]
+
+    def _pairs(self, refs_set: List[int], ctx_set: List[int], boxes, geo_boxes, geom, feats, whole, rel, W, H):
+        refs, ctxs = [], []
+        for r in refs_set:
+            for c in ctx_set + [-1]:
+                if c != r:
+                    refs.append(r)
+                    ctxs.append(c)
+        sp = torch.from_numpy(pair_features(geo_boxes, geom, refs, ctxs, rel, W, H))
+        fc = feats[np.maximum(ctxs, 0)].clone()
+        fc[torch.from_numpy(np.array(ctxs) < 0)] = whole
+        return refs, ctxs, self.rlstm.condition(feats[refs], fc, sp)
+
+    def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H):
+        rc = self.cfg["relational_stage"]
+        ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
+        whole = self._whole(req.rgb, W, H)
+        refs, ctxs, cond = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
+        cel = self.rlstm.cel(cond, expr).numpy()
+        caps = self.rlstm.captions(cond)
+        met = np.array([meteor(c, expr) for c in caps])
+        top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
+        ranked: List[int] = []
+        for p in top:  # referents of the top cluster, best pair first
+            if refs[p] not in ranked:
+                ranked.append(refs[p])
+        return ranked, len(ranked) > 1
+
+    def _relational_caption(self, r, ranked, boxes, geo_boxes, geom, feats, rgb, W, H) -> str:
+        """R-LSTM caption of candidate r against the whole image, the other candidates forming R'."""
+        whole = self._whole(rgb, W, H)
+        _, _, cond = self._pairs([r], [], boxes, geo_boxes, geom, feats, whole, ranked, W, H)
+        return self.rlstm.captions(cond, self.cfg["questions"]["beam"])[0]
