@@ -1,7 +1,7 @@
 """Turns a Meaning into a noun-phrase expression with synonyms and paraphrase templates; reports which template."""
 from __future__ import annotations
 
-from typing import Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Callable, Dict, List, Sequence, Tuple
 
 import numpy as np
 
