@@ -37,3 +37,11 @@ perspective:
   user_words: [my, mine, me, our, ours, i]        # possessives selecting the user's viewpoint (user_view frame)
   robot_words: [your, yours, you]                 # possessives selecting the robot's viewpoint (robot_view frame)
   centroid_inner: 0.5                 # share of the box (centred) whose depth points give the 3-D centroid
+ros:                                  # grounding_server node
+  image_topic: /kinect2/qhd/image_color_rect   # colour stream used when a request has no image
+  depth_topic: /kinect2/qhd/image_depth_rect   # registered depth stream
+  info_topic: /kinect2/qhd/camera_info         # intrinsics
+  max_image_age_s: 5.0                # a latest frame older than this is "no recent image", never used
+  tf_timeout_s: 0.3                   # wait this long for the user_view / robot_view transforms
+  user_frame: user_view               # tf frame of the user's viewpoint
+  robot_frame: robot_view             # tf frame of the robot's viewpoint

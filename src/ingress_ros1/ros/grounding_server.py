@@ -1,0 +1,153 @@
+"""grounding_server node: /ingress/ground on the latest Kinect frame (or a given image), with annotated-image
+and marker output. Models load once at start-up; bad requests get success=false and a message."""
+from __future__ import annotations
+
+import json
+import threading
+import time
+from typing import Dict, Optional
+
+import numpy as np
+import rospy
+import tf2_ros
+from geometry_msgs.msg import PointStamped
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header, String
+from visualization_msgs.msg import Marker, MarkerArray
+
+from .. import config
+from ..errors import InputError
+from ..grounding.pipeline import Grounder
+from ..grounding.types import GroundingRequest, GroundingResult
+from ..grounding.visualise import annotate
+from .image_msgs import depth_from_msg, intrinsics_from_msg, rgb_from_msg, to_image_msg
+
+
+def _matrix(tf) -> np.ndarray:
+    q, p = tf.transform.rotation, tf.transform.translation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, [p.x, p.y, p.z]
+    return T
+
+
+class GroundingServer:
+    def __init__(self):
+        self.cfg = config.load("grounding", overrides=rospy.get_param("~", {}))
+        self.ros = self.cfg["ros"]
+        t0 = time.time()
+        self.grounder = Grounder(self.cfg)
+        rospy.loginfo("grounding_server: models loaded in %.1f s", time.time() - t0)
+        self.lock = threading.Lock()
+        self.latest: Dict[str, Optional[object]] = {"image": None, "depth": None, "info": None}
+        self.tf = tf2_ros.Buffer()
+        self.tf_listener = tf2_ros.TransformListener(self.tf)
+        rospy.Subscriber(self.ros["image_topic"], Image, self._keep("image"), queue_size=1, buff_size=2 ** 24)
+        rospy.Subscriber(self.ros["depth_topic"], Image, self._keep("depth"), queue_size=1, buff_size=2 ** 24)
+        rospy.Subscriber(self.ros["info_topic"], CameraInfo, self._keep("info"), queue_size=1)
+        self.pub_img = rospy.Publisher("/ingress/grounding_image", Image, queue_size=1, latch=True)
+        self.pub_markers = rospy.Publisher("/ingress/grounding_markers", MarkerArray, queue_size=1, latch=True)
+        self.pub_result = rospy.Publisher("/ingress/grounding_result", String, queue_size=10)
+        from ingress_ros1.srv import Ground, GroundResponse
+        self._resp = GroundResponse
+        rospy.Service("/ingress/ground", Ground, self.on_ground)
+        rospy.loginfo("grounding_server: /ingress/ground ready")
+
+    def _keep(self, key):
+        def cb(msg):
+            with self.lock:
+                self.latest[key] = msg
+        return cb
+
+    def _request(self, req) -> GroundingRequest:
+        if req.image.width == 0:
+            with self.lock:
+                img, depth, info = self.latest["image"], self.latest["depth"], self.latest["info"]
+            if img is None:
+                raise InputError(f"no image was given and none has arrived on {self.ros['image_topic']}")
+            age = (rospy.Time.now() - img.header.stamp).to_sec()
+            if age > float(self.ros["max_image_age_s"]):
+                raise InputError(f"no recent image: the latest camera frame is {age:.1f} s old "
+                                 f"(max_image_age_s is {self.ros['max_image_age_s']})")
+            if depth is not None and abs((depth.header.stamp - img.header.stamp).to_sec()) > 0.5:
+                depth = None  # depth from another moment than the colour frame is not used
+        else:
+            img, depth, info = req.image, (req.depth if req.depth.width else None), req.camera_info
+        rgb = rgb_from_msg(img)
+        d = depth_from_msg(depth) if depth is not None else None
+        K = intrinsics_from_msg(info) if info is not None and info.width else None
+        boxes = np.asarray(req.boxes, np.float64) if len(req.boxes) else None
+        self.frame_id = img.header.frame_id or "kinect2_rgb_optical_frame"
+        return GroundingRequest(rgb, req.expression, d, K, boxes, list(req.candidate_idxs), list(req.excluded_idxs),
+                                self._viewpoints(self.frame_id))
+
+    def _viewpoints(self, cam_frame: str) -> Dict[str, np.ndarray]:
+        out = {}
+        for name, frame in (("user_view", self.ros["user_frame"]), ("robot_view", self.ros["robot_frame"])):
+            try:
+                tf = self.tf.lookup_transform(frame, cam_frame, rospy.Time(0), rospy.Duration(self.ros["tf_timeout_s"]))
+                out[name] = _matrix(tf)
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+                pass
+        return out
+
+    def on_ground(self, req):
+        t0 = time.time()
+        try:
+            g = self._request(req)
+            res = self.grounder.ground(g, req.method or "ingress")
+        except InputError as e:
+            rospy.logwarn("ground(%r): %s", req.expression[:80], e)
+            return self._resp(success=False, message=str(e), referred_idx=-1, question_idx=-1)
+        except Exception as e:  # a bug must not take the service down; say what happened
+            rospy.logerr("ground(%r) failed: %r", req.expression[:80], e)
+            return self._resp(success=False, message=f"internal error: {e!r}", referred_idx=-1, question_idx=-1)
+        self._publish(g, res)
+        return self._to_response(res, time.time() - t0)
+
+    def _to_response(self, res: GroundingResult, seconds: float):
+        pt = PointStamped(header=Header(stamp=rospy.Time.now(), frame_id=self.frame_id))
+        if res.point:
+            pt.point.x, pt.point.y, pt.point.z = res.point
+        return self._resp(success=True, message=res.message, referred_idx=res.referred_idx,
+                          is_ambiguous=res.is_ambiguous, candidate_idxs=res.candidate_idxs, question=res.question,
+                          question_idx=res.question_idx, boxes=np.asarray(res.boxes, np.float32).reshape(-1).tolist(),
+                          captions=res.captions, cel=res.cel, meteor=res.meteor, relevant_idxs=res.relevant_idxs,
+                          viewpoint=res.viewpoint, expression_used=res.expression_used, has_point=res.point is not None,
+                          point=pt, seconds=seconds)
+
+    def _publish(self, g: GroundingRequest, res: GroundingResult) -> None:
+        header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
+        self.pub_img.publish(to_image_msg(annotate(g.rgb, res, g.expression), "rgb8", header))
+        d = res.to_dict()
+        d.pop("timings")
+        d["expression"] = g.expression
+        self.pub_result.publish(String(json.dumps(d)))
+        markers = MarkerArray([Marker(header=header, action=Marker.DELETEALL)])
+        if res.point:
+            m = Marker(header=header, ns="ingress", id=1, type=Marker.SPHERE, action=Marker.ADD)
+            m.pose.position.x, m.pose.position.y, m.pose.position.z = res.point
+            m.pose.orientation.w = 1.0
+            m.scale.x = m.scale.y = m.scale.z = 0.05
+            m.color.r, m.color.a = 1.0, 0.8
+            t = Marker(header=header, ns="ingress", id=2, type=Marker.TEXT_VIEW_FACING, action=Marker.ADD)
+            t.pose = m.pose
+            t.pose.position.y -= 0.08
+            t.scale.z = 0.04
+            t.color.r = t.color.g = t.color.b = t.color.a = 1.0
+            t.text = res.question or res.captions[res.referred_idx]
+            markers.markers += [m, t]
+        self.pub_markers.publish(markers)
+
+
+def main() -> None:
+    rospy.init_node("grounding_server")
+    try:
+        GroundingServer()
+    except InputError as e:
+        rospy.logfatal("grounding_server: %s", e)
+        raise SystemExit(2)
+    rospy.spin()
