@@ -1,0 +1,94 @@
+"""The grounding networks: vocabulary, a tiny real training run whose loss falls, checkpoint round trips, metrics."""
+import numpy as np
+import pytest
+import torch
+
+from ingress_ros1 import config
+from ingress_ros1.corpus.dataset import Job, build
+from ingress_ros1.models import checkpoint
+from ingress_ros1.models.features import encode
+from ingress_ros1.models.vocab import MAX_LEN, Vocab, tokenize
+from ingress_ros1.training import metrics
+from ingress_ros1.training.regions import load
+from ingress_ros1.training.train_rlstm import train as train_rlstm
+from ingress_ros1.training.train_slstm import train as train_slstm
+
+
+def test_vocab_unknown_words_and_length():
+    v = Vocab.build(["the red cup", "the blue bowl"])
+    ids = v.encode("the GREEN cup, please!")
+    assert v.itos[ids[1]] == "<unk>" and v.itos[ids[-1]] == "<eos>"
+    assert v.decode(ids) == "the <unk> cup <unk>"
+    assert len(v.encode(" ".join(["cup"] * 40))) == MAX_LEN + 1
+    assert tokenize("the person's Cup") == ["the", "person's", "cup"]
+    assert v.known_fraction("xyzzy plugh") == 0 and v.known_fraction("the cup") == 1
+
+
+@pytest.fixture(scope="module")
+def tiny_dataset(tmp_path_factory):
+    out = tmp_path_factory.mktemp("tiny_corpus")
+    corpus_cfg = config.load("corpus")
+    corpus_cfg["split_cycle"] = {"train": 3, "val": 1, "testA": 1, "testB": 1}
+    build(Job(str(out), 3, config.load("world"), corpus_cfg), 12, workers=1, progress=False)
+    return out
+
+
+@pytest.fixture(scope="module")
+def tiny_models(tiny_dataset, tmp_path_factory):
+    d = tmp_path_factory.mktemp("tiny_models")
+    cfg = config.load("training")
+    s_cfg = dict(cfg["slstm"], batch=16)
+    r_cfg = dict(cfg["rlstm"], items_per_epoch=64, batch=8)
+    s_extra = train_slstm(str(tiny_dataset), d / "s.pt", s_cfg, seed=1, progress=False, epochs=4)
+    r_extra = train_rlstm(str(tiny_dataset), d / "r.pt", d / "s.pt", r_cfg, seed=1, progress=False, epochs=4)
+    return d, s_extra, r_extra
+
+
+def test_training_loss_falls(tiny_models):
+    d, s_extra, r_extra = tiny_models
+    h = [e["train_loss"] for e in s_extra["history"]]
+    assert h[-1] < h[0] * 0.9, h
+    h = [e["train_loss"] for e in r_extra["history"]]  # SGD at the paper's rate: slower, but every epoch lower
+    assert all(b < a for a, b in zip(h, h[1:])), h
+    assert (d / "s.png").stat().st_size > 1000 and (d / "r.png").stat().st_size > 1000  # loss curves
+
+
+def test_checkpoint_round_trip_gives_identical_outputs(tiny_models, tiny_dataset, tmp_path):
+    d, _, _ = tiny_models
+    s, extra = checkpoint.load(d / "s.pt", "slstm")
+    checkpoint.save(tmp_path / "again.pt", s, "slstm", extra)
+    s2, _ = checkpoint.load(tmp_path / "again.pt", "slstm")
+    rs = load(str(tiny_dataset), ["train"], progress=False)
+    f1, f2 = encode(s.encoder, rs.crops[:5], rs.geom[:5]), encode(s2.encoder, rs.crops[:5], rs.geom[:5])
+    assert torch.equal(f1, f2)
+    assert torch.equal(s.cel(f1, "the red cup"), s2.cel(f2, "the red cup"))
+    assert s.captions(f1) == s2.captions(f2)
+    with pytest.raises(Exception, match="rlstm"):
+        checkpoint.load(d / "s.pt", "rlstm")
+
+
+def test_resume_refuses_a_different_run(tiny_models, tiny_dataset):
+    d, _, _ = tiny_models
+    cfg = dict(config.load("training")["slstm"], batch=16, hidden=64)  # other settings than the saved state
+    with pytest.raises(Exception, match="different training run"):
+        train_slstm(str(tiny_dataset), d / "s.pt", cfg, seed=1, progress=False, epochs=5)
+
+
+def test_metrics_run_on_held_out_split(tiny_models, tiny_dataset):
+    d, _, _ = tiny_models
+    s, _ = checkpoint.load(d / "s.pt", "slstm")
+    r, _ = checkpoint.load(d / "r.pt", "rlstm")
+    rs = load(str(tiny_dataset), ["testA", "testB"], progress=False)
+    m = metrics.slstm_metrics(s, rs)
+    assert m["regions"] > 0 and 0 <= m["caption_category_acc"] <= 1
+    mr = metrics.rlstm_metrics(s, r, rs)
+    assert mr["relational_expressions"] > 0 and 0 <= mr["pair_top1_oracle_set"] <= 1
+
+
+def test_caption_parsing():
+    assert metrics.caption_category("the orange ball") == "ball"
+    assert metrics.caption_category("the big orange orange") == "orange"
+    assert metrics.caption_category("a rubber duck") == "toy duck"
+    assert metrics.caption_names_colour("the orange orange", "orange", "orange")
+    assert not metrics.caption_names_colour("the orange", "orange", "orange")
+    assert metrics.caption_names_colour("the gray mug", "grey", "mug")
