@@ -6,6 +6,7 @@ referred region. Loss = NLL(best positive pair) + w * mean(relu(margin + NLL(pos
 from __future__ import annotations
 
 from dataclasses import dataclass
+import time
 from pathlib import Path
 from typing import Dict, List, Optional
 
@@ -138,9 +139,10 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     state = Path(str(out) + ".state")
     if fresh and state.exists():
         state.unlink()
-    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "train_seconds": round(time.time() - t_start, 1), "data": str(Path(data_dir).resolve())}
     start, history = loop.resume_state(state, model, opt, fingerprint)
     n_epochs = epochs or cfg["epochs"]
+    t_start = time.time()
     for ep in range(start, n_epochs):
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}")
         vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation") \

@@ -1,6 +1,7 @@
 """Trains the S-LSTM (region encoder + LSTM) on region descriptions and self-referential expressions."""
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Dict, List, Tuple
 
@@ -83,9 +84,10 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
     state = Path(str(out) + ".state")
     if fresh and state.exists():
         state.unlink()
-    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "train_seconds": round(time.time() - t_start, 1), "data": str(Path(data_dir).resolve())}
     start, history = loop.resume_state(state, model, opt, fingerprint)
     n_epochs = epochs or cfg["epochs"]
+    t_start = time.time()
     for ep in range(start, n_epochs):
         ex = examples(train_rs, rng, cfg["variants_per_region"])  # fresh paraphrases each epoch
         tl = _epoch_loss(model, train_rs, ex, cfg, rng, opt, progress, f"S-LSTM epoch {ep + 1}/{n_epochs}")
