@@ -139,7 +139,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     state = Path(str(out) + ".state")
     if fresh and state.exists():
         state.unlink()
-    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "train_seconds": round(time.time() - t_start, 1), "data": str(Path(data_dir).resolve())}
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
     start, history = loop.resume_state(state, model, opt, fingerprint)
     n_epochs = epochs or cfg["epochs"]
     t_start = time.time()
@@ -151,7 +151,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"]},
-             "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
+             "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed, "train_seconds": round(time.time() - t_start, 1),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
     checkpoint.save(out, model, "rlstm", extra)
     loop.plot_losses(history, out.with_suffix(".png"), "R-LSTM (MIL negative-bag margin)")

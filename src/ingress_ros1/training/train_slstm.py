@@ -84,7 +84,7 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
     state = Path(str(out) + ".state")
     if fresh and state.exists():
         state.unlink()
-    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "train_seconds": round(time.time() - t_start, 1), "data": str(Path(data_dir).resolve())}
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
     start, history = loop.resume_state(state, model, opt, fingerprint)
     n_epochs = epochs or cfg["epochs"]
     t_start = time.time()
@@ -96,7 +96,7 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
         print(f"S-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     arch = {"feat_dim": cfg["feat_dim"], "hidden": cfg["hidden"]}
-    extra = {"arch": arch, "history": history, "train_regions": len(ex), "vocab_size": len(vocab), "seed": seed}
+    extra = {"arch": arch, "history": history, "train_regions": len(ex), "vocab_size": len(vocab), "seed": seed, "train_seconds": round(time.time() - t_start, 1)}
     checkpoint.save(out, model, "slstm", extra)
     loop.plot_losses(history, out.with_suffix(".png"), "S-LSTM")
     return extra
