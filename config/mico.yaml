@@ -20,6 +20,7 @@ close_time: 1.0                       # time given to the fingers to close or op
 table_margin: 0.012                   # every link and fingertip stays this far above the table top (m)
 ik_iterations: 30                     # rounds of pybullet IK per seed (reset to answer, solve again)
 ik_tolerance: 0.0003                  # IK position error accepted (m; 1 degree counts as 0.35 mm)
+ik_restarts: 6                        # random IK restarts tried after the given seeds fail (deterministic)
 cartesian_steps: 6                    # IK waypoints on a straight approach or lift line
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
@@ -44,4 +45,5 @@ goal_tolerance: 0.02                  # arm joints must end within this of the t
 segment_min_points: 20                # fewest pixels inside a box that make an object (else the goal is rejected)
 self_filter_radius: 0.075             # depth points this close to the arm's own links (at its current joints) are the robot, not the object (m)
 table_band: 0.006                     # points lower than this above the table top are table, not object (m)
+depth_edge: 0.015                     # a depth jump bigger than this between neighbouring pixels separates two objects (m)
 joint_state_hz: 100                   # /joint_states rate of the simulated driver (Hz)

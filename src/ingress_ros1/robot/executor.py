@@ -107,7 +107,7 @@ class Executor:
 
     def __init__(self, arm: ArmInterface, cfg: Dict[str, Any], kin: Optional[K.Kinematics] = None):
         self.arm, self.cfg = arm, cfg
-        self.kin = kin or K.Kinematics(int(cfg["ik_iterations"]), float(cfg["ik_tolerance"]))
+        self.kin = kin or K.Kinematics(int(cfg["ik_iterations"]), float(cfg["ik_tolerance"]), int(cfg["ik_restarts"]))
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
         self.home = np.asarray(cfg["home_q"], float)

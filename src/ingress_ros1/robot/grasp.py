@@ -66,6 +66,18 @@ def near_segments(points: np.ndarray, segments: Sequence[tuple], radius: float) 
     return mask
 
 
+def _depth_edges(z: np.ndarray, jump: float) -> np.ndarray:
+    """Pixels whose depth differs from a 4-neighbour's by more than `jump` (m)."""
+    e = np.zeros(z.shape, bool)
+    dy = np.abs(np.diff(z, axis=0)) > jump
+    dx = np.abs(np.diff(z, axis=1)) > jump
+    e[1:] |= dy
+    e[:-1] |= dy
+    e[:, 1:] |= dx
+    e[:, :-1] |= dx
+    return e
+
+
 def segment(depth: np.ndarray, K: Intrinsics, box: Sequence[float], T_base_cam: np.ndarray,
             cfg: Dict[str, Any], robot: Sequence[tuple] = ()) -> np.ndarray:
     """Base-frame points of the object inside the box: valid depth, above the table, not the robot's own links
@@ -84,6 +96,7 @@ def segment(depth: np.ndarray, K: Intrinsics, box: Sequence[float], T_base_cam: 
     above = valid & (pb_[..., 2] > float(cfg["table_band"]))
     if len(robot):
         above &= ~near_segments(pb_, robot, float(cfg["self_filter_radius"]))
+    above &= ~_depth_edges(z, float(cfg["depth_edge"]))  # splits objects that touch in the image but not in space
     n, labels = cv2.connectedComponents(above.astype(np.uint8), connectivity=8)
     if n <= 1:
         raise GoalError("there is no object above the table inside the box")
@@ -144,7 +157,7 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     minor_yaw = est.yaw + math.pi / 2
     width = float(est.extents[1])
     depth = min(float(cfg["grasp_depth"]), _depth_limit(width / 2), h - 0.008)
-    if width <= float(cfg["max_grasp_width"]) and depth > 0.004 or h < floor:
+    if width <= float(cfg["max_grasp_width"]) and (depth > 0.004 or h < floor):
         z = max(est.top - max(depth, 0.0), floor)
         p = np.array([c[0], c[1], z])
         for tilt in cfg["top_tilts"]:

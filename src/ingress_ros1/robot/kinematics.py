@@ -69,7 +69,7 @@ class IKResult:
 class Kinematics:
     """FK/IK on the MICO URDF in its own headless pybullet client, in the robot base frame."""
 
-    def __init__(self, iterations: int = 30, tol: float = 3e-4):
+    def __init__(self, iterations: int = 30, tol: float = 3e-4, restarts: int = 6):
         self.client = connect_direct()
         self.body = pb.loadURDF(str(URDF), [0, 0, 0], useFixedBase=True, physicsClientId=self.client)
         self.joints, self.links = link_indices(self.client, self.body)
@@ -77,7 +77,7 @@ class Kinematics:
         self.tcp = self.links[TCP_LINK]
         self.movable = [j for j in range(pb.getNumJoints(self.body, physicsClientId=self.client))
                         if pb.getJointInfo(self.body, j, physicsClientId=self.client)[2] != pb.JOINT_FIXED]
-        self.iterations, self.tol = iterations, tol
+        self.iterations, self.tol, self.restarts = iterations, tol, restarts
 
     def close(self) -> None:
         if pb.isConnected(self.client):
@@ -104,21 +104,25 @@ class Kinematics:
         answer within limits wins, with continuous joints wrapped to the 2*pi branch nearest the seed.
         """
         best, best_err, reason = None, math.inf, "no IK solution"
-        for seed in seeds:
+        rng = np.random.default_rng(0)  # deterministic restarts after the given seeds
+        restarts = [rng.uniform([0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi])
+                    for _ in range(self.restarts)]
+        for seed in list(seeds) + restarts:
             seed = np.asarray(seed, float)
             q = seed.copy()
             err = math.inf
-            for _ in range(self.iterations):
+            for it in range(self.iterations):
+                if it == 5 and err > 0.03:  # not converging from this seed: leave it to the Newton steps below
+                    break
                 self.set_q(q)
                 sol = pb.calculateInverseKinematics(self.body, self.tcp, list(pos), list(quat), maxNumIterations=100,
                                                     residualThreshold=1e-6, physicsClientId=self.client)
                 q = np.array(sol[:6])
                 err = self._error(q, pos, quat)
-                if err < 0.02:  # close: Newton steps converge faster than more pybullet rounds
-                    q = self._refine(q, pos, quat)
-                    err = self._error(q, pos, quat)
-                if err < self.tol:
+                if err < 0.02:  # close: damped Newton steps converge faster than more pybullet rounds
                     break
+            q = self._refine(q, pos, quat, rounds=15 if err < 0.02 else 40)
+            err = self._error(q, pos, quat)
             q = self._wrap(q, seed)
             if err >= self.tol:
                 if err < best_err:
