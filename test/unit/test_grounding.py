@@ -1,0 +1,161 @@
+"""The grounding core: input checks (property-based), proposals, clustering, questions, perspective, exclusion."""
+import json
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ingress_ros1 import config
+from ingress_ros1.errors import InputError
+from ingress_ros1.grounding import perspective, proposals, questions, relevancy_clustering
+from ingress_ros1.grounding.pipeline import Grounder
+from ingress_ros1.grounding.types import GroundingRequest
+from ingress_ros1.world.scene import sample_scene
+from ingress_ros1.world.sim_world import SimWorld
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder()
+
+
+@pytest.fixture(scope="module")
+def scene():
+    wcfg = config.load("world")
+    w = SimWorld(wcfg)
+    w.load(sample_scene(32, 6, wcfg))
+    f = w.render()
+    truth = [o for o in w.ground_truth(f) if o.visible_pixels > 0]
+    w.close()
+    assert len(truth) == 6
+    return f, np.array([o.box for o in truth], np.float32), truth, perspective.viewpoints_from_world(wcfg)
+
+
+def request(scene, expression, **kw):
+    f, boxes, _, views = scene
+    args = dict(depth=f.depth, camera=f.K, boxes=boxes, viewpoints=views)
+    args.update(kw)
+    return GroundingRequest(f.rgb, expression, **args)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(max_size=400))
+def test_any_text_is_answered_or_refused_with_a_message(grounder, scene, text):
+    try:
+        r = grounder.ground(request(scene, text))
+    except InputError as e:
+        assert str(e)
+    else:
+        assert -1 <= r.referred_idx < len(r.boxes)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.lists(st.floats(-2000, 3000) | st.just(float("nan")), min_size=4, max_size=4), max_size=6))
+def test_any_boxes_are_answered_or_refused_with_a_message(grounder, scene, boxes):
+    try:
+        r = grounder.ground(request(scene, "the red cup", boxes=np.array(boxes).reshape(-1, 4)))
+    except InputError as e:
+        assert "box" in str(e)
+    else:
+        assert len(r.boxes) == len(boxes)
+
+
+@pytest.mark.parametrize("kw, words", [
+    (dict(expression=""), "empty"), (dict(expression="the cup " * 300), "characters long"),
+    (dict(expression="\u676f\u5b50"), "non-Latin"), (dict(expression="xyzzy plugh"), "known"),
+    (dict(boxes=np.array([[10, 10, 5, 50]])), "negative"), (dict(boxes=np.array([[10, 10, 2000, 50]])), "outside"),
+    (dict(boxes=np.tile([1, 1, 20, 20], (500, 1))), "at most"), (dict(candidate_idxs=[17]), "out of range"),
+    (dict(excluded_idxs=[-3]), "out of range"), (dict(depth=np.zeros((5, 5), np.float32)), "depth is"),
+    (dict(depth=np.full((540, 960), np.nan, np.float32)), "no valid readings"),
+])
+def test_bad_input_messages(grounder, scene, kw, words):
+    expression = kw.pop("expression", "the red cup")
+    with pytest.raises(InputError, match=words):
+        grounder.ground(request(scene, expression, **kw))
+
+
+def test_accents_are_folded(grounder, scene):
+    assert grounder.ground(request(scene, "the café cup")).expression_used == "the cafe cup"
+
+
+def test_no_objects_found(grounder):
+    r = grounder.ground(GroundingRequest(np.full((100, 120, 3), 90, np.uint8), "the red cup"))
+    assert r.referred_idx == -1 and r.message == "no objects found"
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.sets(st.integers(0, 5), max_size=5))
+def test_excluded_objects_are_never_returned(grounder, scene, excluded):
+    r = grounder.ground(request(scene, "the cup", excluded_idxs=sorted(excluded)))
+    assert r.referred_idx not in excluded
+    assert not set(r.candidate_idxs) & excluded
+
+
+def test_candidates_restrict_the_answer(grounder, scene):
+    r = grounder.ground(request(scene, "the object", candidate_idxs=[2, 4]))
+    assert r.referred_idx in (2, 4) and set(r.candidate_idxs) <= {2, 4}
+
+
+def test_all_excluded(grounder, scene):
+    r = grounder.ground(request(scene, "the cup", excluded_idxs=list(range(6))))
+    assert r.referred_idx == -1 and "excluded" in r.message
+
+
+def test_perspective_words_and_depth(grounder, scene):
+    assert perspective.detect("the apple on my left", config.load("grounding")["perspective"]) == \
+        ("user_view", "the apple on the left")
+    assert perspective.detect("the cup on your right", config.load("grounding")["perspective"])[0] == "robot_view"
+    assert perspective.detect("the cup on the left", config.load("grounding")["perspective"])[0] == "camera"
+    with pytest.raises(InputError, match="needs depth"):
+        grounder.ground(request(scene, "the cup on my left", depth=None))
+    r = grounder.ground(request(scene, "the cup on my left"))
+    assert r.viewpoint == "user_view" and r.expression_used == "the cup on the left"
+
+
+def test_user_view_mirrors_left_and_right(scene):
+    """The person stands across the table: what is left in the camera image is on their right."""
+    f, boxes, truth, views = scene
+    pcfg = config.load("grounding")["perspective"]
+    moved = perspective.apply("user_view", boxes, f.depth, f.K, views, pcfg)
+    cam_x, user_x = (boxes[:, 0] + boxes[:, 2]) / 2, (moved[:, 0] + moved[:, 2]) / 2
+    order_cam, order_user = np.argsort(cam_x), np.argsort(user_x)
+    assert list(order_user) == list(order_cam[::-1])
+
+
+def test_nms_and_iou():
+    b = np.array([[0, 0, 10, 10], [1, 1, 10, 10], [20, 20, 30, 30]], np.float32)
+    keep = proposals.nms(b, np.array([0.9, 0.8, 0.7]), 0.7, 0.05)
+    assert list(keep) == [0, 2]
+    assert list(proposals.nms(b, np.array([0.9, 0.01, 0.7]), 0.7, 0.05)) == [0, 2]
+    assert proposals.iou(b[0], b[2:])[0] == 0
+
+
+def test_rgbd_proposals_find_the_objects(scene):
+    f, boxes, _, _ = scene
+    found = proposals.from_rgbd(f.depth, f.K, config.load("grounding")["proposals"])
+    best = [proposals.iou(g, found).max() for g in boxes]
+    assert np.mean(np.array(best) > 0.5) >= 0.8, best
+
+
+def test_rgb_only_proposals_find_most_objects(scene):
+    f, boxes, _, _ = scene
+    found = proposals.from_rgb(f.rgb, config.load("grounding")["proposals"])
+    best = [proposals.iou(g, found).max() if len(found) else 0 for g in boxes]
+    assert np.mean(np.array(best) > 0.5) >= 0.5, best
+
+
+def test_relevancy_clustering():
+    cel = np.array([0.5, 0.6, 3.0, 3.2, 2.9])
+    met = np.array([0.9, 0.8, 0.1, 0.0, 0.1])
+    assert relevancy_clustering.relevant(cel, met, 1.0, 1.0, 0.35) == [0, 1]
+    close = relevancy_clustering.relevant(np.array([1.0, 1.05, 1.1]), np.array([0.5, 0.5, 0.5]), 1.0, 1.0, 0.35)
+    assert sorted(close) == [0, 1, 2]  # too close to separate: all stay relevant
+
+
+def test_questions_prefer_informative_captions():
+    cfg = config.load("grounding")["questions"]
+    q, idx, kind = questions.ask([3, 5], ["the red cup", "the blue bottle"], lambda r: "unused", cfg)
+    assert kind == "self" and q in ("Do you mean the red cup?", "Do you mean the blue bottle?") and idx in (3, 5)
+    q, idx, kind = questions.ask([3, 5], ["the red cup", "the red cup"], lambda r: f"the cup left of {r}", cfg)
+    assert (q, idx, kind) == ("Do you mean the cup left of 3?", 3, "relational")
