@@ -16,6 +16,7 @@ finger_force: 3.0                     # proximal finger motor force limit: the g
 finger_velocity: 1.5                  # finger closing speed (rad/s)
 tip_angle: 0.0                        # the finger tips are held at this angle (rad)
 finger_friction: 1.5                  # lateral friction of the finger pads
+finger_spinning_friction: 0.05        # torsional friction of the pads: stops a gripped object swinging about the closing axis
 close_time: 1.0                       # time given to the fingers to close or open (s)
 table_margin: 0.012                   # every link and fingertip stays this far above the table top (m)
 ik_iterations: 30                     # rounds of pybullet IK per seed (reset to answer, solve again)
@@ -26,7 +27,7 @@ safe_height: 0.20                     # TCP height above the table for moves bet
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
 lift_height: 0.15                     # lift the object by this much after closing (m)
 top_tilts: [0.0, 0.35, 0.7]             # top grasps lean this much away from the robot when upright is out of reach (rad)
-grasp_depth: 0.035                    # top-down: TCP goes this far below the object's top (m)
+grasp_depth: 0.05                     # top-down: TCP goes this far below the object's top (m)
 min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
 side_grasp_min_height: 0.14           # objects taller than this are grasped from the side (m)
 side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height

@@ -31,7 +31,7 @@ def test_pick_lifts_and_holds_then_put_places(scene):
     assert out.lifted > 0.05 and out.held
     assert out.result.trajectory_time < out.result.baseline_time
     body = sc.truth[CAN].body_id
-    target = np.array([0.30, -0.12, 0.0])  # base frame: on the table, right of the robot's centre line
+    target = np.array([0.40, -0.05, 0.0])  # base frame: a free spot on the table, >= 14 cm from the other objects
     res = sc.executor.put_it(PutGoal(point=target.tolist()))
     assert res.success, res.message
     sc.arm.step(1.0)
@@ -63,7 +63,7 @@ def test_cancel_stops_the_arm_within_0_2_s(scene):
     res = sc.executor.pick_up(PickGoal(image=sc.image_target(sc.truth[CAN].box)), cancelled=cancelled)
     assert not res.success and res.message == "cancelled"
     assert sc.sim.time - seen["t"] <= 0.2 + 1e-6
-    assert np.max(np.abs(sc.sim.velocities()[:6])) < 0.02
+    assert np.max(np.abs(sc.sim.velocities()[:6])) < 0.01
     q = sc.sim.arm_q()
     sc.arm.step(0.5)
     assert np.max(np.abs(sc.sim.arm_q() - q)) < 0.01  # and it stays put

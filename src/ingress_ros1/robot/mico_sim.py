@@ -69,7 +69,8 @@ class MicoSim:
         self.finger_links = {self.links[n] for n in ("mico_link_finger_1", "mico_link_finger_2",
                                                      "mico_link_finger_tip_1", "mico_link_finger_tip_2")}
         for j in self.finger_links:
-            pb.changeDynamics(self.body, j, lateralFriction=float(cfg["finger_friction"]), spinningFriction=0.01,
+            pb.changeDynamics(self.body, j, lateralFriction=float(cfg["finger_friction"]),
+                              spinningFriction=float(cfg["finger_spinning_friction"]),
                               physicsClientId=self.client)
         self.target = np.zeros(len(self.names))
         self.target_vel = np.zeros(len(self.names))
