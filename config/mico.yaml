@@ -29,10 +29,11 @@ lift_height: 0.15                     # lift the object by this much after closi
 top_tilts: [0.0, 0.35, 0.7]             # top grasps lean this much away from the robot when upright is out of reach (rad)
 grasp_depth: 0.05                     # top-down: TCP goes this far below the object's top (m)
 min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
+low_object_height: 0.06               # objects lower than this are gripped with the fingertips just above their half height (m)
 side_grasp_min_height: 0.14           # objects taller than this are grasped from the side (m)
 side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
-max_grasp_width: 0.13                 # the open hand spans this much (m): wider objects are grasped by their rim
+max_grasp_width: 0.15                 # the open hand spans this much (m): wider objects are grasped by their rim
 rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)

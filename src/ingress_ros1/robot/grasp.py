@@ -130,6 +130,13 @@ def _depth_limit(half_width: float) -> float:
     return reach - (half_width + 0.005 - U.FINGER_PIVOT[1] + U.FINGER_T / 2 / math.cos(tilt)) / math.tan(tilt)
 
 
+def _tip_drop(half_width: float) -> float:
+    """How far below the TCP the fingertips are when they touch an object of this half-width (m)."""
+    reach = U.PROX_LEN + U.TIP_LEN
+    sin_t = np.clip((half_width + U.FINGER_T / 2 - U.FINGER_PIVOT[1]) / reach, -1, 1)
+    return reach * math.sqrt(1 - sin_t ** 2) - (U.TCP_Z - U.FINGER_PIVOT[2])
+
+
 def _tilted(down: np.ndarray, closing: np.ndarray, radial: np.ndarray, tilt: float) -> np.ndarray:
     """The approach `down` leaned by `tilt` about the closing axis, away from the robot (for far objects)."""
     side = np.cross(closing, down)
@@ -159,6 +166,8 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     depth = min(float(cfg["grasp_depth"]), _depth_limit(width / 2), h - 0.008)
     if width <= float(cfg["max_grasp_width"]) and (depth > 0.004 or h < floor):
         z = max(est.top - max(depth, 0.0), floor)
+        if h < float(cfg["low_object_height"]):  # low objects: fingertips meet them just above half height
+            z = max(z, 0.55 * h + _tip_drop(width / 2))
         p = np.array([c[0], c[1], z])
         for tilt in cfg["top_tilts"]:
             for yaw in (minor_yaw, minor_yaw + math.pi):
