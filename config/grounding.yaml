@@ -37,6 +37,9 @@ perspective:
   user_words: [my, mine, me, our, ours, i]        # possessives selecting the user's viewpoint (user_view frame)
   robot_words: [your, yours, you]                 # possessives selecting the robot's viewpoint (robot_view frame)
   centroid_inner: 0.5                 # share of the box (centred) whose depth points give the 3-D centroid
+baseline:                             # --method baseline: single-stage UMD-Refexp-style scorer
+  max_contexts: 9                     # context objects sampled at random per referent (paper)
+  seed: 0                             # seed of that sampling
 ros:                                  # grounding_server node
   image_topic: /kinect2/qhd/image_color_rect   # colour stream used when a request has no image
   depth_topic: /kinect2/qhd/image_depth_rect   # registered depth stream

@@ -23,7 +23,7 @@ from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
 
 ROOT = Path(__file__).resolve().parents[3]
-METHODS = ("ingress", "s-ingress", "exhaustive")
+METHODS = ("ingress", "s-ingress", "exhaustive", "baseline")
 
 
 class Grounder:
@@ -101,7 +101,9 @@ class Grounder:
         t["clustering"] = time.perf_counter() - t3
 
         t4 = time.perf_counter()
-        if method == "s-ingress" or len(relevant) == 1:
+        if method == "baseline":
+            ranked, ambiguous = self._single_stage(req, boxes, geo_boxes, geom, feats, expr, allowed, W, H), False
+        elif method == "s-ingress" or len(relevant) == 1:
             ranked, ambiguous = relevant, False
         else:
             ranked, ambiguous = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant, W, H)
@@ -155,6 +157,21 @@ class Grounder:
             if refs[p] not in ranked:
                 ranked.append(refs[p])
         return ranked, len(ranked) > 1
+
+    def _single_stage(self, req, boxes, geo_boxes, geom, feats, expr, allowed, W, H) -> List[int]:
+        """UMD-Refexp-style baseline: every region is a referent, scored by its best of at most 9 randomly
+        sampled context objects (plus the whole image); no first stage, no clustering."""
+        rng = np.random.default_rng(int(self.cfg["baseline"]["seed"]))
+        whole = self._whole(req.rgb, W, H)
+        best = {}
+        everyone = list(range(len(boxes)))
+        for r in allowed:
+            others = [c for c in everyone if c != r]
+            ctx = list(rng.choice(others, min(len(others), int(self.cfg["baseline"]["max_contexts"])), replace=False)) \
+                if others else []
+            refs, _, cond = self._pairs([r], [int(c) for c in ctx], boxes, geo_boxes, geom, feats, whole, everyone, W, H)
+            best[r] = float(self.rlstm.cel(cond, expr).min())
+        return sorted(allowed, key=lambda r: best[r])
 
     def _relational_caption(self, r, ranked, boxes, geo_boxes, geom, feats, rgb, W, H) -> str:
         """R-LSTM caption of candidate r against the whole image, the other candidates forming R'."""
