@@ -17,6 +17,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from .. import config
 from ..errors import InputError
+from ..grounding import perspective
 from ..grounding.pipeline import Grounder
 from ..grounding.types import GroundingRequest, GroundingResult
 from ..grounding.visualise import annotate
@@ -82,11 +83,15 @@ class GroundingServer:
         boxes = np.asarray(req.boxes, np.float64) if len(req.boxes) else None
         self.frame_id = img.header.frame_id or "kinect2_rgb_optical_frame"
         return GroundingRequest(rgb, req.expression, d, K, boxes, list(req.candidate_idxs), list(req.excluded_idxs),
-                                self._viewpoints(self.frame_id))
+                                self._viewpoints(self.frame_id, req.expression))
 
-    def _viewpoints(self, cam_frame: str) -> Dict[str, np.ndarray]:
+    def _viewpoints(self, cam_frame: str, expression: str) -> Dict[str, np.ndarray]:
+        """tf transforms camera -> the viewpoint the expression names (looked up only then: tf waits cost time)."""
+        view, _ = perspective.detect(expression, self.cfg["perspective"])
         out = {}
         for name, frame in (("user_view", self.ros["user_frame"]), ("robot_view", self.ros["robot_frame"])):
+            if name != view:
+                continue
             try:
                 tf = self.tf.lookup_transform(frame, cam_frame, rospy.Time(0), rospy.Duration(self.ros["tf_timeout_s"]))
                 out[name] = _matrix(tf)
