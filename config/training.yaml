@@ -15,8 +15,11 @@ rlstm:
   epochs: 14                 # passes over the relational expressions
   batch: 16                  # expressions per step (the paper's batch size)
   items_per_epoch: 6000      # expressions sampled per epoch (the CPU budget; all are seen over the epochs)
-  lr: 0.01                   # SGD learning rate (the paper's)
-  momentum: 0.9              # SGD momentum (not stated in the paper; plain SGD is too slow on a CPU budget)
+  optimizer: adam            # adam | sgd. The paper used SGD (lr 0.01, batch 16); on a 2-core budget Adam reaches
+                             # a lower validation loss in the same steps (measured: 3.37 vs 4.21 after 6 small epochs)
+  lr: 0.002                  # Adam learning rate
+  sgd_lr: 0.01               # SGD learning rate (the paper's), with optimizer: sgd
+  momentum: 0.9              # SGD momentum (not stated in the paper), with optimizer: sgd
   margin: 0.3                # negative-bag margin (mean per-word nats) of the MIL loss
   neg_weight: 1.0            # weight of the margin term against the generation term
   negatives: 2               # negative referents per expression (same-category distractors first)

@@ -48,7 +48,7 @@ def test_training_loss_falls(tiny_models):
     d, s_extra, r_extra = tiny_models
     h = [e["train_loss"] for e in s_extra["history"]]
     assert h[-1] < h[0] * 0.9, h
-    h = [e["train_loss"] for e in r_extra["history"]]  # SGD at the paper's rate: slower, but every epoch lower
+    h = [e["train_loss"] for e in r_extra["history"]]
     assert all(b < a for a, b in zip(h, h[1:])), h
     assert (d / "s.png").stat().st_size > 1000 and (d / "r.png").stat().st_size > 1000  # loss curves
 

@@ -56,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
         f"Data: `{info.get('command', '?').split('cli/__main__.py ')[-1]}` ({info.get('scenes', '?')} scenes, "
         f"{info.get('expressions', '?')} expressions, vocabulary {info.get('vocabulary_size', '?')} words).",
         f"Settings: config/training.yaml (S-LSTM: Adam lr {tcfg['slstm']['lr']}, batch {tcfg['slstm']['batch']} regions; "
-        f"R-LSTM: SGD lr {tcfg['rlstm']['lr']} momentum {tcfg['rlstm']['momentum']}, batch {tcfg['rlstm']['batch']}, "
+        f"R-LSTM: {tcfg['rlstm']['optimizer']} lr {tcfg['rlstm']['lr']}, batch {tcfg['rlstm']['batch']}, "
         f"margin {tcfg['rlstm']['margin']}). Seed {s_extra['seed']}.",
         "",
         "## Held-out figures (test splits, never used for training or tuning)",

@@ -135,7 +135,10 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     vfeats, vwhole = region_features(slstm, val_rs)
     vocab = Vocab.build([r.expression for _, r in items])
     model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"])
-    opt = torch.optim.SGD(model.parameters(), lr=cfg["lr"], momentum=cfg["momentum"])
+    if cfg["optimizer"] == "sgd":  # the paper's choice
+        opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
+    else:
+        opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
     state = Path(str(out) + ".state")
     if fresh and state.exists():
         state.unlink()
