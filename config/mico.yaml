@@ -1,5 +1,5 @@
 # Kinova MICO (m1n6s200) in simulation: limits, planning margins, grasping. Frames: "mico_base" = robot base.
-home_q: [1.11, 3.742, 1.053, 6.15, 0.524, -2.165]  # rest pose, folded to the robot's left and low (TCP at base (-0.05, 0.25, 0.10)) to hide little of the table from the camera (rad)
+home_q: [1.038, 4.012, 1.353, 6.141, 0.559, -0.676]  # rest pose, folded low behind-left of the base (TCP at base (-0.10, 0.30, 0.05)): hides no object from the camera (rad)
 max_velocity: [0.8, 0.8, 0.8, 1.2, 1.2, 1.2]      # joint velocity limits used for timing (rad/s)
 max_acceleration: [2.0, 2.0, 2.0, 3.0, 3.0, 3.0]  # joint acceleration limits used for timing (rad/s^2)
 limit_margin: 0.05                    # plan at (1 - margin) of the limits; toppra overshoots slightly between gridpoints
@@ -27,7 +27,7 @@ safe_height: 0.20                     # TCP height above the table for moves bet
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
 lift_height: 0.15                     # lift the object by this much after closing (m)
 top_tilts: [0.0, 0.35, 0.7]             # top grasps lean this much away from the robot when upright is out of reach (rad)
-grasp_depth: 0.05                     # top-down: TCP goes this far below the object's top (m)
+grasp_depth: 0.035                    # top-down: TCP goes this far below the object's top (m)
 min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
 low_object_height: 0.06               # objects lower than this are gripped with the fingertips just above their half height (m)
 side_grasp_min_height: 0.14           # objects taller than this are grasped from the side (m)
@@ -35,6 +35,7 @@ side_grasp_height_ratio: 0.45         # side grasp at this fraction of the objec
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
 max_grasp_width: 0.15                 # the open hand spans this much (m): wider objects are grasped by their rim
 rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
+preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)

@@ -184,10 +184,10 @@ class Executor:
         down = self._line(r.q, up1, T1[:3, 3], T1[:3, :3], phase) if up1[2] > T1[2, 3] + 1e-3 else [r.q]
         return self._timed(plan, phase, down)
 
-    def _gripper(self, close: bool) -> Trajectory:
+    def _gripper(self, close: bool, open_angle: Optional[float] = None) -> Trajectory:
         c = self.cfg
         now = np.asarray(self.arm.finger_positions(), float)
-        goal = float(c["finger_closed"] if close else c["finger_open"])
+        goal = float(c["finger_closed"] if close else (c["finger_open"] if open_angle is None else open_angle))
         T = float(c["close_time"])
         ts = np.linspace(0, T, 11)
         ramp = np.clip(ts / max(abs(goal - now.mean()) / float(c["finger_velocity"]), 1e-3), 0, 1)
@@ -202,9 +202,9 @@ class Executor:
                 return err
         return ""
 
-    def _run_gripper(self, close: bool, feedback: Feedback, cancelled: Cancelled) -> str:
+    def _run_gripper(self, close: bool, feedback: Feedback, cancelled: Cancelled, open_angle: Optional[float] = None) -> str:
         feedback("closing" if close else "opening")
-        return self.arm.execute(self._gripper(close), cancelled)
+        return self.arm.execute(self._gripper(close, open_angle), cancelled)
 
     # ---- actions ----------------------------------------------------------------------
     def plan_pick(self, est: ObjectEstimate) -> Tuple[Grasp, _Plan, _Plan]:
@@ -241,7 +241,7 @@ class Executor:
             return Result(False, str(e), planning_time=time.perf_counter() - t0)
         res = Result(False, "", g, est, time.perf_counter() - t0, approach.duration + lift.duration,
                      approach.baseline + lift.baseline)
-        err = self._run_gripper(False, feedback, cancelled) or self._run(approach, feedback, cancelled) \
+        err = self._run_gripper(False, feedback, cancelled, g.open_angle) or self._run(approach, feedback, cancelled) \
             or self._run_gripper(True, feedback, cancelled) or self._run(lift, feedback, cancelled)
         if err:
             res.message = err

@@ -37,6 +37,7 @@ class Grasp:
     pregrasp: np.ndarray     # (3,) TCP before the straight approach
     lift: np.ndarray         # (3,) TCP after lifting
     width: float             # object width between the fingers (m)
+    open_angle: float = 0.0  # proximal finger angle to pre-shape the hand to before the approach (rad; 0 = fully open)
 
     def rotation(self) -> np.ndarray:
         z, y = self.approach, self.closing
@@ -130,6 +131,21 @@ def _depth_limit(half_width: float) -> float:
     return reach - (half_width + 0.005 - U.FINGER_PIVOT[1] + U.FINGER_T / 2 / math.cos(tilt)) / math.tan(tilt)
 
 
+def preshape_angle(half_width: float, depth: float, margin: float) -> float:
+    """The largest proximal finger angle (least open hand) whose inner faces still pass `margin` outside an object of
+    this half-width at `depth` below its top: a narrower hand touches fewer neighbours."""
+    reach = U.TCP_Z - U.FINGER_PIVOT[2]
+    for q in np.linspace(U.FINGER_OPEN_ANGLE, 0.0, 41):  # q = closing from fully open
+        tilt = U.FINGER_OPEN_ANGLE - q
+        if tilt <= 0.05:
+            continue
+        face = U.FINGER_PIVOT[1] + (reach - depth) * math.tan(tilt) - U.FINGER_T / 2 / math.cos(tilt)
+        tip = U.FINGER_PIVOT[1] + (U.PROX_LEN + U.TIP_LEN) * math.sin(tilt) - U.FINGER_T / 2
+        if face >= half_width + margin and tip >= half_width + margin:
+            return float(q)
+    return 0.0
+
+
 def _tip_drop(half_width: float) -> float:
     """How far below the TCP the fingertips are when they touch an object of this half-width (m)."""
     reach = U.PROX_LEN + U.TIP_LEN
@@ -169,11 +185,12 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
         if h < float(cfg["low_object_height"]):  # low objects: fingertips meet them just above half height
             z = max(z, 0.55 * h + _tip_drop(width / 2))
         p = np.array([c[0], c[1], z])
+        opening = preshape_angle(width / 2, est.top - z, float(cfg["preshape_margin"]))
         for tilt in cfg["top_tilts"]:
             for yaw in (minor_yaw, minor_yaw + math.pi):
                 closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
                 out.append(Grasp("top", p, _tilted(down, closing, radial, float(tilt)), closing,
-                                 p - _tilted(down, closing, radial, float(tilt)) * pre, p + lift, width))
+                                 p - _tilted(down, closing, radial, float(tilt)) * pre, p + lift, width, opening))
     if out and out[-1].kind == "top":
         return out
     r = float(max(est.extents[:2])) / 2
