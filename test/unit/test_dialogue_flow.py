@@ -1,0 +1,145 @@
+"""Scripted dialogues against fake ground/arm calls: ambiguity solved by one correction, yes/no answers, silence,
+unknown words, cancel during a pick, put with and without an object in the hand."""
+import pytest
+
+from ingress_ros1.dialogue.manager import GroundAnswer
+
+from dialogue_helpers import BOXES, ambiguous, make, say
+
+
+def test_ambiguous_command_solved_with_one_correction():
+    w, m = make()
+    say(m, "pick up the red cup")
+    assert m.state == "waiting_for_answer"
+    assert w.said == ["Do you mean the red cup on the right?"]
+    assert w.arm == [("point", w.arm[0][1])] and w.arm[0][1].box == BOXES[0]  # pointed at the asked candidate
+    say(m, "no, the one on the left")
+    q = w.queries[-1]
+    assert q.expression == "the cup on the left"
+    assert q.excluded_idxs == [0] and q.candidate_idxs == [1] and q.boxes == BOXES and q.scene == "scene-1"
+    assert w.arm[-1][0] == "pick" and w.arm[-1][1].box == BOXES[1]
+    assert w.states == ["grounding", "asking", "waiting_for_answer", "grounding", "picking", "done"]
+    assert w.said[-1].startswith("I have the cup on the left")
+    assert len(w.queries) == 2
+
+
+@pytest.mark.parametrize("answer", ["yes", "Yeah.", "yep", "correct", "that one", "that's it"])
+def test_yes_picks_the_asked_candidate(answer):
+    w, m = make()
+    say(m, "pick up the red cup")
+    say(m, answer)
+    assert w.arm[-1][0] == "pick" and w.arm[-1][1].box == BOXES[0]
+    assert "OK, picking up the red cup on the right." in w.said
+    assert m.holding == "the red cup on the right"
+    assert len(w.queries) == 1
+
+
+@pytest.mark.parametrize("answer", ["no", "nope", "not that one", "wrong"])
+def test_no_moves_on_to_the_other_candidate(answer):
+    w, m = make(lambda q: ambiguous(q, candidates=(0, 1, 2)))
+    say(m, "pick up the cup")
+    say(m, answer)
+    assert w.queries[-1].excluded_idxs == [0] and w.queries[-1].candidate_idxs == [1, 2]
+    assert m.state == "waiting_for_answer" and w.said[-1] == "Do you mean box 1?"
+    assert w.arm[-1][0] == "point" and w.arm[-1][1].box == BOXES[1]
+    say(m, "no")
+    assert w.queries[-1].excluded_idxs == [0, 1]
+    assert w.arm[-1] [0] == "pick" and w.arm[-1][1].box == BOXES[2]
+
+
+def test_no_to_the_last_candidate_gives_up_cleanly():
+    def grounder(q):
+        return GroundAnswer(True, "", 0, True, [0], "Do you mean the cup?", 0, BOXES)
+    w, m = make(grounder)
+    say(m, "pick up the cup")
+    say(m, "no")
+    assert m.state == "error" and "describe it differently" in w.said[-1]
+    say(m, "pick up the cup")  # a new command works from error
+    assert m.state == "waiting_for_answer"
+
+
+def test_description_regrounds_among_the_candidates_without_rejecting():
+    w, m = make(lambda q: ambiguous(q, candidates=(0, 1, 2)))
+    say(m, "pick up the cup")
+    say(m, "the one on the left")
+    q = w.queries[-1]
+    assert q.expression == "the cup on the left" and q.excluded_idxs == [] and q.candidate_idxs == [0, 1, 2]
+    assert w.arm[-1][0] == "pick" and w.arm[-1][1].box == BOXES[2]
+
+
+def test_silence_reasks_once_then_resets():
+    w, m = make(answer_timeout_s=5.0)
+    say(m, "pick up the red cup")
+    w.t = 4.0
+    m.tick(); m.pump()
+    assert m.state == "waiting_for_answer" and len(w.said) == 1
+    w.t = 5.5
+    m.tick(); m.pump()
+    assert w.said[-1] == "Sorry, I did not hear you. Do you mean the red cup on the right?"
+    assert m.state == "waiting_for_answer"
+    w.t = 10.0
+    m.tick(); m.pump()
+    assert m.state == "waiting_for_answer"
+    w.t = 11.0
+    m.tick(); m.pump()
+    assert m.state == "idle" and "I did not hear an answer" in w.said[-1]
+    say(m, "yes")  # the question is gone
+    assert "I have not asked anything" in w.said[-1] and not any(k == "pick" for k, _ in w.arm)
+
+
+@pytest.mark.parametrize("text", ["blah blah", "", "   ", "what is the weather"])
+def test_unknown_words_or_nothing_get_a_clarifying_reply(text):
+    w, m = make()
+    say(m, text)
+    assert m.state == "idle" and w.said and ("did not understand" in w.said[-1] or "did not hear" in w.said[-1])
+    say(m, "pick up the red cup")
+    n = len(w.said)
+    say(m, text)
+    assert m.state == "waiting_for_answer" and len(w.said) == n + 1
+    assert "say yes or no" in w.said[-1] and w.said[-1].endswith("Do you mean the red cup on the right?")
+
+
+def test_cancel_during_pick_cancels_the_arm_and_ignores_its_late_result():
+    w, m = make(lambda q: GroundAnswer(True, "", 1, False, [1], "", -1, BOXES), auto_arm=False)
+    say(m, "pick up the bottle")
+    assert m.state == "picking"
+    say(m, "what are you doing")
+    assert m.state == "picking" and "Say stop to cancel" in w.said[-1]
+    say(m, "stop")
+    assert m.state == "idle" and w.cancels == 1 and w.said[-1] == "OK, I stopped."
+    w.finish_arm(False, "preempted")
+    m.pump()
+    assert m.state == "idle" and w.said[-1] == "OK, I stopped."
+
+
+def test_pick_timeout_cancels_and_reports():
+    w, m = make(lambda q: GroundAnswer(True, "", 1, False, [1], "", -1, BOXES), auto_arm=False, pick_timeout_s=30)
+    say(m, "pick up the bottle")
+    w.t = 31
+    m.tick(); m.pump()
+    assert m.state == "error" and w.cancels == 1 and "took too long" in w.said[-1]
+
+
+def test_put_needs_an_object_in_the_hand_and_pick_and_put_does_both():
+    w, m = make(lambda q: GroundAnswer(True, "", 2 if "plate" in q.expression else 1, False, [1], "", -1, BOXES))
+    say(m, "put it on the plate")
+    assert m.state == "idle" and "not holding anything" in w.said[-1]
+    say(m, "pick up the mug and put it next to the plate")
+    assert [k for k, _ in w.arm] == ["pick", "put"]
+    assert w.arm[1][1].box == BOXES[2] and w.arm[1][1].relation == "right"  # next_to_relation default
+    assert m.state == "done" and m.holding == "" and w.said[-1] == "Done: the mug is to the right of the plate."
+    say(m, "give me the mug")
+    assert m.holding == "the mug" and w.said[-1] == "Here is the mug."
+    say(m, "put it behind the plate")
+    assert w.arm[-1][1].relation == "behind" and m.holding == ""
+
+
+def test_grounding_failure_and_broken_answers_never_crash():
+    w, m = make(lambda q: GroundAnswer(False, "no recent image"))
+    say(m, "pick up the cup")
+    assert m.state == "error" and "could not find the cup (no recent image)" in w.said[-1]
+    w2, m2 = make(lambda q: GroundAnswer(True, "", 7, False, [7], "", -1, BOXES))  # index without a box
+    say(m2, "pick up the cup")
+    assert m2.state == "error" and w2.said[-1].startswith("Sorry, something went wrong")
+    say(m2, "start over")
+    assert m2.state == "idle"
