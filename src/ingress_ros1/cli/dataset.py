@@ -14,6 +14,7 @@ def add_parser(subs) -> str:
     p.add_argument("--seed", type=int, default=0, help="corpus seed (integer); decides layouts, splits and wording")
     p.add_argument("--out", required=True, help="output folder (manifest.jsonl, info.json, scenes/)")
     p.add_argument("--workers", type=int, default=1, help="rendering processes (each its own pybullet world)")
+    p.add_argument("--splits", default="", help="render only the scenes of these splits (comma-separated, e.g. testA,testB)")
     p.add_argument("--no-depth", action="store_true", help="do not write depth.npy (depth is null in the manifest)")
     p.add_argument("--from-refcoco", nargs=3, metavar=("REFS_PICKLE", "INSTANCES_JSON", "IMAGES_DIR"), default=None,
                    help="convert RefCOCO refs(unc).p + instances.json instead of rendering")
@@ -36,11 +37,16 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--scenes must be at least 1, got {args.scenes}")
     if args.workers < 1:
         raise InputError(f"--workers must be at least 1, got {args.workers}")
+    splits = [v.strip() for v in args.splits.split(",") if v.strip()]
+    from ..corpus.manifest import SPLITS
+    bad = [v for v in splits if v not in SPLITS]
+    if bad:
+        raise InputError(f"unknown split '{bad[0]}' (use {', '.join(SPLITS)})")
     out = writable_dir(args.out)
     from ..corpus.dataset import Job, build
     job = Job(str(out), int(args.seed), config.load("world"), config.load("corpus"), depth=not args.no_depth)
-    info = build(job, args.scenes, workers=min(args.workers, args.scenes))
-    print(f"wrote {out}/manifest.jsonl: {info['expressions']} expressions on {args.scenes} scenes in {info['seconds']} s "
+    info = build(job, args.scenes, workers=min(args.workers, args.scenes), splits=splits)
+    print(f"wrote {out}/manifest.jsonl: {info['expressions']} expressions on {info['scenes']} scenes in {info['seconds']} s "
           f"({', '.join(f'{k} {v}' for k, v in sorted(info['expressions_per_split'].items()))}; "
           f"{', '.join(f'{k} {v}' for k, v in info['expressions_per_kind'].items())}; "
           f"{info['vocabulary_size']} distinct words)")

@@ -95,10 +95,14 @@ def _render_scene(world, job: Job, index: int) -> SceneResult:
     return SceneResult(index, split, records, [e.template for e in exprs])
 
 
-def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: bool = True) -> Dict[str, Any]:
-    """Renders scenes 0..scenes-1 into job.out; the manifest's order does not depend on the number of workers."""
+def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: bool = True,
+          splits: Sequence[str] = ()) -> Dict[str, Any]:
+    """Renders scenes 0..scenes-1 into job.out (only those of `splits`, if given, e.g. a held-out test set);
+    the manifest's order does not depend on the number of workers."""
     out = Path(job.out)
-    chunks = [(job, list(range(s, min(s + chunk, scenes)))) for s in range(0, scenes, chunk)]
+    indices = [i for i in range(scenes) if not splits or split_of(i, job.seed, job.corpus_cfg["split_cycle"]) in splits]
+    chunks = [(job, indices[s:s + chunk]) for s in range(0, len(indices), chunk)]
+    scenes = len(indices)
     t0 = time.time()
     splits, kinds, tmpl, words = Counter(), Counter(), Counter(), set()
     scene_splits: Counter = Counter()
