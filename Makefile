@@ -20,5 +20,10 @@ models: setup
 	./ingress train rlstm --data $(CORPUS) --slstm models/slstm.pt --out models/rlstm.pt --fresh
 	./ingress model-report --data $(CORPUS) --out models/README.md
 
+# Grounding accuracy, disambiguation and latency (+ the arm's figures) into docs/BENCHMARKS.md.
+benchmarks: setup
+	./ingress benchmarks --out docs/BENCHMARKS.md
+	./ingress bench-pick --scenes 200 --json docs/figures/bench_pick.json
+
 clean:
 	rm -rf build .venv out

@@ -1,0 +1,59 @@
+"""`./ingress benchmarks`: the grounding figures of docs/BENCHMARKS.md (accuracy, disambiguation, latency)."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+
+def add_parser(subs) -> str:
+    p = subs.add_parser("benchmarks", help="run the grounding benchmarks and rewrite their part of docs/BENCHMARKS.md")
+    p.add_argument("--data", default="data/bench", help="benchmark set (rendered here first if missing)")
+    p.add_argument("--scenes", type=int, default=300, help="scene indices to draw the test splits from when rendering")
+    p.add_argument("--seed", type=int, default=2, help="benchmark set seed (the training corpus uses 1)")
+    p.add_argument("--out", default="docs/BENCHMARKS.md")
+    p.add_argument("--objects", default="5,10,20,50,100")
+    p.add_argument("--repeats", type=int, default=15)
+    return "benchmarks"
+
+
+def run(args: argparse.Namespace) -> int:
+    from .. import config
+    from ..corpus.dataset import Job, build
+    from ..evaluation import report
+    from ..evaluation.accuracy import evaluate, format_table
+    from ..evaluation.disambiguation import study
+    from ..evaluation.latency import offline, over_ros
+    from ..grounding.perspective import viewpoints_from_world
+    from ..grounding.pipeline import Grounder
+    data = Path(args.data)
+    render = f"./ingress dataset --scenes {args.scenes} --seed {args.seed} --splits testA,testB --out {data} --workers 2"
+    if not (data / "manifest.jsonl").exists():
+        print(f"[benchmarks] rendering the benchmark set: {render}")
+        data.mkdir(parents=True, exist_ok=True)
+        build(Job(str(data), args.seed, config.load("world"), config.load("corpus")), args.scenes, workers=2,
+              splits=["testA", "testB"])
+    g = Grounder()
+    views = viewpoints_from_world(config.load("world"))
+    acc = {}
+    for name, method, props in (("ingress (given boxes)", "ingress", "given"), ("s-ingress (given boxes)", "s-ingress", "given"),
+                                ("baseline (given boxes)", "baseline", "given"), ("ingress (auto proposals)", "ingress", "auto")):
+        acc[name] = evaluate(g, str(data), props, method, viewpoints=views)
+        print(format_table(acc[name]), flush=True)
+    dis = study(g, str(data))
+    print(f"[benchmarks] disambiguation: INGRESS {dis['ingress']['mean_questions']:.2f}, baseline "
+          f"{dis['baseline']['mean_questions']:.2f} questions", flush=True)
+    sizes = [int(v) for v in args.objects.split(",")]
+    lat = {"offline": offline(g, sizes, args.repeats), "ros": over_ros(sizes, args.repeats)}
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    report.plots(acc, dis, lat, out.parent / "figures")
+    commands = {"benchmark set": render, "accuracy": f"./ingress eval {data} --proposals given|auto --method ingress|s-ingress|baseline",
+                "disambiguation": f"./ingress disambig-sim {data}",
+                "latency": f"./ingress bench --objects {args.objects} --repeats {args.repeats}"}
+    report.write(out, report.section(acc, dis, lat, commands, str(data)))
+    (out.parent / "figures" / "benchmarks.json").write_text(json.dumps(
+        {"accuracy": {k: {kk: vv for kk, vv in v.items() if kk != "items"} for k, v in acc.items()},
+         "disambiguation": dis, "latency": lat}, indent=1))
+    print(f"[benchmarks] wrote {out} and {out.parent / 'figures'}")
+    return 0
