@@ -1,0 +1,212 @@
+"""The Echo Dot bridge's HTTP(S) endpoint, ROS-free: verifies each Alexa request, hands the user's words to
+`publish`, and answers with the robot's next lines (from a ReplyBox) within Alexa's ~8 s."""
+from __future__ import annotations
+
+import logging
+import ssl
+import threading
+import time
+from dataclasses import dataclass, field
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from typing import Callable, Dict, List, Optional, Tuple
+
+from .alexa import RequestVerifier, VerificationError, parse_json, speech_response
+
+log = logging.getLogger("ingress.echo_bridge")
+_DRAIN_LIMIT = 4 << 20  # an oversized body up to this size is read and dropped before the 413 (never kept)
+
+
+@dataclass
+class BridgeSettings:
+    """config/dialogue.yaml `bridge` section (without `verify`)."""
+    host: str = "127.0.0.1"
+    port: int = 8443
+    path: str = "/alexa"
+    max_body_bytes: int = 65536
+    reply_timeout_s: float = 6.5
+    settle_s: float = 0.4
+    stale_line_s: float = 120.0
+    certfile: str = ""
+    keyfile: str = ""
+    slot: str = "utterance"
+    intents: Dict[str, str] = field(default_factory=lambda: {"CommandIntent": ""})
+    builtin: Dict[str, str] = field(default_factory=lambda: {"AMAZON.YesIntent": "yes", "AMAZON.NoIntent": "no",
+                                                             "AMAZON.StopIntent": "stop",
+                                                             "AMAZON.CancelIntent": "cancel",
+                                                             "AMAZON.StartOverIntent": "start over"})
+    keep_open_states: List[str] = field(default_factory=lambda: ["grounding", "asking", "waiting_for_answer",
+                                                                 "picking", "placing"])
+    welcome: str = "Hello. What should I do?"
+    help: str = "Tell me what to pick up, for example: pick up the red cup."
+    one_moment: str = "One moment."
+    reprompt: str = "What should I do?"
+
+    @classmethod
+    def from_config(cls, d: dict) -> "BridgeSettings":
+        return cls(**{k: v for k, v in d.items() if k in cls.__dataclass_fields__})
+
+
+class ReplyBox:
+    """The robot's lines (from /ingress/say) and its latest dialogue state, shared between ROS and HTTP threads."""
+
+    def __init__(self, clock: Callable[[], float] = time.monotonic):
+        self.clock = clock
+        self._lines: List[Tuple[float, str]] = []
+        self.state = "idle"
+        self._cv = threading.Condition()
+
+    def push(self, line: str) -> None:
+        with self._cv:
+            self._lines.append((self.clock(), line))
+            self._cv.notify_all()
+
+    def set_state(self, state: str) -> None:
+        with self._cv:
+            self.state = state
+
+    def take_pending(self, max_age: float) -> List[str]:
+        """Lines nobody has heard yet (not older than max_age), removed from the box."""
+        with self._cv:
+            now = self.clock()
+            lines = [t for s, t in self._lines if now - s <= max_age]
+            self._lines.clear()
+            return lines
+
+    def wait(self, timeout: float, settle: float) -> List[str]:
+        """The next lines: waits up to `timeout` for one, then `settle` more for any that follow it."""
+        end = time.monotonic() + timeout
+        with self._cv:
+            while not self._lines and time.monotonic() < end:
+                self._cv.wait(end - time.monotonic())
+            if not self._lines:
+                return []
+            settle_end = min(end + settle, time.monotonic() + settle)
+            n = len(self._lines)
+            while time.monotonic() < settle_end:
+                self._cv.wait(settle_end - time.monotonic())
+                if len(self._lines) == n:
+                    break
+                n = len(self._lines)
+            lines = [t for _, t in self._lines]
+            self._lines.clear()
+            return lines
+
+
+class AlexaEndpoint:
+    """One request in, (HTTP status, JSON body) out. verifier=None is the development mode (no checks)."""
+
+    def __init__(self, settings: BridgeSettings, verifier: Optional[RequestVerifier],
+                 publish: Callable[[str], None], replies: ReplyBox):
+        self.cfg, self.verifier, self.publish, self.replies = settings, verifier, publish, replies
+
+    def handle(self, headers: Dict[str, str], body: bytes) -> Tuple[int, dict]:
+        try:
+            env = self.verifier.verify(headers, body) if self.verifier else parse_json(body)
+        except VerificationError as e:
+            log.warning("refused an Alexa request: %s", e)
+            return e.status, {"error": str(e)}
+        req = env["request"]
+        kind = req.get("type", "")
+        if kind == "SessionEndedRequest":
+            return 200, {"version": "1.0", "response": {}}
+        if kind == "LaunchRequest":
+            pending = self.replies.take_pending(self.cfg.stale_line_s)
+            return 200, self._speak(pending or [self.cfg.welcome], keep_open=True)
+        if kind != "IntentRequest":
+            return 200, self._speak([self.cfg.help], keep_open=True)
+        intent = req.get("intent") or {}
+        name = intent.get("name", "")
+        if name == "AMAZON.HelpIntent":
+            return 200, self._speak([self.cfg.help], keep_open=True)
+        if name in self.cfg.intents:
+            slot = (intent.get("slots") or {}).get(self.cfg.slot) or {}
+            text = f"{self.cfg.intents[name]} {slot.get('value') or ''}".strip()
+        elif name in self.cfg.builtin:
+            text = self.cfg.builtin[name]
+        else:  # FallbackIntent and anything else: let the dialogue manager give its clarifying reply
+            text = ""
+        pending = self.replies.take_pending(self.cfg.stale_line_s)
+        self.publish(text)
+        lines = self.replies.wait(self.cfg.reply_timeout_s, self.cfg.settle_s)
+        if not lines:
+            return 200, self._speak(pending + [self.cfg.one_moment], keep_open=True)
+        stop = name in ("AMAZON.StopIntent", "AMAZON.CancelIntent")
+        return 200, self._speak(pending + lines, keep_open=False if stop else None)
+
+    def _speak(self, lines: List[str], keep_open: Optional[bool]) -> dict:
+        text = " ".join(lines)
+        if keep_open is None:
+            keep_open = text.rstrip().endswith("?") or self.replies.state in self.cfg.keep_open_states
+        return speech_response(text, end_session=not keep_open, reprompt=self.cfg.reprompt if keep_open else "")
+
+
+class _Handler(BaseHTTPRequestHandler):
+    server: "BridgeServer"
+    protocol_version = "HTTP/1.1"
+
+    def log_message(self, fmt, *args):  # through logging, not stderr
+        log.debug("%s " + fmt, self.address_string(), *args)
+
+    def _send(self, status: int, body: dict) -> None:
+        import json
+        data = json.dumps(body).encode()
+        self.send_response(status)
+        self.send_header("Content-Type", "application/json;charset=UTF-8")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+    def _discard(self, n: int) -> None:
+        while n > 0:
+            chunk = self.rfile.read(min(n, 65536))
+            if not chunk:
+                return
+            n -= len(chunk)
+
+    def do_GET(self):
+        self._send(405, {"error": "POST only"})
+
+    def do_POST(self):
+        if self.path.split("?")[0] != self.server.cfg.path:
+            self.close_connection = True
+            return self._send(404, {"error": "not found"})
+        try:
+            n = int(self.headers.get("Content-Length", ""))
+        except ValueError:
+            self.close_connection = True
+            return self._send(411, {"error": "Content-Length required"})
+        if n < 0 or n > self.server.cfg.max_body_bytes:
+            self.close_connection = True
+            self._discard(min(n, _DRAIN_LIMIT))  # read and dropped in chunks, so the client sees the status
+            return self._send(413, {"error": f"body over {self.server.cfg.max_body_bytes} bytes"})
+        body = self.rfile.read(n)
+        status, reply = self.server.endpoint.handle(dict(self.headers.items()), body)
+        self._send(status, reply)
+
+
+class BridgeServer(ThreadingHTTPServer):
+    """The HTTP server (HTTPS when the settings name a certificate and key), served from a background thread."""
+    daemon_threads = True
+
+    def __init__(self, cfg: BridgeSettings, endpoint: AlexaEndpoint):
+        self.cfg, self.endpoint = cfg, endpoint
+        super().__init__((cfg.host, int(cfg.port)), _Handler)
+        if cfg.certfile:
+            ctx = ssl.SSLContext(ssl.PROTOCOL_TLS_SERVER)
+            ctx.load_cert_chain(cfg.certfile, cfg.keyfile or None)
+            self.socket = ctx.wrap_socket(self.socket, server_side=True)
+        self.thread: Optional[threading.Thread] = None
+
+    @property
+    def url(self) -> str:
+        scheme = "https" if self.cfg.certfile else "http"
+        return f"{scheme}://{self.server_address[0]}:{self.server_address[1]}{self.cfg.path}"
+
+    def start(self) -> "BridgeServer":
+        self.thread = threading.Thread(target=self.serve_forever, args=(0.05,), name="echo_bridge_http", daemon=True)
+        self.thread.start()
+        return self
+
+    def stop(self) -> None:
+        self.shutdown()
+        self.server_close()
