@@ -1,0 +1,144 @@
+"""dialogue_manager node: /ingress/utterance in, /ingress/say and /ingress/dialogue_state out; the DialogueManager's
+ground/point/pick/put calls go to /ingress/ground and the /mico/* actions on a camera snapshot taken per command."""
+from __future__ import annotations
+
+import logging
+import threading
+from dataclasses import dataclass
+from typing import Callable, Dict, Optional
+
+import actionlib
+import rospy
+from actionlib_msgs.msg import GoalStatus
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import String
+
+from .. import config
+from ..dialogue.manager import ArmTarget, DialogueIO, DialogueManager, GroundAnswer, GroundQuery, Outcome, Settings
+from ..errors import InputError
+
+
+@dataclass
+class Scene:
+    """The camera frames of one moment: every box of a task refers to `image`, every arm goal carries `depth`."""
+    image: Image
+    depth: Optional[Image]
+    info: Optional[CameraInfo]
+
+
+class _RosLogHandler(logging.Handler):
+    def emit(self, record):
+        (rospy.logwarn if record.levelno >= logging.WARNING else rospy.loginfo)("%s", self.format(record))
+
+
+class DialogueNode:
+    def __init__(self):
+        self.cfg = config.load("dialogue", overrides=rospy.get_param("~", {}))
+        t, m = self.cfg["topics"], self.cfg["manager"]
+        self.wait_s, self.max_age = float(m["server_wait_s"]), float(m["max_frame_age_s"])
+        self.method = str(m.get("method") or "")
+        self.lock = threading.Lock()
+        self.latest: Dict[str, object] = {"image": None, "depth": None, "info": None}
+        for key, topic, typ in (("image", t["image"], Image), ("depth", t["depth"], Image),
+                                ("info", t["camera_info"], CameraInfo)):
+            rospy.Subscriber(topic, typ, self._keep(key), queue_size=1, buff_size=2 ** 24)
+        self.pub_say = rospy.Publisher(t["say"], String, queue_size=20)
+        self.pub_state = rospy.Publisher(t["state"], String, queue_size=5, latch=True)
+        from ingress_ros1.msg import PickUpAction, PointAtAction, PutItAction
+        from ingress_ros1.srv import Ground
+        self.ground_srv = rospy.ServiceProxy("/ingress/ground", Ground)
+        self.clients = {"point": actionlib.SimpleActionClient("/mico/point_at", PointAtAction),
+                        "pick": actionlib.SimpleActionClient("/mico/pick_up", PickUpAction),
+                        "put": actionlib.SimpleActionClient("/mico/put_it", PutItAction)}
+        self.active: Optional[str] = None
+        io = DialogueIO(say=self._say, publish_state=lambda s: self.pub_state.publish(String(s)),
+                        snapshot=self._snapshot, ground=self._ground, point=self._arm("point"),
+                        pick=self._arm("pick"), put=self._arm("put"), cancel_arm=self._cancel,
+                        now=lambda: rospy.get_time())
+        self.manager = DialogueManager(io, Settings.from_config(m))
+        self.pub_state.publish(String("idle"))
+        rospy.Subscriber(t["utterance"], String, lambda msg: self.manager.post_utterance(msg.data), queue_size=20)
+        self.tick_s = float(m["tick_s"])
+        rospy.loginfo("dialogue_manager: listening on %s", t["utterance"])
+
+    def _keep(self, key):
+        def cb(msg):
+            with self.lock:
+                self.latest[key] = msg
+        return cb
+
+    def _say(self, text: str) -> None:
+        rospy.loginfo("robot says: %s", text)
+        self.pub_say.publish(String(text))
+
+    def _snapshot(self) -> Scene:
+        with self.lock:
+            img, depth, info = self.latest["image"], self.latest["depth"], self.latest["info"]
+        if img is None:
+            raise InputError(f"no camera image has arrived on {self.cfg['topics']['image']}")
+        if img.header.stamp.to_sec() > 0 and (rospy.Time.now() - img.header.stamp).to_sec() > self.max_age:
+            raise InputError("the latest camera image is too old")
+        return Scene(img, depth, info)
+
+    # ---- grounding: a blocking service call in its own thread, the answer posted back ---------------------
+    def _ground(self, q: GroundQuery, done: Callable[[GroundAnswer], None]) -> None:
+        threading.Thread(target=self._ground_call, args=(q, done), daemon=True).start()
+
+    def _ground_call(self, q: GroundQuery, done) -> None:
+        from ingress_ros1.srv import GroundRequest
+        s: Scene = q.scene
+        req = GroundRequest(image=s.image, expression=q.expression, method=self.method,
+                            boxes=[float(v) for b in (q.boxes or []) for v in b],
+                            candidate_idxs=list(q.candidate_idxs), excluded_idxs=list(q.excluded_idxs))
+        if s.depth is not None:
+            req.depth = s.depth
+        if s.info is not None:
+            req.camera_info = s.info
+        try:
+            self.ground_srv.wait_for_service(self.wait_s)
+            r = self.ground_srv(req)
+        except (rospy.ROSException, rospy.ServiceException) as e:
+            return done(GroundAnswer(False, f"the grounding service is not available ({e})"))
+        flat = list(r.boxes)
+        boxes = [flat[i:i + 4] for i in range(0, len(flat) - 3, 4)]
+        done(GroundAnswer(r.success, r.message, r.referred_idx, r.is_ambiguous, list(r.candidate_idxs), r.question,
+                          r.question_idx, boxes))
+
+    # ---- arm: actionlib goals, results posted back from actionlib's done callback ---------------------------------
+    def _arm(self, kind: str):
+        def start(target: ArmTarget, done: Callable[[Outcome], None]) -> None:
+            from ingress_ros1.msg import PickUpGoal, PointAtGoal, PutItGoal
+            client = self.clients[kind]
+            if not client.wait_for_server(rospy.Duration(self.wait_s)):
+                return done(Outcome(False, f"the arm's {kind} action is not available"))
+            s: Scene = target.scene
+            box = [int(round(v)) for v in target.box]
+            extra = {"depth": s.depth} if s.depth is not None else {}
+            if s.info is not None:
+                extra["camera_info"] = s.info
+            goal = {"point": lambda: PointAtGoal(box=box, **extra), "pick": lambda: PickUpGoal(box=box, **extra),
+                    "put": lambda: PutItGoal(box=box, relation=target.relation, **extra)}[kind]()
+
+            def finished(status, result):
+                ok = status == GoalStatus.SUCCEEDED and result is not None and result.success
+                msg = (result.message if result is not None else "") or GoalStatus.to_string(status).lower()
+                done(Outcome(ok, msg))
+            self.active = kind
+            client.send_goal(goal, done_cb=finished)
+        return start
+
+    def _cancel(self) -> None:
+        for kind, client in self.clients.items():
+            if client.gh is not None and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
+                rospy.loginfo("dialogue_manager: cancelling the %s goal", kind)
+                client.cancel_goal()
+
+    def spin(self) -> None:
+        self.manager.run(rospy.is_shutdown, self.tick_s)
+
+
+def main() -> None:
+    rospy.init_node("dialogue_manager")
+    logging.getLogger("ingress.dialogue").addHandler(_RosLogHandler())
+    logging.getLogger("ingress.dialogue").setLevel(logging.INFO)
+    DialogueNode().spin()

@@ -1,0 +1,51 @@
+"""echo_bridge node: the Alexa custom-skill endpoint (see ingress_ros1.dialogue.alexa_server) on ROS topics:
+the user's words go to /ingress/utterance, the robot's /ingress/say lines come back as outputSpeech."""
+from __future__ import annotations
+
+import logging
+
+import rospy
+from std_msgs.msg import String
+
+from .. import config
+from ..dialogue.alexa import RequestVerifier, VerifierSettings
+from ..dialogue.alexa_server import AlexaEndpoint, BridgeServer, BridgeSettings, ReplyBox
+
+
+class _RosLogHandler(logging.Handler):
+    def emit(self, record):
+        (rospy.logwarn if record.levelno >= logging.WARNING else rospy.logdebug)("%s", self.format(record))
+
+
+def _verifier(cfg: dict):
+    if cfg.get("insecure_no_verify"):
+        for _ in range(3):
+            rospy.logerr("echo_bridge: REQUEST VERIFICATION IS OFF (insecure_no_verify): anyone who can reach "
+                         "this port can command the robot. Development only.")
+        return None
+    v = VerifierSettings.from_config(cfg.get("verify") or {})
+    if not v.application_ids:
+        rospy.logwarn("echo_bridge: bridge/verify/application_ids is empty: every request will be refused")
+    return RequestVerifier(v)
+
+
+def main() -> None:
+    rospy.init_node("echo_bridge")
+    logging.getLogger("ingress.echo_bridge").addHandler(_RosLogHandler())
+    cfg = config.load("dialogue", overrides=rospy.get_param("~", {}))
+    topics, b = cfg["topics"], cfg["bridge"]
+    settings = BridgeSettings.from_config(b)
+    replies = ReplyBox()
+    pub = rospy.Publisher(topics["utterance"], String, queue_size=10)
+    rospy.Subscriber(topics["say"], String, lambda m: replies.push(m.data), queue_size=20)
+    rospy.Subscriber(topics["state"], String, lambda m: replies.set_state(m.data), queue_size=5)
+    try:
+        server = BridgeServer(settings, AlexaEndpoint(settings, _verifier(b), lambda t: pub.publish(String(t)),
+                                                      replies))
+    except (OSError, ValueError) as e:
+        rospy.logfatal("echo_bridge: cannot serve on %s:%s: %s", settings.host, settings.port, e)
+        raise SystemExit(2)
+    server.start()
+    rospy.loginfo("echo_bridge: Alexa endpoint at %s", server.url)
+    rospy.on_shutdown(server.stop)
+    rospy.spin()

@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""rostest: dialogue_manager with scripted fakes of /ingress/ground and the /mico/* actions, over the real topics."""
+import threading
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header, String
+
+from ingress_ros1.msg import PickUpAction, PickUpResult, PointAtAction, PointAtResult, PutItAction, PutItResult
+from ingress_ros1.srv import Ground, GroundResponse
+
+BOXES = [[10, 10, 50, 60], [100, 10, 150, 60], [200, 10, 250, 60]]
+FLAT = [float(v) for b in BOXES for v in b]
+
+
+class Fakes:
+    """The grounding service and arm action servers, recording what the dialogue manager asked for."""
+
+    def __init__(self):
+        self.ground_reqs, self.goals, self.preempted = [], [], []
+        rospy.Service("/ingress/ground", Ground, self.ground)
+        self.servers = [actionlib.SimpleActionServer(name, typ, execute_cb=self._exec(name, res), auto_start=False)
+                        for name, typ, res in (("/mico/point_at", PointAtAction, PointAtResult),
+                                               ("/mico/pick_up", PickUpAction, PickUpResult),
+                                               ("/mico/put_it", PutItAction, PutItResult))]
+        for s in self.servers:
+            s.start()
+
+    def ground(self, req):
+        self.ground_reqs.append(req)
+        cands = [c for c in (list(req.candidate_idxs) or [0, 1]) if c not in req.excluded_idxs]
+        if "bottle" in req.expression:
+            return GroundResponse(success=True, referred_idx=2, candidate_idxs=[2], question_idx=-1, boxes=FLAT)
+        if "left" in req.expression and cands:
+            return GroundResponse(success=True, referred_idx=cands[-1], candidate_idxs=cands[-1:], question_idx=-1,
+                                  boxes=FLAT)
+        return GroundResponse(success=True, referred_idx=0, is_ambiguous=True, candidate_idxs=[0, 1],
+                              question="Do you mean the red cup on the right?", question_idx=0, boxes=FLAT)
+
+    def _exec(self, name, result_type):
+        def run(goal):
+            self.goals.append((name, list(goal.box)))
+            server = next(s for s in self.servers if s.action_server.ns == name)
+            slow = name == "/mico/pick_up" and list(goal.box) == BOXES[2]  # the bottle: a long pick, to be stopped
+            end = time.monotonic() + (30.0 if slow else 0.3)
+            while time.monotonic() < end and not rospy.is_shutdown():
+                if server.is_preempt_requested():
+                    self.preempted.append(name)
+                    server.set_preempted(result_type(success=False, message="preempted"))
+                    return
+                time.sleep(0.02)
+            server.set_succeeded(result_type(success=True, message=""))
+        return run
+
+
+class DialogueRos(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_dialogue_manager")
+        cls.fakes = Fakes()
+        cls.said, cls.states, cls.cv = [], [], threading.Condition()
+        rospy.Subscriber("/ingress/say", String, cls._on("said"))
+        rospy.Subscriber("/ingress/dialogue_state", String, cls._on("states"))
+        cls.pub = rospy.Publisher("/ingress/utterance", String, queue_size=5)
+        cams = [rospy.Publisher(t, m, queue_size=1) for t, m in (("/kinect2/qhd/image_color_rect", Image),
+                                                                 ("/kinect2/qhd/image_depth_rect", Image),
+                                                                 ("/kinect2/qhd/camera_info", CameraInfo))]
+
+        def frames(_):
+            h = Header(stamp=rospy.Time.now(), frame_id="kinect2_rgb_optical_frame")
+            cams[0].publish(Image(header=h, width=4, height=2, encoding="rgb8", step=12, data=bytes(24)))
+            cams[1].publish(Image(header=h, width=4, height=2, encoding="32FC1", step=16, data=bytes(32)))
+            cams[2].publish(CameraInfo(header=h, width=4, height=2))
+        cls.timer = rospy.Timer(rospy.Duration(0.2), frames)
+        end = time.monotonic() + 30
+        while (cls.pub.get_num_connections() == 0 or not cls.states) and time.monotonic() < end:
+            time.sleep(0.1)
+        assert cls.pub.get_num_connections() > 0, "dialogue_manager does not listen on /ingress/utterance"
+        time.sleep(0.5)  # a camera frame reaches it
+
+    @classmethod
+    def _on(cls, attr):
+        def cb(msg):
+            with cls.cv:
+                getattr(cls, attr).append(msg.data)
+                cls.cv.notify_all()
+        return cb
+
+    def wait(self, pred, timeout=10.0, what=""):
+        end = time.monotonic() + timeout
+        with self.cv:
+            while not pred() and time.monotonic() < end:
+                self.cv.wait(0.1)
+        self.assertTrue(pred(), f"timed out waiting for {what}; said={self.said} states={self.states}")
+
+    def test_1_stop_preempts_the_pick(self):
+        n = len(self.said)
+        self.pub.publish(String("pick up the bottle"))
+        self.wait(lambda: self.states and self.states[-1] == "picking", what="picking")
+        self.wait(lambda: ("/mico/pick_up", BOXES[2]) in self.fakes.goals, what="the pick goal")
+        t0 = time.monotonic()
+        self.pub.publish(String("stop"))
+        self.wait(lambda: "/mico/pick_up" in self.fakes.preempted, timeout=5, what="the pick preempted")
+        self.assertLess(time.monotonic() - t0, 5.0)
+        self.wait(lambda: self.states[-1] == "idle" and "OK, I stopped." in self.said[n:], what="idle")
+
+    def test_2_ambiguous_command_solved_with_one_correction(self):
+        g0 = len(self.fakes.ground_reqs)
+        self.pub.publish(String("pick up the red cup"))
+        self.wait(lambda: "Do you mean the red cup on the right?" in self.said, what="the question")
+        self.wait(lambda: ("/mico/point_at", BOXES[0]) in self.fakes.goals, what="pointing at candidate 0")
+        self.wait(lambda: self.states[-1] == "waiting_for_answer", what="waiting_for_answer")
+        self.pub.publish(String("no, the one on the left"))
+        self.wait(lambda: ("/mico/pick_up", BOXES[1]) in self.fakes.goals, what="the pick of candidate 1")
+        first, second = self.fakes.ground_reqs[g0:g0 + 2]
+        self.assertEqual(first.expression, "the red cup")
+        self.assertEqual((second.expression, list(second.excluded_idxs), list(second.candidate_idxs)),
+                         ("the cup on the left", [0], [1]))
+        self.assertEqual(list(second.boxes), FLAT)  # the same boxes, on the same snapshot
+        self.assertEqual(second.image.header.stamp, first.image.header.stamp)
+        self.assertEqual(first.depth.encoding, "32FC1")
+        self.wait(lambda: self.states[-1] == "done", what="done")
+        self.assertIn("OK, picking up the cup on the left.", self.said)
+        self.assertEqual(len(self.fakes.ground_reqs), g0 + 2)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("ingress_ros1", "test_dialogue_manager", DialogueRos)
