@@ -1,5 +1,7 @@
 #!/usr/bin/python3
 """rostest: dialogue_manager with scripted fakes of /ingress/ground and the /mico/* actions, over the real topics."""
+import http.client
+import json
 import threading
 import time
 import unittest
@@ -33,6 +35,8 @@ class Fakes:
     def ground(self, req):
         self.ground_reqs.append(req)
         cands = [c for c in (list(req.candidate_idxs) or [0, 1]) if c not in req.excluded_idxs]
+        if "plate" in req.expression:
+            return GroundResponse(success=True, referred_idx=0, candidate_idxs=[0], question_idx=-1, boxes=FLAT)
         if "bottle" in req.expression:
             return GroundResponse(success=True, referred_idx=2, candidate_idxs=[2], question_idx=-1, boxes=FLAT)
         if "left" in req.expression and cands:
@@ -126,6 +130,30 @@ class DialogueRos(unittest.TestCase):
         self.wait(lambda: self.states[-1] == "done", what="done")
         self.assertIn("OK, picking up the cup on the left.", self.said)
         self.assertEqual(len(self.fakes.ground_reqs), g0 + 2)
+        self.wait(lambda: "I have the cup on the left. Where should I put it?" in self.said, what="the pick report")
+
+    def test_3_alexa_request_through_the_bridge(self):
+        def post(text):
+            body = json.dumps({"version": "1.0", "request": {
+                "type": "IntentRequest", "timestamp": "2024-01-01T00:00:00Z",
+                "intent": {"name": "CommandIntent", "slots": {"utterance": {"name": "utterance", "value": text}}}}})
+            end = time.monotonic() + 20
+            while True:
+                try:
+                    c = http.client.HTTPConnection("127.0.0.1", 18443, timeout=15)
+                    c.request("POST", "/alexa", body=body, headers={"Content-Type": "application/json"})
+                    r = c.getresponse()
+                    return r.status, json.loads(r.read())
+                except ConnectionRefusedError:
+                    if time.monotonic() > end:
+                        raise
+                    time.sleep(0.2)
+        time.sleep(0.5)  # the typed dialogue's last line has reached the bridge (it must not be replayed)
+        status, reply = post("put it on the plate")  # holding the cup from test 2: a put through the fakes
+        self.assertEqual(status, 200, reply)
+        text = reply["response"]["outputSpeech"]["text"]
+        self.assertTrue(text.startswith("OK, putting the cup on the left on the plate."), text)  # not typed lines
+        self.wait(lambda: ("/mico/put_it", BOXES[0]) in self.fakes.goals, what="the put goal")
 
 
 if __name__ == "__main__":

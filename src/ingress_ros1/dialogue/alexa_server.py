@@ -53,6 +53,7 @@ class ReplyBox:
         self.clock = clock
         self._lines: List[Tuple[float, str]] = []
         self.state = "idle"
+        self.answered_at: Optional[float] = None   # when the bridge last answered Alexa (None: never)
         self._cv = threading.Condition()
 
     def push(self, line: str) -> None:
@@ -64,11 +65,16 @@ class ReplyBox:
         with self._cv:
             self.state = state
 
-    def take_pending(self, max_age: float) -> List[str]:
-        """Lines nobody has heard yet (not older than max_age), removed from the box."""
+    def mark_answered(self) -> None:
         with self._cv:
-            now = self.clock()
-            lines = [t for s, t in self._lines if now - s <= max_age]
+            self.answered_at = self.clock()
+
+    def take_pending(self, max_age: float) -> List[str]:
+        """Lines said since the last answer to Alexa (not older than max_age), removed from the box; lines of a
+        typed conversation (no Alexa answer before them) are dropped."""
+        with self._cv:
+            now, since = self.clock(), self.answered_at
+            lines = [t for s, t in self._lines if since is not None and s >= since and now - s <= max_age]
             self._lines.clear()
             return lines
 
@@ -134,6 +140,7 @@ class AlexaEndpoint:
         return 200, self._speak(pending + lines, keep_open=False if stop else None)
 
     def _speak(self, lines: List[str], keep_open: Optional[bool]) -> dict:
+        self.replies.mark_answered()
         text = " ".join(lines)
         if keep_open is None:
             keep_open = text.rstrip().endswith("?") or self.replies.state in self.cfg.keep_open_states
