@@ -2,6 +2,8 @@
 """rostest: dialogue_manager with scripted fakes of /ingress/ground and the /mico/* actions, over the real topics."""
 import http.client
 import json
+import subprocess
+import sys
 import threading
 import time
 import unittest
@@ -75,6 +77,8 @@ class DialogueRos(unittest.TestCase):
                                                                  ("/kinect2/qhd/camera_info", CameraInfo))]
 
         def frames(_):
+            if rospy.is_shutdown():
+                return
             h = Header(stamp=rospy.Time.now(), frame_id="kinect2_rgb_optical_frame")
             cams[0].publish(Image(header=h, width=4, height=2, encoding="rgb8", step=12, data=bytes(24)))
             cams[1].publish(Image(header=h, width=4, height=2, encoding="32FC1", step=16, data=bytes(32)))
@@ -85,6 +89,10 @@ class DialogueRos(unittest.TestCase):
             time.sleep(0.1)
         assert cls.pub.get_num_connections() > 0, "dialogue_manager does not listen on /ingress/utterance"
         time.sleep(0.5)  # a camera frame reaches it
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.timer.shutdown()
 
     @classmethod
     def _on(cls, attr):
@@ -154,6 +162,17 @@ class DialogueRos(unittest.TestCase):
         text = reply["response"]["outputSpeech"]["text"]
         self.assertTrue(text.startswith("OK, putting the cup on the left on the plate."), text)  # not typed lines
         self.wait(lambda: ("/mico/put_it", BOXES[0]) in self.fakes.goals, what="the put goal")
+
+    def test_4_cli_say_and_chat_use_the_topics(self):
+        root = __import__("pathlib").Path(__file__).resolve().parents[2]
+        cli = [sys.executable, "-m", "ingress_ros1.cli"]
+        out = subprocess.run(cli + ["say", "start", "over"], cwd=root, capture_output=True, text=True, timeout=40)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn("robot: OK, let's start over. What should I do?", out.stdout)
+        out = subprocess.run(cli + ["chat", "--states", "--linger", "1.5"], cwd=root, input="blah blah\n",
+                             capture_output=True, text=True, timeout=40)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.assertIn('robot: Sorry, I did not understand "blah blah"', out.stdout)
 
 
 if __name__ == "__main__":

@@ -51,7 +51,7 @@ class DialogueNode:
                         "pick": actionlib.SimpleActionClient("/mico/pick_up", PickUpAction),
                         "put": actionlib.SimpleActionClient("/mico/put_it", PutItAction)}
         self.active: Optional[str] = None
-        io = DialogueIO(say=self._say, publish_state=lambda s: self.pub_state.publish(String(s)),
+        io = DialogueIO(say=self._say, publish_state=lambda s: self._publish(self.pub_state, s),
                         snapshot=self._snapshot, ground=self._ground, point=self._arm("point"),
                         pick=self._arm("pick"), put=self._arm("put"), cancel_arm=self._cancel,
                         now=lambda: rospy.get_time())
@@ -69,7 +69,14 @@ class DialogueNode:
 
     def _say(self, text: str) -> None:
         rospy.loginfo("robot says: %s", text)
-        self.pub_say.publish(String(text))
+        self._publish(self.pub_say, text)
+
+    @staticmethod
+    def _publish(pub, text: str) -> None:
+        try:
+            pub.publish(String(text))
+        except rospy.ROSException:  # shutting down: the topic is closed
+            pass
 
     def _snapshot(self) -> Scene:
         with self.lock:

@@ -29,6 +29,15 @@ def _verifier(cfg: dict):
     return RequestVerifier(v)
 
 
+def _publisher(pub):
+    def publish(text: str) -> None:
+        try:
+            pub.publish(String(text))
+        except rospy.ROSException:  # shutting down: the topic is closed
+            pass
+    return publish
+
+
 def main() -> None:
     rospy.init_node("echo_bridge")
     logging.getLogger("ingress.echo_bridge").addHandler(_RosLogHandler())
@@ -40,8 +49,7 @@ def main() -> None:
     rospy.Subscriber(topics["say"], String, lambda m: replies.push(m.data), queue_size=20)
     rospy.Subscriber(topics["state"], String, lambda m: replies.set_state(m.data), queue_size=5)
     try:
-        server = BridgeServer(settings, AlexaEndpoint(settings, _verifier(b), lambda t: pub.publish(String(t)),
-                                                      replies))
+        server = BridgeServer(settings, AlexaEndpoint(settings, _verifier(b), _publisher(pub), replies))
     except (OSError, ValueError) as e:
         rospy.logfatal("echo_bridge: cannot serve on %s:%s: %s", settings.host, settings.port, e)
         raise SystemExit(2)
