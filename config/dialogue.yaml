@@ -29,11 +29,12 @@ bridge:
   certfile: ""                         # PEM certificate: HTTPS when set (with keyfile)
   keyfile: ""                          # PEM private key for certfile
   slot: utterance                      # the free-text (AMAZON.SearchQuery) slot of the intents below
-  intents:                             # intent name -> words put in front of the slot value before publishing
+  intents:                             # intent name -> words put in front of its slot value (config/alexa/interaction_model.json)
     CommandIntent: ""
     PickIntent: "pick up"
     GiveIntent: "give me"
-    PutIntent: "put it"
+    PutIntent: "put"
+    PlaceIntent: "place"
     CorrectionIntent: "no,"
     DescribeIntent: "the"
   keep_open_states: [grounding, asking, waiting_for_answer, picking, placing]  # keep the Alexa session open here
