@@ -43,6 +43,17 @@ class CaptionLSTM(nn.Module):
         """The sequence of word-probability vectors S_i: (B, T, V)."""
         return torch.softmax(self.logits(cond, inputs), -1)
 
+    def expression_cel(self, cond: torch.Tensor, ids: List[int], bos: int) -> torch.Tensor:
+        """CEL of one encoded expression against every conditioning row: (B,), one batched pass."""
+        inp, tgt = pad_batch([ids], bos)
+        n = cond.shape[0]
+        return self.nll(cond, inp.expand(n, -1), tgt.expand(n, -1))
+
+    def describe(self, cond: torch.Tensor, vocab, beam: int = 1) -> List[str]:
+        """The most likely expression per conditioning row (greedy, batched; or beam search)."""
+        ids = self.greedy(cond, vocab.bos, vocab.eos) if beam <= 1 else self.beam(cond, vocab.bos, vocab.eos, beam)
+        return [vocab.decode(s) for s in ids]
+
     @torch.no_grad()
     def greedy(self, cond: torch.Tensor, bos: int, eos: int, max_len: int = MAX_LEN) -> List[List[int]]:
         """Most likely word sequence per sample, decoded for the whole batch at once."""

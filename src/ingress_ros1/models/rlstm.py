@@ -6,7 +6,7 @@ from typing import List
 import torch
 from torch import nn
 
-from .caption_lstm import CaptionLSTM, pad_batch
+from .caption_lstm import CaptionLSTM
 from .pair_features import SPATIAL_DIM
 from .vocab import Vocab
 
@@ -25,11 +25,7 @@ class RLSTM(nn.Module):
 
     def cel(self, cond: torch.Tensor, expression: str) -> torch.Tensor:
         """Average cross-entropy of one expression for every pair: (P,), one batched forward pass."""
-        inp, tgt = pad_batch([self.vocab.encode(expression)], self.vocab.bos)
-        n = cond.shape[0]
-        return self.lm.nll(cond, inp.expand(n, -1), tgt.expand(n, -1))
+        return self.lm.expression_cel(cond, self.vocab.encode(expression), self.vocab.bos)
 
     def captions(self, cond: torch.Tensor, beam: int = 1) -> List[str]:
-        ids = self.lm.greedy(cond, self.vocab.bos, self.vocab.eos) if beam <= 1 else \
-            self.lm.beam(cond, self.vocab.bos, self.vocab.eos, beam)
-        return [self.vocab.decode(s) for s in ids]
+        return self.lm.describe(cond, self.vocab, beam)

@@ -6,7 +6,7 @@ from typing import List
 import torch
 from torch import nn
 
-from .caption_lstm import CaptionLSTM, pad_batch
+from .caption_lstm import CaptionLSTM
 from .encoder import RegionEncoder
 from .vocab import Vocab
 
@@ -23,11 +23,7 @@ class SLSTM(nn.Module):
 
     def cel(self, feats: torch.Tensor, expression: str) -> torch.Tensor:
         """Average cross-entropy of one expression against every region: (N,), one batched forward pass."""
-        inp, tgt = pad_batch([self.vocab.encode(expression)], self.vocab.bos)
-        n = feats.shape[0]
-        return self.lm.nll(feats, inp.expand(n, -1), tgt.expand(n, -1))
+        return self.lm.expression_cel(feats, self.vocab.encode(expression), self.vocab.bos)
 
     def captions(self, feats: torch.Tensor, beam: int = 1) -> List[str]:
-        ids = self.lm.greedy(feats, self.vocab.bos, self.vocab.eos) if beam <= 1 else \
-            self.lm.beam(feats, self.vocab.bos, self.vocab.eos, beam)
-        return [self.vocab.decode(s) for s in ids]
+        return self.lm.describe(feats, self.vocab, beam)

@@ -17,6 +17,14 @@ def seed_everything(seed: int) -> None:
     torch.manual_seed(seed)
 
 
+def step(model, opt, loss) -> None:
+    """One optimiser step with gradient clipping (both networks train this way)."""
+    opt.zero_grad()
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+    opt.step()
+
+
 def save_state(path: Path, model, opt, epoch: int, history: List[Dict[str, float]], extra: Dict[str, Any]) -> None:
     tmp = Path(str(path) + ".tmp")
     torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch, "history": history,

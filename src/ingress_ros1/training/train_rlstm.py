@@ -108,10 +108,7 @@ def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=T
             nll = model.lm.nll(cond, inp[bags.item], tgt[bags.item])
             loss = mil_loss(nll, bags, len(chunk), cfg["margin"], cfg["neg_weight"])
         if opt:
-            opt.zero_grad()
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
-            opt.step()
+            loop.step(model, opt, loss)
         total += loss.item() * len(chunk)
         n += len(chunk)
         bar.set_postfix(loss=f"{total / n:.3f}")

@@ -58,10 +58,7 @@ def _epoch_loss(model: SLSTM, rs: RegionSet, ex, cfg, rng, opt=None, progress=Tr
         with torch.set_grad_enabled(opt is not None):
             loss = model.lm.nll(model.features(crops, geom)[owner], inp, tgt).mean()
         if opt:
-            opt.zero_grad()
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
-            opt.step()
+            loop.step(model, opt, loss)
         total += loss.item() * len(owner)
         n += len(owner)
         bar.set_postfix(loss=f"{total / n:.3f}")
