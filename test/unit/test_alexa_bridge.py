@@ -271,3 +271,33 @@ def test_development_mode_skips_verification_only_when_asked(pki, cert_server):
         assert b.published == ["pick up the red cup"]
     finally:
         b.server.stop()
+
+
+def test_https_with_a_certificate_and_key_and_loopback_by_default(pki, cert_server, tmp_path):
+    from ingress_ros1 import config
+    import ssl
+    assert BridgeSettings().host == "127.0.0.1" and config.load("dialogue")["bridge"]["host"] == "127.0.0.1"
+    assert config.load("dialogue")["bridge"]["insecure_no_verify"] is False
+    key = _key()
+    cert = (x509.CertificateBuilder().subject_name(x509.Name([x509.NameAttribute(NameOID.COMMON_NAME, "localhost")]))
+            .issuer_name(x509.Name([x509.NameAttribute(NameOID.COMMON_NAME, "localhost")]))
+            .public_key(key.public_key()).serial_number(1).not_valid_before(NOW - dt.timedelta(days=1))
+            .not_valid_after(NOW + dt.timedelta(days=1))
+            .add_extension(x509.SubjectAlternativeName([x509.IPAddress(__import__("ipaddress").ip_address("127.0.0.1"))]),
+                           critical=False).sign(key, hashes.SHA256()))
+    (tmp_path / "c.pem").write_bytes(_pem(cert))
+    (tmp_path / "k.pem").write_bytes(key.private_bytes(serialization.Encoding.PEM, serialization.PrivateFormat.PKCS8,
+                                                       serialization.NoEncryption()))
+    b = Bridge(pki, cert_server, certfile=str(tmp_path / "c.pem"), keyfile=str(tmp_path / "k.pem"))
+    try:
+        assert b.server.url.startswith("https://127.0.0.1:")
+        ctx = ssl.create_default_context(cafile=str(tmp_path / "c.pem"))
+        c = http.client.HTTPSConnection("127.0.0.1", b.server.server_address[1], context=ctx, timeout=10)
+        body = envelope()
+        c.request("POST", "/alexa", body=body, headers=signed(pki, body))
+        r = c.getresponse()
+        assert r.status == 200 and json.loads(r.read())["response"]["outputSpeech"]["text"].startswith("Do you mean")
+        c.close()
+        assert b.published == ["pick up the red cup"]
+    finally:
+        b.server.stop()
