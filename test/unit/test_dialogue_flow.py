@@ -143,3 +143,11 @@ def test_grounding_failure_and_broken_answers_never_crash():
     assert m2.state == "error" and w2.said[-1].startswith("Sorry, something went wrong")
     say(m2, "start over")
     assert m2.state == "idle"
+
+
+def test_a_degenerate_question_is_asked_but_later_lines_use_the_users_words():
+    w, m = make(lambda q: ambiguous(q, question="Do you mean the the the the?"))
+    say(m, "pick up the red cup")
+    assert w.said == ["Do you mean the the the the?"]
+    say(m, "yes")
+    assert w.said[-2] == "OK, picking up the red cup." and m.holding == "the red cup"

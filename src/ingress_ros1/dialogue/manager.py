@@ -120,8 +120,12 @@ _REL_WORDS = {"on": "on", "left": "to the left of", "right": "to the right of", 
 
 
 def _described(question: str, fallback: str) -> str:
+    """The object words of "Do you mean X?" for later lines; the user's words when X is missing or degenerate
+    (a word three times in a row, as an undertrained captioner produces)."""
     m = re.match(r"^\s*do you mean\s+(.+?)\s*\?*\s*$", question or "", re.I)
-    return m.group(1) if m else fallback
+    if not m or re.search(r"\b(\w+)(?:\s+\1\b){2}", m.group(1), re.I):
+        return fallback
+    return m.group(1)
 
 
 class DialogueManager:

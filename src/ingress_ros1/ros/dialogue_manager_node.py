@@ -50,7 +50,6 @@ class DialogueNode:
         self.clients = {"point": actionlib.SimpleActionClient("/mico/point_at", PointAtAction),
                         "pick": actionlib.SimpleActionClient("/mico/pick_up", PickUpAction),
                         "put": actionlib.SimpleActionClient("/mico/put_it", PutItAction)}
-        self.active: Optional[str] = None
         io = DialogueIO(say=self._say, publish_state=lambda s: self._publish(self.pub_state, s),
                         snapshot=self._snapshot, ground=self._ground, point=self._arm("point"),
                         pick=self._arm("pick"), put=self._arm("put"), cancel_arm=self._cancel,
@@ -130,7 +129,6 @@ class DialogueNode:
                 ok = status == GoalStatus.SUCCEEDED and result is not None and result.success
                 msg = (result.message if result is not None else "") or GoalStatus.to_string(status).lower()
                 done(Outcome(ok, msg))
-            self.active = kind
             client.send_goal(goal, done_cb=finished)
         return start
 
