@@ -91,3 +91,9 @@ def test_manager_publishes_each_state_change():
     m.post_utterance("pick up the cup")
     m.pump()
     assert w.states[:3] == ["grounding", "asking", "waiting_for_answer"]
+
+
+def test_docs_diagram_is_up_to_date():
+    from pathlib import Path
+    from ingress_ros1.cli.dialogue_diagram import DEFAULT, render
+    assert Path(DEFAULT).read_text() == render(), "run ./ingress dialogue-diagram"
