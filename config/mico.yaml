@@ -26,7 +26,8 @@ cartesian_steps: 6                    # IK waypoints on a straight approach or l
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
 lift_height: 0.15                     # lift the object by this much after closing (m)
-top_tilts: [0.0, 0.35, 0.7]             # top grasps lean this much away from the robot when upright is out of reach (rad)
+lift_back: 0.05                       # ... while moving this far back towards the robot (m)
+top_tilts: [0.0, 0.35, 0.7, 1.0]           # top grasps lean this much away from the robot when upright is out of reach (rad)
 grasp_depth: 0.035                    # top-down: TCP goes this far below the object's top (m)
 min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
 low_object_height: 0.06               # objects lower than this are gripped with the fingertips just above their half height (m)
@@ -36,6 +37,8 @@ side_standoff: 0.10                   # side grasp: straight approach of this le
 max_grasp_width: 0.15                 # the open hand spans this much (m): wider objects are grasped by their rim
 rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
 preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
+round_ratio: 1.35                     # objects whose footprint is at most this elongated may be gripped from any side
+neighbour_window_px: 60               # points this many pixels round the box are checked for where the fingers land
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)

@@ -15,7 +15,7 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
-from .grasp import Grasp, GoalError, ObjectEstimate, candidates, estimate, segment
+from .grasp import Grasp, GoalError, ObjectEstimate, candidates, estimate, segment_with_surroundings
 from .mico_sim import Trajectory
 from ..world.camera import Intrinsics
 
@@ -117,7 +117,11 @@ class Executor:
         if goal.image is not None:
             im = goal.image
             T = _finite(np.asarray(im.T_base_cam, float).ravel(), 16, "camera pose").reshape(4, 4)
-            return estimate(segment(im.depth, im.K, im.box, T, self.cfg, self.robot_segments()))
+            pts, around = segment_with_surroundings(im.depth, im.K, im.box, T, self.cfg, self.robot_segments(),
+                                                    int(self.cfg["neighbour_window_px"]))
+            est = estimate(pts)
+            est.neighbours = around
+            return est
         if goal.point is None:
             raise GoalError("the goal has neither a box with depth nor a 3-D point")
         p = _finite(goal.point, 3, "the point")

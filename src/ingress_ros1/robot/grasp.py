@@ -25,6 +25,7 @@ class ObjectEstimate:
     yaw: float               # angle of the major axis in the base xy plane (rad)
     top: float               # z of the highest point (m)
     n_points: int = 0
+    neighbours: Optional[np.ndarray] = None  # (N, 3) other points around it above the table, base frame
 
 
 @dataclass
@@ -81,31 +82,42 @@ def _depth_edges(z: np.ndarray, jump: float) -> np.ndarray:
 
 def segment(depth: np.ndarray, K: Intrinsics, box: Sequence[float], T_base_cam: np.ndarray,
             cfg: Dict[str, Any], robot: Sequence[tuple] = ()) -> np.ndarray:
-    """Base-frame points of the object inside the box: valid depth, above the table, not the robot's own links
-    (`robot` = segments of its body), largest connected blob."""
+    """Base-frame points of the object inside the box (see `segment_with_surroundings`)."""
+    return segment_with_surroundings(depth, K, box, T_base_cam, cfg, robot, 0)[0]
+
+
+def segment_with_surroundings(depth: np.ndarray, K: Intrinsics, box: Sequence[float], T_base_cam: np.ndarray,
+                              cfg: Dict[str, Any], robot: Sequence[tuple] = (), pad: int = 0):
+    """(object points, neighbour points) in the base frame. Object: inside the box, valid depth, above the table,
+    not the robot's own links (`robot` = segments of its body), largest connected blob. Neighbours: every other
+    point above the table within `pad` pixels of the box (what the fingers could land on)."""
     if depth is None or getattr(depth, "ndim", 0) != 2 or depth.size == 0:
         raise GoalError("no depth image came with the goal")
     x1, y1, x2, y2 = check_box(box, depth.shape[1], depth.shape[0])
-    crop = np.asarray(depth[y1:y2, x1:x2], np.float64)
-    valid = np.isfinite(crop) & (crop > 0)
-    if not valid.any():
+    if not (np.isfinite(depth[y1:y2, x1:x2]) & (depth[y1:y2, x1:x2] > 0)).any():
         raise GoalError("the depth image has no valid depth inside the box")
-    v, u = np.mgrid[y1:y2, x1:x2]
+    wx1, wy1 = max(0, x1 - pad), max(0, y1 - pad)
+    wx2, wy2 = min(depth.shape[1], x2 + pad), min(depth.shape[0], y2 + pad)
+    crop = np.asarray(depth[wy1:wy2, wx1:wx2], np.float64)
+    valid = np.isfinite(crop) & (crop > 0)
+    v, u = np.mgrid[wy1:wy2, wx1:wx2]
     z = np.where(valid, crop, 0.0)
     pc = np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=-1)
     pb_ = pc @ T_base_cam[:3, :3].T + T_base_cam[:3, 3]
     above = valid & (pb_[..., 2] > float(cfg["table_band"]))
     if len(robot):
         above &= ~near_segments(pb_, robot, float(cfg["self_filter_radius"]))
-    above &= ~_depth_edges(z, float(cfg["depth_edge"]))  # splits objects that touch in the image but not in space
-    n, labels = cv2.connectedComponents(above.astype(np.uint8), connectivity=8)
+    inbox = (u >= x1) & (u < x2) & (v >= y1) & (v < y2)
+    obj = above & inbox & ~_depth_edges(z, float(cfg["depth_edge"]))  # edges split objects touching in the image
+    n, labels = cv2.connectedComponents(obj.astype(np.uint8), connectivity=8)
     if n <= 1:
         raise GoalError("there is no object above the table inside the box")
     sizes = np.bincount(labels.ravel())[1:]
     keep = labels == (1 + int(np.argmax(sizes)))
     if keep.sum() < int(cfg["segment_min_points"]):
         raise GoalError(f"only {int(keep.sum())} object pixels inside the box: too few to grasp")
-    return pb_[keep]
+    near = cv2.dilate(keep.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)  # the object's own rim
+    return pb_[keep], pb_[above & ~near]
 
 
 def estimate(points: np.ndarray) -> ObjectEstimate:
@@ -161,12 +173,52 @@ def _tilted(down: np.ndarray, closing: np.ndarray, radial: np.ndarray, tilt: flo
     return math.cos(tilt) * down + math.sin(tilt) * side
 
 
+def finger_zone_hits(est: ObjectEstimate, closing: np.ndarray, width: float, open_angle: float, tcp_z: float) -> int:
+    """Neighbour points where the pre-shaped fingers would come down (beside the object along `closing`)."""
+    if est.neighbours is None or not len(est.neighbours):
+        return 0
+    tilt = U.FINGER_OPEN_ANGLE - open_angle
+    reach = U.FINGER_PIVOT[1] + (U.PROX_LEN + U.TIP_LEN) * math.sin(tilt) + U.FINGER_T
+    d = est.neighbours[:, :2] - est.centroid[:2]
+    along = np.abs(d @ closing[:2])
+    across = np.abs(d @ np.array([-closing[1], closing[0]]))
+    low = est.neighbours[:, 2] > tcp_z - (U.PROX_LEN + U.TIP_LEN)  # anything the fingertips could reach
+    hit = (along > width / 2) & (along < reach + 0.01) & (across < U.FINGER_W / 2 + 0.012) & low
+    return int(hit.sum())
+
+
+def _clear_yaws(est: ObjectEstimate, minor_yaw: float, width: float, opening: float, z: float,
+                cfg: Dict[str, Any]) -> List[float]:
+    """Closing directions to try, clearest of neighbours first: across the narrow side, or any way round a round object."""
+    ext = est.extents
+    round_ = ext[0] <= float(cfg["round_ratio"]) * max(ext[1], 1e-6)
+    steps = [k * math.pi / 6 for k in range(6)] if round_ else [0.0]
+    scored = []
+    for k, off in enumerate(steps):
+        yaw = minor_yaw + off
+        closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+        w = width if off == 0.0 else float(ext[0])
+        scored.append((finger_zone_hits(est, closing, w, opening, z), k, yaw))
+    scored.sort()
+    out = []
+    for hits, _, yaw in scored[:2]:
+        out += [yaw, yaw + math.pi]
+    return out
+
+
+def radial_of(c: np.ndarray) -> np.ndarray:
+    """Unit horizontal direction from the robot base to `c`."""
+    r = np.array([c[0], c[1], 0.0])
+    return r / max(float(np.linalg.norm(r)), 1e-9)
+
+
 def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     """Grasps to try, best first: a side grasp for tall objects, then top-down across the narrow side, else rim."""
     out: List[Grasp] = []
     c = est.centroid
     down = np.array([0.0, 0.0, -1.0])
-    lift = np.array([0.0, 0.0, float(cfg["lift_height"])])
+    # lift up and back towards the robot: far objects stay in reach, and the object clears its neighbours
+    lift = np.array([0.0, 0.0, float(cfg["lift_height"])]) - radial_of(c) * float(cfg["lift_back"])
     floor = float(cfg["min_tcp_height"])
     pre = float(cfg["pregrasp_height"])
     h = float(est.extents[2])
@@ -186,8 +238,9 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
             z = max(z, 0.55 * h + _tip_drop(width / 2))
         p = np.array([c[0], c[1], z])
         opening = preshape_angle(width / 2, est.top - z, float(cfg["preshape_margin"]))
+        yaws = _clear_yaws(est, minor_yaw, width, opening, z, cfg)
         for tilt in cfg["top_tilts"]:
-            for yaw in (minor_yaw, minor_yaw + math.pi):
+            for yaw in yaws:
                 closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
                 out.append(Grasp("top", p, _tilted(down, closing, radial, float(tilt)), closing,
                                  p - _tilted(down, closing, radial, float(tilt)) * pre, p + lift, width, opening))

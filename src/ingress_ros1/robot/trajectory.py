@@ -12,6 +12,7 @@ from typing import Any, Dict, List, Optional, Sequence
 import numpy as np
 
 from . import kinematics as K
+from . import urdf_gen as U
 from .mico_sim import Trajectory
 
 logging.getLogger("toppra").setLevel(logging.WARNING)
@@ -20,8 +21,9 @@ import toppra.algorithm as algo  # noqa: E402
 import toppra.constraint as constraint  # noqa: E402
 
 # Links whose frame origins must stay above the table (radius of the link's cylinder); the TCP has its own floor.
-TABLE_LINKS = {"mico_link_3": 0.035, "mico_link_4": 0.032, "mico_link_5": 0.03, "mico_link_6": 0.03,
-               "mico_end_effector": 0.035}
+TABLE_LINKS = {"mico_link_3": 0.035, "mico_link_4": 0.032, "mico_link_5": 0.03, "mico_link_6": 0.03}
+PALM_RADIUS = U.RADII["mico_link_6"]
+PALM_END = -U.EE_JOINT[0][2] - U.HAND_LEN  # the palm cylinder ends this far before the end-effector frame (m)
 
 
 class PlanningError(RuntimeError):
@@ -114,6 +116,10 @@ def check_table(qs: Sequence[np.ndarray], kin: K.Kinematics, cfg: Dict[str, Any]
             z = kin.fk(q, link)[2, 3]
             if z - r < margin:
                 raise PlanningError(f"{link} would come within {max(z - r, 0) * 1000:.0f} mm of the table")
+        ee = kin.fk(q, "mico_end_effector")
+        palm = ee[:3, 3] - ee[:3, 2] * PALM_END
+        if palm[2] - PALM_RADIUS < margin:
+            raise PlanningError(f"the palm would come within {max(palm[2] - PALM_RADIUS, 0) * 1000:.0f} mm of the table")
         z = kin.fk(q)[2, 3]
         if z < floor:
             raise PlanningError(f"the fingertips would touch the table (TCP {z * 1000:.0f} mm above it)")
