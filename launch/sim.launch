@@ -6,6 +6,7 @@
   <arg name="rate" default="1.0"/>
   <arg name="depth_encoding" default="32FC1"/>
   <arg name="with_arm" default="true"/>
+  <arg name="scene_spec_file" default=""/>  <!-- a scene.json (./ingress scene) to load instead of sampling -->
   <node pkg="ingress_ros1" type="kinect2_sim" name="kinect2_sim" output="screen" required="true">
     <rosparam file="$(find ingress_ros1)/config/world.yaml" command="load"/>
     <param name="seed" value="$(arg seed)"/>
@@ -13,5 +14,6 @@
     <param name="rate" value="$(arg rate)"/>
     <param name="depth_encoding" value="$(arg depth_encoding)"/>
     <param name="with_arm" value="$(arg with_arm)"/>
+    <param name="scene_spec_file" value="$(arg scene_spec_file)"/>
   </node>
 </launch>

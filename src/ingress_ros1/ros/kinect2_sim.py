@@ -38,6 +38,12 @@ class Kinect2SimNode:
         seed = int(rospy.get_param("~seed", 0))
         n = int(rospy.get_param("~num_objects", 0)) or self._default_count(seed)
         spec_json = rospy.get_param("~scene_spec_json", "")
+        spec_file = rospy.get_param("~scene_spec_file", "")
+        if spec_file and not spec_json:
+            try:
+                spec_json = open(spec_file).read()
+            except OSError as e:
+                raise InputError(f"cannot read ~scene_spec_file '{spec_file}': {e.strerror}") from None
         with self.lock:
             self.world.load(SceneSpec.from_json(spec_json) if spec_json else sample_scene(seed, n, self.cfg))
         self.arm = None
