@@ -100,3 +100,20 @@ def test_nan_point_rejected(scene):
 def test_put_without_object_rejected(scene):
     res = scene.executor.put_it(PutGoal(point=[0.3, 0.0, 0.0]))
     assert not res.success and "holds nothing" in res.message
+
+
+def test_put_left_of_an_object_seen_in_the_image(scene):
+    sc = scene
+    assert sc.pick(CAN).result.success
+    ref = sc.truth[0]  # the small orange
+    res = sc.executor.put_it(PutGoal(image=sc.image_target(ref.box), relation="left"))
+    assert res.success, res.message
+    sc.arm.step(1.0)
+    can = sc.T_base_world @ np.r_[sc.position(sc.truth[CAN].body_id), 1]
+    orange = sc.T_base_world @ np.r_[sc.position(ref.body_id), 1]
+    assert can[1] - orange[1] > 0.04 and abs(can[0] - orange[0]) < 0.03  # left = +y in the base frame
+
+
+def test_unknown_relation_rejected(scene):
+    res = scene.executor.put_it(PutGoal(image=scene.image_target(scene.truth[0].box), relation="under"))
+    assert not res.success and "unknown relation" in res.message

@@ -294,7 +294,7 @@ class Executor:
                 try:
                     plan = _Plan()
                     p = np.array([target[0], target[1], z])
-                    above = p + [0, 0, float(self.cfg["pregrasp_height"])]
+                    above = p - R[:, 2] * float(self.cfg["pregrasp_height"])  # back along the approach, as when picking
                     if g.kind == "side":
                         above = p - R[:, 2] * float(self.cfg["side_standoff"]) + [0, 0, 0.03]
                     r = self._ik(above, R, [q0])
@@ -332,9 +332,12 @@ class Executor:
             radial /= max(np.linalg.norm(radial), 1e-9)
             y = np.array([-radial[1], radial[0], 0.0])
             return [np.stack([np.cross(y, radial), y, radial], axis=1)]
-        R = g.rotation()
-        flip = R @ np.diag([-1.0, -1.0, 1.0])
-        return [R, flip]
+        R = g.rotation()  # the object stays upright only if the hand keeps its tilt: turn it about the vertical only
+        out = []
+        for a in (0.0, math.pi, math.pi / 6, -math.pi / 6, 5 * math.pi / 6, -5 * math.pi / 6, math.pi / 3, -math.pi / 3):
+            c, s_ = math.cos(a), math.sin(a)
+            out.append(np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]) @ R)
+        return out
 
     def point_at(self, goal: PointGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
         """Move the hand to a safe height above and behind the target, its approach axis aimed at the target."""
