@@ -111,6 +111,7 @@ class Category:
     urdf_scale: float = 1.0
     urdf_roll: float = 0.0  # roll that stands the pybullet_data model upright
     shape_words: Tuple[str, ...] = field(default_factory=tuple)
+    banded: bool = False  # painted with two white bands (toy balls), which also tells them from fruit
 
 
 _ALL = tuple(COLOURS)
@@ -123,7 +124,8 @@ CATEGORIES: Dict[str, Category] = {c.name: c for c in [
     Category("can", _can, ("red", "blue", "green", "yellow", "grey", "black"), 0.034, 0.25, True),
     Category("box", lambda s: M.box(0.08 * s, 0.05 * s, 0.11 * s), ("red", "blue", "yellow", "brown", "white", "green"), 0.05, 0.15, True, shape_words=("square",)),
     Category("book", lambda s: M.box(0.15 * s, 0.11 * s, 0.025 * s), ("red", "blue", "green", "black", "brown", "purple"), 0.095, 0.3, shape_words=("flat",)),
-    Category("ball", _sphere(0.035), ("red", "blue", "green", "yellow", "orange", "white", "purple", "pink"), 0.036, 0.06, shape_words=("round",)),
+    Category("ball", _sphere(0.035), ("red", "blue", "green", "yellow", "orange", "purple", "pink"), 0.036, 0.06,
+             shape_words=("round",), banded=True),
     Category("apple", _sphere(0.036, 0.92, 0.006), ("red", "green", "yellow"), 0.037, 0.15, shape_words=("round",)),
     Category("orange", _sphere(0.037, 0.95), ("orange",), 0.038, 0.15, shape_words=("round",)),
     Category("banana", _banana, ("yellow", "green"), 0.1, 0.12),

@@ -105,9 +105,9 @@ class SimWorld:
             col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
             vis = pb.createVisualShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
             body = pb.createMultiBody(cat.mass * s ** 3, col, vis, [o.x, o.y, z0], orn, physicsClientId=cid)
-            if o.label:
-                pb.changeVisualShape(body, -1, rgbaColor=[1, 1, 1, 1], textureUniqueId=self._label_texture(o.colour, o.label),
-                                     physicsClientId=cid)
+            if o.label or cat.banded:
+                tex = self._label_texture(o.colour, o.label) if o.label else self._band_texture(o.colour)
+                pb.changeVisualShape(body, -1, rgbaColor=[1, 1, 1, 1], textureUniqueId=tex, physicsClientId=cid)
             else:
                 pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], physicsClientId=cid)
         pb.changeDynamics(body, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.002, physicsClientId=cid)
@@ -135,6 +135,23 @@ class SimWorld:
                 img[40:88] = np.array(band)[::-1] * 255
                 for x0 in (8, 136):
                     cv2.putText(img, brand.upper(), (x0, 76), cv2.FONT_HERSHEY_DUPLEX, 0.9, np.array(text)[::-1] * 255, 2, cv2.LINE_AA)
+                tmp = path.with_suffix(f".{os.getpid()}.png")
+                cv2.imwrite(str(tmp), img)
+                os.replace(tmp, path)
+            self._textures[key] = pb.loadTexture(str(path), physicsClientId=self.client)
+        return self._textures[key]
+
+    def _band_texture(self, colour: str) -> int:
+        """The object's colour with two white bands round it (v runs pole to pole on revolved meshes)."""
+        key = f"band_{colour}"
+        if key not in self._textures:
+            path = CACHE / f"{key}.png"
+            if not path.exists():
+                CACHE.mkdir(parents=True, exist_ok=True)
+                img = np.zeros((128, 128, 3), np.uint8)
+                img[:] = np.array(COLOURS[colour])[::-1] * 255
+                img[40:52] = 245
+                img[76:88] = 245
                 tmp = path.with_suffix(f".{os.getpid()}.png")
                 cv2.imwrite(str(tmp), img)
                 os.replace(tmp, path)
