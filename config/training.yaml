@@ -2,7 +2,7 @@
 seed: 7                      # seeds Python, numpy and torch: the same data gives the same checkpoint
 threads: 2                   # torch CPU threads
 slstm:
-  epochs: 12                 # passes over the training regions
+  epochs: 14                 # passes over the training regions
   batch: 96                  # regions per step (each with all its descriptions)
   lr: 0.002                  # Adam learning rate (the paper used a pretrained DenseCap; we train from scratch)
   weight_decay: 0.00001      # Adam L2
