@@ -122,6 +122,8 @@ class DialogueNode:
             extra = {"depth": s.depth} if s.depth is not None else {}
             if s.info is not None:
                 extra["camera_info"] = s.info
+            if kind != "point":
+                self._finish_pointing()
             goal = {"point": lambda: PointAtGoal(box=box, **extra), "pick": lambda: PickUpGoal(box=box, **extra),
                     "put": lambda: PutItGoal(box=box, relation=target.relation, **extra)}[kind]()
 
@@ -131,6 +133,13 @@ class DialogueNode:
                 done(Outcome(ok, msg))
             client.send_goal(goal, done_cb=finished)
         return start
+
+    def _finish_pointing(self, timeout_s: float = 5.0) -> None:
+        """The executor runs one action at a time: a pointing gesture still going is stopped before a pick or put."""
+        client = self.clients["point"]
+        if client.gh is not None and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
+            client.cancel_goal()
+            client.wait_for_result(rospy.Duration(timeout_s))
 
     def _cancel(self) -> None:
         for kind, client in self.clients.items():

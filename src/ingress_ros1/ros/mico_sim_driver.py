@@ -51,8 +51,10 @@ class MicoSimDriver:
             delay = nxt - time.monotonic()
             if delay > 0:
                 time.sleep(delay)
-            elif delay < -0.5:  # fell behind (e.g. during a render): do not try to catch up
-                nxt = time.monotonic()
+            else:
+                time.sleep(0.0002)  # behind: still let the camera thread take the lock between steps
+                if delay < -0.5:  # fell behind (e.g. during a render): do not try to catch up
+                    nxt = time.monotonic()
 
     def _publish_joints(self, _event=None) -> None:
         if rospy.is_shutdown():
