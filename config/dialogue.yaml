@@ -14,6 +14,7 @@ manager:
   pick_timeout_s: 120.0                # a /mico/pick_up goal running longer is cancelled and reported
   put_timeout_s: 120.0                 # a /mico/put_it goal running longer is cancelled and reported
   next_to_relation: right              # PutIt relation used for "next to" / "beside" / "near"
+  ground_retry_wait_s: 120.0           # after a failed /ingress/ground call ("let me try again"), wait this long for it to respawn
   server_wait_s: 2.0                   # how long to wait for a service / action server before calling it absent
   max_frame_age_s: 5.0                 # a camera frame older than this is not snapshotted
   method: ingress                      # grounding method for /ingress/ground ("" = the server's default)

@@ -36,6 +36,7 @@ class DialogueNode:
         self.cfg = config.load("dialogue", overrides=rospy.get_param("~", {}))
         t, m = self.cfg["topics"], self.cfg["manager"]
         self.wait_s, self.max_age = float(m["server_wait_s"]), float(m["max_frame_age_s"])
+        self.retry_wait_s = float(m["ground_retry_wait_s"])
         self.method = str(m.get("method") or "")
         self.lock = threading.Lock()
         self.latest: Dict[str, object] = {"image": None, "depth": None, "info": None}
@@ -103,8 +104,14 @@ class DialogueNode:
         try:
             self.ground_srv.wait_for_service(self.wait_s)
             r = self.ground_srv(req)
-        except (rospy.ROSException, rospy.ServiceException) as e:
-            return done(GroundAnswer(False, f"the grounding service is not available ({e})"))
+        except (rospy.ROSException, rospy.ServiceException):
+            # the grounding node died (it respawns): say so, wait for it to come back, ask once more
+            self._say("Let me try again.")
+            try:
+                self.ground_srv.wait_for_service(self.retry_wait_s)
+                r = self.ground_srv(req)
+            except (rospy.ROSException, rospy.ServiceException) as e:
+                return done(GroundAnswer(False, f"the grounding service is not available ({e})"))
         flat = list(r.boxes)
         boxes = [flat[i:i + 4] for i in range(0, len(flat) - 3, 4)]
         done(GroundAnswer(r.success, r.message, r.referred_idx, r.is_ambiguous, list(r.candidate_idxs), r.question,
