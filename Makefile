@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 OUT ?= out/demo
 
-.PHONY: setup test unit rostest demo models benchmarks clean
+.PHONY: setup test demo run models benchmarks clean
 setup:
 	@bash scripts/setup.sh
 
@@ -24,6 +24,10 @@ models: setup
 benchmarks: setup
 	./ingress benchmarks --out docs/BENCHMARKS.md
 	./ingress bench-pick --scenes 200 --json docs/figures/bench_pick.json
+
+# The whole stack, interactive: talk to it with ./ingress chat (or say) in another terminal, or an Echo Dot.
+run: setup
+	@source scripts/env.sh && roslaunch ingress_ros1 ingress.launch scene_spec_file:=$(CURDIR)/config/demo_scene.json
 
 clean:
 	rm -rf build .venv out
