@@ -1,19 +1,27 @@
 #!/usr/bin/python3
-"""rostest: the committed input bag through `rosbag play` into the real grounding and dialogue nodes reproduces the
-same grounding results and dialogue lines on a second play, and the offline Grounder agrees with the first answer."""
+"""rostest: the committed input bag through `rosbag play` into the real grounding and dialogue nodes; the first play is
+recorded with `./ingress record`, a second play must reproduce the recorded grounding results and dialogue lines
+exactly, and the offline Grounder must agree with the first answer."""
 import json
 import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import unittest
+from pathlib import Path
+
+import rosbag
+import rosgraph
 
 import rospy
 import rostest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ros_fakes import BAG, FakeArm, Listener, bag_messages  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
 
 from ingress_ros1 import config  # noqa: E402
 from ingress_ros1.grounding import perspective  # noqa: E402
@@ -65,16 +73,41 @@ class Replay(unittest.TestCase):
         results = [json.loads(r) for r in self.ears.results[r0:]]
         return results, list(self.ears.said[s0:]), list(self.arm.goals[g0:])
 
+    def record(self, out):
+        """`./ingress record out` (config/record.yaml's topics), returned once it listens to the dialogue's output."""
+        proc = subprocess.Popen([str(ROOT / "ingress"), "record", str(out)], stdout=subprocess.DEVNULL)
+        master, end = rosgraph.Master("/test_replay"), time.monotonic() + 60
+        while time.monotonic() < end:
+            subs = dict(master.getSystemState()[1])
+            if all(any(n.startswith("/record") for n in subs.get(t, [])) for t in ("/ingress/say",
+                                                                                    "/ingress/grounding_result")):
+                return proc
+            time.sleep(0.2)
+        proc.kill()
+        self.fail("./ingress record did not subscribe to /ingress/say and /ingress/grounding_result")
+
     def test_replay_reproduces_results_and_dialogue(self):
+        out = Path(tempfile.mkdtemp()) / "first_play.bag"
+        recorder = self.record(out)
         first = self.replay_once()
+        time.sleep(1.0)
+        recorder.send_signal(signal.SIGINT)
+        self.assertEqual(recorder.wait(30), 0)
+        with rosbag.Bag(str(out)) as bag:
+            rec = {t: [m.data for _, m, _ in bag.read_messages([t])] for t in ("/ingress/grounding_result",
+                                                                                "/ingress/say")}
+        # the recorded bag holds the first play's outputs: the second play is checked against the recording
+        self.assertEqual([json.loads(r) for r in rec["/ingress/grounding_result"]], first[0])
+        self.assertEqual(rec["/ingress/say"], first[1])
         self.restart_dialogue()
         second = self.replay_once()
         results, said, goals = first
         print("replay transcript:", said, "arm goals:", goals)
         self.assertGreaterEqual(len(results), len(self.utter_times) - 1, said)  # a grounding per command at least
         self.assertGreaterEqual(len(said), len(self.utter_times), said)
-        self.assertEqual(first[0], second[0], "grounding results differ between the two plays")
-        self.assertEqual(first[1], second[1], "dialogue lines differ between the two plays")
+        self.assertEqual([json.loads(r) for r in rec["/ingress/grounding_result"]], second[0],
+                         "the second play's grounding results differ from the recorded ones")
+        self.assertEqual(rec["/ingress/say"], second[1], "the second play's dialogue differs from the recorded one")
         self.assertEqual(first[2], second[2], "arm goals differ between the two plays")
         self.check_offline(results[0])
 
