@@ -23,9 +23,12 @@ from ingress_ros1.srv import Ground  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 GOOD_WORDS = ["the red cup", "the blue cup", "the plate", "the cup on the left", "the green bowl", "the apple",
               "the red cup right of the plate", "the object in the middle"]
+NON_LATIN = ["\u7ea2\u8272\u7684\u676f\u5b50", "\u03c4\u03bf \u03ba\u03cc\u03ba\u03ba\u03b9\u03bd\u03bf",
+             "\u043a\u0440\u0430\u0441\u043d\u0430\u044f \u0447\u0430\u0448\u043a\u0430"]
 
 
 def server_rss_kb():
+    """grounding_server's resident set size (kB): its pid from the node's XML-RPC getPid, VmRSS from /proc."""
     uri = rosgraph.Master("/test_fault_grounding_soak").lookupNode("/grounding_server")
     code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/test_fault_grounding_soak")
     assert code == 1, "grounding_server does not answer getPid"
@@ -53,7 +56,8 @@ class Requests:
         return out
 
     def good(self):
-        kw = dict(image=self.image, expression=str(self.rng.choice(GOOD_WORDS)), boxes=self.boxes(self.rng.integers(1, 6)))
+        kw = dict(image=self.image, expression=str(self.rng.choice(GOOD_WORDS)),
+                  boxes=self.boxes(self.rng.integers(1, 6)))
         if self.rng.random() < 0.5:
             kw.update(depth=self.depth, camera_info=self.info)
         return kw
@@ -66,8 +70,7 @@ class Requests:
         elif kind == 1:
             kw["boxes"][2] = float(self.W + self.rng.integers(1, 500))
         elif kind == 2:
-            kw["expression"] = str(self.rng.choice(["\u7ea2\u8272\u7684\u676f\u5b50", "\u03c4\u03bf \u03ba\u03cc\u03ba\u03ba\u03b9\u03bd\u03bf",
-                                                    "\u043a\u0440\u0430\u0441\u043d\u0430\u044f \u0447\u0430\u0448\u043a\u0430"]))
+            kw["expression"] = str(self.rng.choice(NON_LATIN))
         elif kind == 3:
             kw["boxes"] = self.boxes(int(self.rng.integers(101, 300)))
         elif kind == 4:
