@@ -106,7 +106,7 @@ class Grounder:
         elif method == "s-ingress" or len(relevant) == 1:
             ranked, ambiguous = relevant, False
         else:
-            ranked, ambiguous = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant, W, H)
+            ranked, ambiguous = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, cel)
         t["relational_stage"] = time.perf_counter() - t4
 
         question, q_idx = "", -1
@@ -143,12 +143,13 @@ class Grounder:
         fc[torch.from_numpy(np.array(ctxs) < 0)] = whole
         return refs, ctxs, self.rlstm.condition(feats[refs], fc, sp)
 
-    def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H):
+    def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, self_cel):
         rc = self.cfg["relational_stage"]
         ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
         whole = self._whole(req.rgb, W, H)
         refs, ctxs, cond = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
-        cel = self.rlstm.cel(cond, expr).numpy()
+        # log p(E | R, Rc) from the R-LSTM, plus (weighted) the S-LSTM's log p(E | R) of the referent
+        cel = self.rlstm.cel(cond, expr).numpy() + rc["self_weight"] * self_cel[np.array(refs)]
         caps = self.rlstm.captions(cond)
         met = np.array([meteor(c, expr) for c in caps])
         top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
