@@ -175,7 +175,16 @@ class Grounder:
         return sorted(allowed, key=lambda r: best[r])
 
     def _relational_caption(self, r, ranked, boxes, geo_boxes, geom, feats, rgb, W, H) -> str:
-        """R-LSTM caption of candidate r against the whole image, the other candidates forming R'."""
+        """R-LSTM caption of candidate r for the question: of its captions against each other candidate and the
+        whole image, the first that names the object as the S-LSTM does (same noun); else the S-LSTM caption."""
         whole = self._whole(rgb, W, H)
-        _, _, cond = self._pairs([r], [], boxes, geo_boxes, geom, feats, whole, ranked, W, H)
-        return self.rlstm.captions(cond, self.cfg["questions"]["beam"])[0]
+        others = [c for c in ranked if c != r]
+        _, ctxs, cond = self._pairs([r], others, boxes, geo_boxes, geom, feats, whole, ranked, W, H)
+        caps = self.rlstm.captions(cond, self.cfg["questions"]["beam"])
+        own = self.slstm.captions(feats[[r]], self.cfg["questions"]["beam"])[0]
+        noun = own.split()[-1] if own.split() else ""
+        order = np.argsort(self.rlstm.cel(cond, own).numpy())  # contexts that best fit this object first
+        for k in order:
+            if noun and noun in caps[k].split() and caps[k] != own:
+                return caps[k]
+        return own
