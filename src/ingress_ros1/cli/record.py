@@ -5,6 +5,7 @@ import argparse
 import os
 import signal
 import subprocess
+import time
 from pathlib import Path
 
 from ..errors import InputError
@@ -35,7 +36,15 @@ def run(args: argparse.Namespace) -> int:
     print("recording " + ", ".join(cmd[cmd.index(str(out)) + 1:]))
     proc = subprocess.Popen(cmd)
     try:
-        return proc.wait()
+        rc = proc.wait()
     except KeyboardInterrupt:
         proc.send_signal(signal.SIGINT)
-        return proc.wait()
+        rc = proc.wait()
+    # rosbag's recorder child renames OUT.bag.active to OUT.bag when it has flushed; it may outlive the wrapper
+    active = Path(str(out) + ".active")
+    end = time.monotonic() + 30
+    while (active.exists() or not out.exists()) and time.monotonic() < end:
+        time.sleep(0.1)
+    if not out.exists():
+        raise InputError(f"rosbag record did not finish writing {out}")
+    return rc
