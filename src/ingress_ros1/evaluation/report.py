@@ -17,7 +17,8 @@ def machine() -> str:
         cpu = m.group(1).strip() if m else cpu
     except OSError:
         pass
-    return f"{os.cpu_count()} cores, {cpu}, Python {platform.python_version()}, no GPU"
+    load = ", ".join(f"{v:.1f}" for v in os.getloadavg())
+    return f"{os.cpu_count()} cores, {cpu}, Python {platform.python_version()}, no GPU; load average when written {load}"
 
 
 def plots(acc: Dict[str, Dict], dis: Dict, lat: Dict, fig_dir: Path) -> None:
