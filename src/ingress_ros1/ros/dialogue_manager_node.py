@@ -37,6 +37,7 @@ class DialogueNode:
         t, m = self.cfg["topics"], self.cfg["manager"]
         self.wait_s, self.max_age = float(m["server_wait_s"]), float(m["max_frame_age_s"])
         self.retry_wait_s = float(m["ground_retry_wait_s"])
+        self.point_timeout_s = float(m["point_timeout_s"])
         self.method = str(m.get("method") or "")
         self.lock = threading.Lock()
         self.latest: Dict[str, object] = {"image": None, "depth": None, "info": None}
@@ -141,12 +142,14 @@ class DialogueNode:
             client.send_goal(goal, done_cb=finished)
         return start
 
-    def _finish_pointing(self, timeout_s: float = 5.0) -> None:
-        """The executor runs one action at a time: a pointing gesture still going is stopped before a pick or put."""
+    def _finish_pointing(self) -> None:
+        """The executor runs one action at a time: a pointing gesture still going is let finish (it is short)
+        before a pick or put, and stopped only if it outlasts point_timeout_s."""
         client = self.clients["point"]
         if client.gh is not None and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
-            client.cancel_goal()
-            client.wait_for_result(rospy.Duration(timeout_s))
+            if not client.wait_for_result(rospy.Duration(self.point_timeout_s)):
+                client.cancel_goal()
+                client.wait_for_result(rospy.Duration(5.0))
 
     def _cancel(self) -> None:
         for kind, client in self.clients.items():
