@@ -49,6 +49,16 @@ def resume_state(path: Path, model, opt, fingerprint: Dict[str, Any]):
     return st["epoch"] + 1, st["history"]
 
 
+def start_run(out: Path, fresh: bool, model, opt, vocab, cfg: Dict[str, Any], seed: int, data_dir: str):
+    """(state path, fingerprint, next epoch, history) of a run: resumed from OUT.state unless `fresh`."""
+    state = Path(str(out) + ".state")
+    if fresh and state.exists():
+        state.unlink()
+    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
+    start, history = resume_state(state, model, opt, fingerprint)
+    return state, fingerprint, start, history
+
+
 def plot_losses(history: List[Dict[str, float]], path: Path, title: str) -> None:
     import matplotlib
     matplotlib.use("Agg")

@@ -136,11 +136,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
         opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
-    state = Path(str(out) + ".state")
-    if fresh and state.exists():
-        state.unlink()
-    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
-    start, history = loop.resume_state(state, model, opt, fingerprint)
+    state, fingerprint, start, history = loop.start_run(out, fresh, model, opt, vocab, cfg, seed, data_dir)
     n_epochs = epochs or cfg["epochs"]
     t_start = time.time()
     for ep in range(start, n_epochs):

@@ -78,11 +78,7 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
     vocab = Vocab.build([t for _, texts in ex for t in texts])
     model = SLSTM(vocab, cfg["feat_dim"], cfg["hidden"])
     opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"], weight_decay=cfg["weight_decay"])
-    state = Path(str(out) + ".state")
-    if fresh and state.exists():
-        state.unlink()
-    fingerprint = {"vocab": vocab.itos, "cfg": cfg, "seed": seed, "data": str(Path(data_dir).resolve())}
-    start, history = loop.resume_state(state, model, opt, fingerprint)
+    state, fingerprint, start, history = loop.start_run(out, fresh, model, opt, vocab, cfg, seed, data_dir)
     n_epochs = epochs or cfg["epochs"]
     t_start = time.time()
     for ep in range(start, n_epochs):
