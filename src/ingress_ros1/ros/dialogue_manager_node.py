@@ -146,10 +146,11 @@ class DialogueNode:
         """The executor runs one action at a time: a pointing gesture still going is let finish (it is short)
         before a pick or put, and stopped only if it outlasts point_timeout_s."""
         client = self.clients["point"]
-        if client.gh is not None and client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
+        if client.gh is not None and client.simple_state != actionlib.SimpleGoalState.DONE:  # also while cancelling
             if not client.wait_for_result(rospy.Duration(self.point_timeout_s)):
                 client.cancel_goal()
                 client.wait_for_result(rospy.Duration(5.0))
+            rospy.sleep(0.5)  # the executor frees the arm just after it sends the result
 
     def _cancel(self) -> None:
         for kind, client in self.clients.items():
