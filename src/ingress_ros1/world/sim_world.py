@@ -123,40 +123,40 @@ class SimWorld:
             os.replace(tmp, path)
         return path
 
-    def _label_texture(self, colour: str, brand: str) -> int:
-        key = f"{colour}_{brand}"
-        if key not in self._textures:
-            path = CACHE / f"label_{key}.png"
+    def _texture(self, name: str, draw) -> int:
+        """pybullet texture `name` (CACHE/name.png, drawn by `draw()` once per machine, loaded once per world)."""
+        if name not in self._textures:
+            path = CACHE / f"{name}.png"
             if not path.exists():
                 CACHE.mkdir(parents=True, exist_ok=True)
-                img = np.zeros((128, 256, 3), np.uint8)
-                img[:] = np.array(COLOURS[colour])[::-1] * 255
-                band, text = BRANDS[brand]
-                img[40:88] = np.array(band)[::-1] * 255
-                for x0 in (8, 136):
-                    cv2.putText(img, brand.upper(), (x0, 76), cv2.FONT_HERSHEY_DUPLEX, 0.9, np.array(text)[::-1] * 255, 2, cv2.LINE_AA)
                 tmp = path.with_suffix(f".{os.getpid()}.png")
-                cv2.imwrite(str(tmp), img)
+                cv2.imwrite(str(tmp), draw())
                 os.replace(tmp, path)
-            self._textures[key] = pb.loadTexture(str(path), physicsClientId=self.client)
-        return self._textures[key]
+            self._textures[name] = pb.loadTexture(str(path), physicsClientId=self.client)
+        return self._textures[name]
+
+    def _label_texture(self, colour: str, brand: str) -> int:
+        """The object's colour with a band of the brand's colours and its word printed twice round it."""
+        def draw():
+            img = np.zeros((128, 256, 3), np.uint8)
+            img[:] = np.array(COLOURS[colour])[::-1] * 255
+            band, text = BRANDS[brand]
+            img[40:88] = np.array(band)[::-1] * 255
+            for x0 in (8, 136):
+                cv2.putText(img, brand.upper(), (x0, 76), cv2.FONT_HERSHEY_DUPLEX, 0.9, np.array(text)[::-1] * 255, 2,
+                            cv2.LINE_AA)
+            return img
+        return self._texture(f"label_{colour}_{brand}", draw)
 
     def _band_texture(self, colour: str) -> int:
         """The object's colour with two white bands round it (v runs pole to pole on revolved meshes)."""
-        key = f"band_{colour}"
-        if key not in self._textures:
-            path = CACHE / f"{key}.png"
-            if not path.exists():
-                CACHE.mkdir(parents=True, exist_ok=True)
-                img = np.zeros((128, 128, 3), np.uint8)
-                img[:] = np.array(COLOURS[colour])[::-1] * 255
-                img[40:52] = 245
-                img[76:88] = 245
-                tmp = path.with_suffix(f".{os.getpid()}.png")
-                cv2.imwrite(str(tmp), img)
-                os.replace(tmp, path)
-            self._textures[key] = pb.loadTexture(str(path), physicsClientId=self.client)
-        return self._textures[key]
+        def draw():
+            img = np.zeros((128, 128, 3), np.uint8)
+            img[:] = np.array(COLOURS[colour])[::-1] * 255
+            img[40:52] = 245
+            img[76:88] = 245
+            return img
+        return self._texture(f"band_{colour}", draw)
 
     # ---- sensing ----------------------------------------------------------------------
     def camera_pose(self, spec: Optional[SceneSpec] = None) -> Tuple[np.ndarray, np.ndarray]:
