@@ -45,6 +45,7 @@ place_clearance: 0.01                 # PutIt releases the object with its botto
 place_side_gap: 0.05                  # "left of the box": gap between the box side and the placed object (m)
 point_height: 0.25                    # PointAt: hand height above the target (m)
 point_offset: 0.10                    # PointAt: hand sits this far back from the target towards the robot (m)
+busy_wait: 5.0                        # a goal that arrives while another action is still stopping waits this long for the arm (s)
 stop_time: 0.2                        # a cancel must stop the arm within this simulated time (s)
 settle_time: 0.15                     # after a trajectory ends, wait this long for the motors to settle (s)
 goal_tolerance: 0.02                  # arm joints must end within this of the trajectory's last point (rad)

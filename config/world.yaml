@@ -16,6 +16,7 @@ max_objects: 15                       # largest scene that still fits uncluttere
 default_objects: [3, 8]               # object-count range when none is given
 label_probability: 0.5                # share of labellable objects (can, box, bottle, jar) given a brand label
 min_visible_pixels: 60                # an object seen by fewer pixels than this makes the layout be resampled
+camera_process: true                  # kinect2_sim renders in a child process that mirrors the poses, so a 1 s CPU render never stalls the arm's physics
 renderer: tiny                        # tiny | egl | auto: tiny is the default so images are identical on every machine
 camera:                               # simulated Kinect v2 (qhd stream of iai_kinect2)
   width: 960

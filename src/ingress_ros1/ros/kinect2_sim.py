@@ -50,6 +50,9 @@ class Kinect2SimNode:
         if rospy.get_param("~with_arm", True):  # the simulated MICO driver steps this world's physics under self.lock
             from .mico_sim_driver import MicoSimDriver
             self.arm = MicoSimDriver(self.world, self.lock, self.cfg)
+        self.mirror, self.arm_model = None, None
+        if self.cfg.get("camera_process", False):
+            self._start_mirror()
         self.tf_static = tf2_ros.StaticTransformBroadcaster()
         self._publish_static_frames()
         from ingress_ros1.srv import GetObjects, GetObjectsResponse, ResetScene, ResetSceneResponse
@@ -78,9 +81,32 @@ class Kinect2SimNode:
             tfs.append(transform("world", name, Rv, tv, stamp))
         self.tf_static.sendTransform(tfs)
 
-    def publish_frame(self, _event=None) -> None:
+    def _start_mirror(self) -> None:
+        from ..robot import kinematics
+        from ..world.bullet import pb
+        from ..world.render_mirror import ArmModel, RenderMirror
+        if self.arm is not None:
+            orn = pb.getQuaternionFromEuler([0, 0, float(self.cfg["robot_base_yaw"])])
+            self.arm_model = ArmModel(str(kinematics.URDF), list(self.cfg["robot_base_xyz"]), list(orn), self.arm.sim.body)
+        self.mirror = RenderMirror(self.cfg)
+        rospy.on_shutdown(self.mirror.close)
         with self.lock:
-            frame = self.world.render()
+            self.mirror.load(self.world, self.arm_model)
+
+    def _render(self):
+        """The current camera frame; with the camera process only the pose snapshot holds the world lock."""
+        if self.mirror is None:
+            with self.lock:
+                return self.world.render()
+        from ..world.render_mirror import snapshot
+        with self.lock:
+            pose = snapshot(self.world, self.arm_model)
+        return self.mirror.render(self.world, pose)
+
+    def publish_frame(self, _event=None) -> None:
+        if rospy.is_shutdown():
+            return
+        frame = self._render()
         header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
         depth = frame.depth
         if self.depth_encoding == "16UC1":
@@ -97,14 +123,16 @@ class Kinect2SimNode:
                 spec = sample_scene(int(req.seed), int(req.num_objects) or self._default_count(req.seed), self.cfg)
             with self.lock:
                 self.world.load(spec)
+                if self.mirror is not None:
+                    self.mirror.load(self.world, self.arm_model)
         except InputError as e:
             return self._reset_resp(False, str(e), "")
         self.publish_frame()
         return self._reset_resp(True, f"scene with {len(spec.objects)} objects", spec.to_json())
 
     def on_get_objects(self, _req):
+        frame = self._render()
         with self.lock:
-            frame = self.world.render()
             truth = self.world.ground_truth(frame)
         objs = [{k: v for k, v in asdict(o).items() if k != "body_id"} for o in truth]
         return self._objects_resp(True, f"{len(objs)} objects", json.dumps(objs))

@@ -140,9 +140,18 @@ class MicoExecutorNode:
         frame = ps.header.frame_id or BASE
         return (p if frame == BASE else self._transform(frame, ps.header.stamp) @ p)[:3]
 
+    def _acquire(self, server) -> bool:
+        """One action at a time: a goal that arrives while another is still stopping (a cancelled pointing
+        gesture) waits up to busy_wait for the arm instead of failing at once."""
+        end = time.monotonic() + float(self.cfg["busy_wait"])
+        while not self.busy.acquire(timeout=0.05):
+            if time.monotonic() > end or server.is_preempt_requested() or rospy.is_shutdown():
+                return False
+        return True
+
     def _run(self, server, fn, make_goal, fill, feedback_cls, result_cls):
         res = result_cls()
-        if not self.busy.acquire(blocking=False):
+        if not self._acquire(server):
             res.success, res.message = False, "the arm is busy with another action"
             server.set_aborted(res, res.message)
             return
