@@ -52,5 +52,6 @@ goal_tolerance: 0.02                  # arm joints must end within this of the t
 segment_min_points: 20                # fewest pixels inside a box that make an object (else the goal is rejected)
 self_filter_radius: 0.075             # depth points this close to the arm's own links (at its current joints) are the robot, not the object (m)
 table_band: 0.006                     # points lower than this above the table top are table, not object (m)
+segment_merge_gap: 0.012             # depth-edge components of one box closer than this in 3-D are one object (a cup's wall and its inside) (m)
 depth_edge: 0.015                     # a depth jump bigger than this between neighbouring pixels separates two objects (m)
 joint_state_hz: 100                   # /joint_states rate of the simulated driver (Hz)

@@ -80,6 +80,21 @@ def _depth_edges(z: np.ndarray, jump: float) -> np.ndarray:
     return e
 
 
+def _same_object(labels: np.ndarray, n: int, points: np.ndarray, gap: float) -> np.ndarray:
+    """The largest depth-edge component plus every component that comes within `gap` of it in 3-D: the outer
+    wall and the visible inside of a cup are split by the rim's depth jump but are one object."""
+    sizes = np.bincount(labels.ravel(), minlength=n)[1:]
+    order = 1 + np.argsort(-sizes)
+    keep = labels == order[0]
+    from scipy.spatial import cKDTree
+    tree = cKDTree(points[keep][::2])
+    for k in order[1:]:
+        other = points[labels == k]
+        if len(other) and np.isfinite(tree.query(other[::2], distance_upper_bound=gap)[0]).any():
+            keep |= labels == k
+    return keep
+
+
 def segment(depth: np.ndarray, K: Intrinsics, box: Sequence[float], T_base_cam: np.ndarray,
             cfg: Dict[str, Any], robot: Sequence[tuple] = ()) -> np.ndarray:
     """Base-frame points of the object inside the box (see `segment_with_surroundings`)."""
@@ -112,8 +127,7 @@ def segment_with_surroundings(depth: np.ndarray, K: Intrinsics, box: Sequence[fl
     n, labels = cv2.connectedComponents(obj.astype(np.uint8), connectivity=8)
     if n <= 1:
         raise GoalError("there is no object above the table inside the box")
-    sizes = np.bincount(labels.ravel())[1:]
-    keep = labels == (1 + int(np.argmax(sizes)))
+    keep = _same_object(labels, n, pb_, float(cfg["segment_merge_gap"]))
     if keep.sum() < int(cfg["segment_min_points"]):
         raise GoalError(f"only {int(keep.sum())} object pixels inside the box: too few to grasp")
     near = cv2.dilate(keep.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)  # the object's own rim
