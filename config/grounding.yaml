@@ -49,3 +49,15 @@ ros:                                  # grounding_server node
   tf_timeout_s: 0.3                   # wait this long for the user_view / robot_view transforms
   user_frame: user_view               # tf frame of the user's viewpoint
   robot_frame: robot_view             # tf frame of the robot's viewpoint
+  self_filter_radius: 0.07            # live-camera depth points this close to a robot link (tf) are the robot, not an object (m)
+  self_filter_links:                  # tf frames joined by the link segments of the self-filter ([] = off)
+    - [mico_base, mico_link_1]
+    - [mico_link_1, mico_link_2]
+    - [mico_link_2, mico_link_3]
+    - [mico_link_3, mico_link_4]
+    - [mico_link_4, mico_link_5]
+    - [mico_link_5, mico_link_6]
+    - [mico_link_6, mico_end_effector]
+    - [mico_end_effector, mico_tcp]
+    - [mico_end_effector, mico_link_finger_tip_1]
+    - [mico_end_effector, mico_link_finger_tip_2]

@@ -19,6 +19,7 @@ from .. import config
 from ..errors import InputError
 from ..grounding import perspective
 from ..grounding.pipeline import Grounder
+from ..grounding.self_filter import remove_robot
 from ..grounding.types import GroundingRequest, GroundingResult
 from ..grounding.visualise import annotate
 from .image_msgs import depth_from_msg, intrinsics_from_msg, rgb_from_msg, to_image_msg
@@ -46,6 +47,7 @@ class GroundingServer:
         self.latest: Dict[str, Optional[object]] = {"image": None, "depth": None, "info": None}
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
+        self._warned_self_filter = False
         rospy.Subscriber(self.ros["image_topic"], Image, self._keep("image"), queue_size=1, buff_size=2 ** 24)
         rospy.Subscriber(self.ros["depth_topic"], Image, self._keep("depth"), queue_size=1, buff_size=2 ** 24)
         rospy.Subscriber(self.ros["info_topic"], CameraInfo, self._keep("info"), queue_size=1)
@@ -80,10 +82,32 @@ class GroundingServer:
         rgb = rgb_from_msg(img)
         d = depth_from_msg(depth) if depth is not None else None
         K = intrinsics_from_msg(info) if info is not None and info.width else None
+        if req.image.width == 0 and d is not None and K is not None:  # the live camera sees the robot; given images are used as they are
+            d = remove_robot(d, K, self._robot_segments(img.header.frame_id, img.header.stamp),
+                             float(self.ros["self_filter_radius"]))
         boxes = np.asarray(req.boxes, np.float64) if len(req.boxes) else None
         self.frame_id = img.header.frame_id or "kinect2_rgb_optical_frame"
         return GroundingRequest(rgb, req.expression, d, K, boxes, list(req.candidate_idxs), list(req.excluded_idxs),
                                 self._viewpoints(self.frame_id, req.expression))
+
+    def _robot_segments(self, cam_frame: str, stamp):
+        """The robot's link segments in the camera frame at the image's time (latest if tf has none then)."""
+        links = self.ros.get("self_filter_links") or []
+        names = sorted({n for pair in links for n in pair})
+        pos = {}
+        for n in names:
+            for t in (stamp, rospy.Time(0)):  # no waiting: robot_state_publisher keeps the buffer current
+                try:
+                    tf = self.tf.lookup_transform(cam_frame or "kinect2_rgb_optical_frame", n, t)
+                    pos[n] = _matrix(tf)[:3, 3]
+                    break
+                except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+                    continue
+        missing = [n for n in names if n not in pos]
+        if missing and not self._warned_self_filter:
+            rospy.logwarn("grounding_server: no tf for %s: the robot is not filtered out of the depth", ", ".join(missing))
+            self._warned_self_filter = True
+        return [(pos[a], pos[b]) for a, b in links if a in pos and b in pos]
 
     def _viewpoints(self, cam_frame: str, expression: str) -> Dict[str, np.ndarray]:
         """tf transforms camera -> the viewpoint the expression names (looked up only then: tf waits cost time)."""
