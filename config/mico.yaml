@@ -39,6 +39,8 @@ rim_inset: 0.012                      # rim grasps close this far inside the obj
 preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
 round_ratio: 1.35                     # objects whose footprint is at most this elongated may be gripped from any side
 neighbour_window_px: 60               # points this many pixels round the box are checked for where the fingers land
+carry_after_pick: true                # after lifting, take the object to carry_xyz, out of the camera's view of the table
+carry_xyz: [-0.05, 0.33, 0.12]        # TCP of the carry pose in the base frame, above the rest pose (m)
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)

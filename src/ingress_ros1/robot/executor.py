@@ -255,8 +255,28 @@ class Executor:
             return res
         self.held = g
         res.success, res.message = True, f"picked with a {g.kind} grasp"
+        if self.cfg.get("carry_after_pick", False):
+            res.message += self._carry(g, feedback, cancelled)
         feedback("done")
         return res
+
+    def _carry(self, g: Grasp, feedback: Feedback, cancelled: Cancelled) -> str:
+        """Takes the held object to carry_xyz, clear of the camera's view of the table (so the next command is
+        grounded on an unoccluded table). Failing to get there is no failure of the pick: it says so and holds."""
+        R = g.rotation()
+        q0 = np.asarray(self.arm.arm_positions(), float)
+        plan = _Plan()
+        try:
+            r = self._ik(np.asarray(self.cfg["carry_xyz"], float), R, [q0])
+            if r.q is None:
+                raise TR.PlanningError(r.reason)
+            self._transit(plan, "carrying", q0, r.q)
+        except TR.PlanningError as e:
+            return f"; holding it where it was lifted (no carry pose: {e})"
+        err = self._run(plan, feedback, cancelled)
+        if err:
+            return f"; holding it where it was lifted ({err})"
+        return ", carrying it clear of the table" if self.holding() else "; then it slipped while carrying"
 
     def holding(self) -> bool:
         """Something is between the fingers if they stalled short of their closed angle."""
