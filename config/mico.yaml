@@ -4,6 +4,7 @@ max_velocity: [0.8, 0.8, 0.8, 1.2, 1.2, 1.2]      # joint velocity limits used f
 max_acceleration: [2.0, 2.0, 2.0, 3.0, 3.0, 3.0]  # joint acceleration limits used for timing (rad/s^2)
 limit_margin: 0.05                    # plan at (1 - margin) of the limits; toppra overshoots slightly between gridpoints
 check_rate_hz: 1000                   # every timed trajectory is sampled at this rate and checked against the limits
+table_check_hz: 250                   # ... and at this rate against the table (every link; at most ~2 mm of TCP travel between samples)
 toppra_gridpoints: 100                # toppra discretisation (more = slower, tighter)
 sample_rate_hz: 100                   # rate of the points sent in a JointTrajectory (s^-1)
 baseline_speed: 0.5                   # untimed constant joint speed the benchmark compares against (rad/s)
@@ -19,8 +20,9 @@ finger_friction: 1.5                  # lateral friction of the finger pads
 finger_spinning_friction: 0.05        # torsional friction of the pads: stops a gripped object swinging about the closing axis
 close_time: 1.0                       # time given to the fingers to close or open (s)
 table_margin: 0.012                   # every link and fingertip stays this far above the table top (m)
-ik_iterations: 30                     # rounds of pybullet IK per seed (reset to answer, solve again)
+ik_iterations: 60                     # damped least-squares Newton steps per IK seed at most
 ik_tolerance: 0.0003                  # IK position error accepted (m; 1 degree counts as 0.35 mm)
+ik_seeds: [[2.919, 3.888, 1.278, 6.125, 0.617, 1.19], [3.006, 4.257, 2.333, 5.869, 1.442, 1.021], [3.015, 5.353, 4.642, -0.666, 2.153, 0.739]]  # arm shapes of top grasps 0.30 / 0.45 m ahead and a leaning one 0.55 m ahead: IK seeds, turned to face each target (rad)
 ik_restarts: 6                        # random IK restarts tried after the given seeds fail (deterministic)
 cartesian_steps: 6                    # IK waypoints on a straight approach or lift line
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)

@@ -61,3 +61,24 @@ def test_ik_round_trips_within_1mm(kin):
 def test_ik_rejects_out_of_reach(kin):
     r = kin.ik([1.2, 0, 0.1], [0, 1, 0, 0], [np.array([math.pi, 3.6, 1.2, math.pi, 1.4, 0.0])])
     assert r.q is None and "reach" in r.reason
+
+
+def test_numpy_chain_matches_pybullet_fk(kin):
+    """The planner's numpy FK (single and batched) gives pybullet's link frames of the URDF."""
+    rng = np.random.default_rng(2)
+    qs = rng.uniform(-3, 6, (50, 6))
+    many = kin.fk_many(qs, "mico_link_4")
+    for q, T4 in zip(qs, many):
+        for link in (None, "mico_end_effector", "mico_link_3", "mico_link_6"):
+            assert np.abs(kin.fk(q, link) - kin.fk_bullet(q, link)).max() < 1e-4
+        assert np.abs(T4 - kin.fk_bullet(q, "mico_link_4")).max() < 1e-4
+
+
+def test_ik_faces_far_side_from_a_seed_pointing_away(kin):
+    """A seed whose arm points the other way is turned about joint 1 to face the target."""
+    back = np.array([2.356, 1.15, 1.4, 6.141, 0.559, -0.676])  # the rest pose, raised behind the base
+    q = np.array([3.006, 4.257, 2.333, 5.869, 1.442, 1.021]) + [1.2, 0, 0, 0, 0, 0]
+    T = kin.fk(q)
+    r = kin.ik(T[:3, 3], Rotation.from_matrix(T[:3, :3]).as_quat(), [back])
+    assert r.q is not None, r.reason
+    assert np.linalg.norm(kin.fk(r.q)[:3, 3] - T[:3, 3]) < 1e-3 and K.within_limits(r.q)

@@ -111,6 +111,7 @@ class Executor:
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
         self.home = np.asarray(cfg["home_q"], float)
+        self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
 
     # ---- perception -------------------------------------------------------------------
     def perceive(self, goal: PickGoal) -> ObjectEstimate:
@@ -143,7 +144,7 @@ class Executor:
 
     # ---- planning helpers -------------------------------------------------------------
     def _ik(self, pos: np.ndarray, R: np.ndarray, seeds: Sequence[np.ndarray]) -> K.IKResult:
-        return self.kin.ik(pos, Rotation.from_matrix(R).as_quat(), list(seeds) + [self.home])
+        return self.kin.ik(pos, Rotation.from_matrix(R).as_quat(), list(seeds) + [self.home] + self.ik_seeds)
 
     def _line(self, q0: np.ndarray, p0: np.ndarray, p1: np.ndarray, R: np.ndarray, what: str) -> List[np.ndarray]:
         """Joint waypoints moving the TCP on the straight line p0 -> p1 at fixed orientation, each seeded by the last."""

@@ -44,6 +44,20 @@ def _rotvec(R: np.ndarray) -> np.ndarray:
     return v * ang / (2 * math.sin(ang)) if ang < math.pi - 1e-6 else v * 0 + np.sqrt(np.maximum(np.diag(R) + 1, 0) / 2) * ang
 
 
+def _rotvecs(R: np.ndarray) -> np.ndarray:
+    """(N, 3) axis * angle of rotation matrices (N, 3, 3); angles near pi get a unit-length axis from the diagonal."""
+    tr = np.clip((R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1) / 2, -1.0, 1.0)
+    ang = np.arccos(tr)
+    v = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], axis=1)
+    s = np.sin(ang)
+    out = v * np.where(ang < 1e-9, 0.5, ang / np.maximum(2 * s, 1e-12))[:, None]
+    flip = ang > math.pi - 1e-3
+    if flip.any():
+        d = np.sqrt(np.maximum(np.stack([R[flip, 0, 0], R[flip, 1, 1], R[flip, 2, 2]], axis=1) + 1, 0) / 2)
+        out[flip] = d * ang[flip, None]
+    return out
+
+
 def within_limits(q: Sequence[float], tol: float = 0.0) -> bool:
     q = np.asarray(q, float)[:6]
     return bool(np.all(q[~CONTINUOUS] >= LOWER[~CONTINUOUS] - tol) and np.all(q[~CONTINUOUS] <= UPPER[~CONTINUOUS] + tol))
@@ -57,6 +71,86 @@ def link_indices(client: int, body: int) -> Tuple[Dict[str, int], Dict[str, int]
         joints[info[1].decode()] = j
         links[info[12].decode()] = j
     return joints, links
+
+
+def _rpy_matrix(rpy: Sequence[float]) -> np.ndarray:
+    r, p, y = rpy
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def _origin(xyz: Sequence[float], rpy: Sequence[float]) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = _rpy_matrix(rpy), xyz
+    return T
+
+
+class Chain:
+    """The URDF's arm chain (joint origins from urdf_gen, all axes local z) as numpy: batched FK of every link frame
+    and the geometric Jacobian of the TCP. Same frames as pybullet's link frames of urdf/mico.urdf."""
+
+    def __init__(self):
+        from . import urdf_gen as U
+        self.origins = [_origin(j[3], j[4]) for j in U.ARM_JOINTS]
+        self.ee = _origin(*U.EE_JOINT)
+        self.tcp = np.eye(4)
+        self.tcp[2, 3] = U.TCP_Z
+        self.index = {f"mico_link_{i + 1}": i for i in range(6)}
+
+    def frames1(self, q: Sequence[float]) -> np.ndarray:
+        """(8, 4, 4) frames of one configuration (the fast path of `frames`)."""
+        out = np.empty((8, 4, 4))
+        T = np.eye(4)
+        for i, O in enumerate(self.origins):
+            c, s = math.cos(q[i]), math.sin(q[i])
+            A = O.copy()
+            A[:, 0] = c * O[:, 0] + s * O[:, 1]
+            A[:, 1] = c * O[:, 1] - s * O[:, 0]
+            T = T @ A
+            out[i] = T
+        out[6] = T @ self.ee
+        out[7] = out[6] @ self.tcp
+        return out
+
+    def frames(self, q: np.ndarray) -> np.ndarray:
+        """(N, 8, 4, 4): link 1..6, end effector and TCP frames in the base frame for configurations q (N, 6)."""
+        q = np.atleast_2d(np.asarray(q, float))
+        n = len(q)
+        if n == 1:
+            return self.frames1(q[0])[None]
+        out = np.empty((n, 8, 4, 4))
+        T = None
+        c, s = np.cos(q), np.sin(q)
+        for i, O in enumerate(self.origins):
+            A = np.broadcast_to(O, (n, 4, 4)).copy()
+            A[:, :, 0] = c[:, i, None] * O[:, 0] + s[:, i, None] * O[:, 1]
+            A[:, :, 1] = c[:, i, None] * O[:, 1] - s[:, i, None] * O[:, 0]
+            T = A if T is None else T @ A
+            out[:, i] = T
+        out[:, 6] = T @ self.ee
+        out[:, 7] = out[:, 6] @ self.tcp
+        return out
+
+    def link(self, name: Optional[str]) -> int:
+        if name is None or name == TCP_LINK:
+            return 7
+        if name == "mico_end_effector":
+            return 6
+        return self.index[name]
+
+    def jacobian(self, F: np.ndarray) -> np.ndarray:
+        """(N, 6, 6) geometric Jacobians of the TCP from frames F (N, 8, 4, 4)."""
+        p = F[:, 7, :3, 3]
+        z = F[:, :6, :3, 2]
+        d = p[:, None, :] - F[:, :6, :3, 3]
+        lin = np.stack([z[..., 1] * d[..., 2] - z[..., 2] * d[..., 1], z[..., 2] * d[..., 0] - z[..., 0] * d[..., 2],
+                        z[..., 0] * d[..., 1] - z[..., 1] * d[..., 0]], axis=-1)
+        return np.concatenate([lin, z], axis=2).transpose(0, 2, 1)
+
+
+CHAIN = Chain()
 
 
 @dataclass
@@ -88,7 +182,15 @@ class Kinematics:
             pb.resetJointState(self.body, j, float(v), physicsClientId=self.client)
 
     def fk(self, q: Sequence[float], link: Optional[str] = None) -> np.ndarray:
-        """4x4 pose of `link` (default the TCP) in the base frame."""
+        """4x4 pose of `link` (default the TCP) in the base frame (numpy chain; arm links, end effector, TCP)."""
+        return CHAIN.frames1(q)[CHAIN.link(link)]
+
+    def fk_many(self, qs: np.ndarray, link: Optional[str] = None) -> np.ndarray:
+        """(N, 4, 4) poses of `link` for N configurations at once."""
+        return CHAIN.frames(np.asarray(qs, float)[:, :6])[:, CHAIN.link(link)]
+
+    def fk_bullet(self, q: Sequence[float], link: Optional[str] = None) -> np.ndarray:
+        """The same pose from pybullet's own FK of the URDF (to check the numpy chain against)."""
         self.set_q(q)
         idx = self.tcp if link is None else self.links[link]
         s = pb.getLinkState(self.body, idx, computeForwardKinematics=True, physicsClientId=self.client)
@@ -100,61 +202,66 @@ class Kinematics:
     def ik(self, pos: Sequence[float], quat: Sequence[float], seeds: Sequence[Sequence[float]]) -> IKResult:
         """Arm joints putting the TCP at `pos` with orientation `quat` (xyzw, base frame), within joint limits.
 
-        Each seed is iterated (reset to the answer, solve again) until the TCP is within `tol`; the first
-        answer within limits wins, with continuous joints wrapped to the 2*pi branch nearest the seed.
+        Damped least-squares Newton steps on the full 6-D pose error (numpy chain and Jacobian; joints 2 and 3 kept
+        inside their limits), from all seeds and the seeds turned about joint 1 to face the target at once, then
+        from deterministic random restarts; the first answer within `tol` wins, continuous joints wrapped to the 2*pi
+        branch nearest the seed.
         """
-        best, best_err, reason = None, math.inf, "no IK solution"
+        pos = np.asarray(pos, float)
+        Rt = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
+        best_err, reason = math.inf, "no IK solution"
         rng = np.random.default_rng(0)  # deterministic restarts after the given seeds
         restarts = [rng.uniform([0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi])
                     for _ in range(self.restarts)]
-        for seed in list(seeds) + restarts:
-            seed = np.asarray(seed, float)
-            q = seed.copy()
-            err = math.inf
-            for it in range(self.iterations):
-                if it == 5 and err > 0.03:  # not converging from this seed: leave it to the Newton steps below
-                    break
-                self.set_q(q)
-                sol = pb.calculateInverseKinematics(self.body, self.tcp, list(pos), list(quat), maxNumIterations=100,
-                                                    residualThreshold=1e-6, physicsClientId=self.client)
-                q = np.array(sol[:6])
-                err = self._error(q, pos, quat)
-                if err < 0.02:  # close: damped Newton steps converge faster than more pybullet rounds
-                    break
-            q = self._refine(q, pos, quat, rounds=15 if err < 0.02 else 40)
-            err = self._error(q, pos, quat)
-            q = self._wrap(q, seed)
-            if err >= self.tol:
-                if err < best_err:
-                    best_err, reason = err, f"IK did not converge ({err * 1000:.1f} mm off): pose out of reach"
+        seeds = [np.asarray(sd, float) for sd in seeds]
+        az = math.atan2(pos[1], pos[0])
+        turned = []
+        for sd in seeds:  # joint 1 turns the whole arm about the base's z axis (its axis is -z: q1 up = clockwise)
+            T = self.fk(sd)
+            d = az - math.atan2(T[1, 3], T[0, 3])
+            if abs((d + math.pi) % (2 * math.pi) - math.pi) > 0.05:
+                t = sd.copy()
+                t[0] -= d
+                turned.append(t)
+        for batch in (seeds + turned, restarts):
+            if not batch:
                 continue
-            if not within_limits(q):
-                best_err, reason = min(best_err, err), "IK answer violates the limits of joint 2 or 3"
-                continue
-            return IKResult(q, err, "")
-        return IKResult(best, best_err, reason)
+            q, err, k = self._solve(np.array(batch), pos, Rt)
+            if k >= 0:
+                return IKResult(self._wrap(q, batch[k]), err, "")
+            if err < best_err:
+                best_err = err
+                reason = f"IK did not converge ({err * 1000:.1f} mm off): pose out of reach"
+        return IKResult(None, best_err, reason)
 
-    def _refine(self, q: np.ndarray, pos: Sequence[float], quat: Sequence[float], rounds: int = 15) -> np.ndarray:
-        """Damped least-squares steps on the full 6-D pose error with pybullet's Jacobian."""
-        Rt = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
-        zeros = [0.0] * len(self.movable)
-        for _ in range(rounds):
-            T = self.fk(q)
-            e = np.r_[np.asarray(pos) - T[:3, 3], _rotvec(Rt @ T[:3, :3].T)]
-            if np.linalg.norm(e[:3]) < 2e-5 and np.linalg.norm(e[3:]) < 2e-4:
+    def _solve(self, Q: np.ndarray, pos: np.ndarray, Rt: np.ndarray):
+        """Damped least-squares from all seeds at once (N, 6): (q, error, index of the seed) of the first seed (in
+        seed order) that converged, or (None, smallest error, -1). Joints 2 and 3 are held inside their limits."""
+        Q = Q.astype(float).copy()
+        Q[:, 1:3] = np.clip(Q[:, 1:3] % (2 * math.pi), LOWER[1:3], UPPER[1:3])
+        n = len(Q)
+        err = np.full(n, np.inf)
+        for it in range(self.iterations + 1):
+            F = CHAIN.frames(Q)
+            T = F[:, 7]
+            ep = pos - T[:, :3, 3]
+            er = _rotvecs(Rt[None] @ T[:, :3, :3].transpose(0, 2, 1))
+            npos, nrot = np.sqrt((ep * ep).sum(1)), np.sqrt((er * er).sum(1))
+            err = npos + 0.02 * nrot  # 1 degree counts as 0.35 mm
+            tight = (npos < 2e-5) & (nrot < 2e-4)
+            stalled = it >= 20 and bool(np.all(npos > 0.03))  # no seed is getting there
+            if tight.any() or it == self.iterations or stalled:
+                good = np.flatnonzero(tight if tight.any() else err < self.tol)
+                if len(good):
+                    k = int(good[0])
+                    return Q[k], float(err[k]), k
                 break
-            full = [pb.getJointState(self.body, j, physicsClientId=self.client)[0] for j in self.movable]
-            lin, ang = pb.calculateJacobian(self.body, self.tcp, [0, 0, 0], full, zeros, zeros, physicsClientId=self.client)
-            J = np.r_[np.asarray(lin)[:, :6], np.asarray(ang)[:, :6]]
-            dq = J.T @ np.linalg.solve(J @ J.T + 1e-4 * np.eye(6), e)
-            q = q + np.clip(dq, -0.3, 0.3)
-        return q
-
-    def _error(self, q: np.ndarray, pos: Sequence[float], quat: Sequence[float]) -> float:
-        T = self.fk(q)
-        R = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
-        ang = math.acos(max(-1.0, min(1.0, (np.trace(R.T @ T[:3, :3]) - 1) / 2)))
-        return float(np.linalg.norm(T[:3, 3] - np.asarray(pos)) + 0.02 * ang)  # 1 degree counts as 0.35 mm
+            J = CHAIN.jacobian(F)
+            e = np.concatenate([ep, er], axis=1)
+            dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + 1e-4 * np.eye(6), e[..., None]))[..., 0]
+            Q = Q + np.clip(dq, -0.4, 0.4)
+            Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
+        return None, float(err.min()), -1
 
     @staticmethod
     def _wrap(q: np.ndarray, seed: np.ndarray) -> np.ndarray:
