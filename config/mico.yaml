@@ -1,5 +1,5 @@
 # Kinova MICO (m1n6s200) in simulation: limits, planning margins, grasping. Frames: "mico_base" = robot base.
-home_q: [1.038, 4.012, 1.353, 6.141, 0.559, -0.676]  # rest pose, folded low behind-left of the base (TCP at base (-0.10, 0.30, 0.05)): hides no object from the camera (rad)
+home_q: [2.356, 1.15, 1.4, 6.141, 0.559, -0.676]  # rest pose, raised up and back to the right of the base: out of the camera's view of the table (only the shoulder shows) (rad)
 max_velocity: [0.8, 0.8, 0.8, 1.2, 1.2, 1.2]      # joint velocity limits used for timing (rad/s)
 max_acceleration: [2.0, 2.0, 2.0, 3.0, 3.0, 3.0]  # joint acceleration limits used for timing (rad/s^2)
 limit_margin: 0.05                    # plan at (1 - margin) of the limits; toppra overshoots slightly between gridpoints
@@ -38,11 +38,14 @@ side_grasp_height_ratio: 0.45         # side grasp at this fraction of the objec
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
 max_grasp_width: 0.15                 # the open hand spans this much (m): wider objects are grasped by their rim
 rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
+pad_grasps: true                      # objects the upright finger pads can span are pinched between them (tips curled in)
+pad_min_overlap: 0.028                # pads cover at least this much of the object below its top (m)
+pad_sweep_slack: 0.25                 # the fingertip floor allows for the fingers closing this far past the expected contact (rad)
+finger_table_clearance: 0.004         # the lowest point of the fingers stays this far above the table (m)
 preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
 round_ratio: 1.35                     # objects whose footprint is at most this elongated may be gripped from any side
 neighbour_window_px: 60               # points this many pixels round the box are checked for where the fingers land
-carry_after_pick: true                # after lifting, take the object to carry_xyz, out of the camera's view of the table
-carry_xyz: [-0.05, 0.33, 0.12]        # TCP of the carry pose in the base frame, above the rest pose (m)
+hold_min_gap: 0.002                   # something is held when the fingers' inner faces stopped at least this far apart (m)
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)

@@ -15,7 +15,7 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
-from .grasp import Grasp, GoalError, ObjectEstimate, candidates, estimate, segment_with_surroundings
+from .grasp import Grasp, GoalError, ObjectEstimate, candidates, estimate, finger_gap, segment_with_surroundings
 from .mico_sim import Trajectory
 from ..world.camera import Intrinsics
 
@@ -112,6 +112,7 @@ class Executor:
         self.held: Optional[Grasp] = None
         self.home = np.asarray(cfg["home_q"], float)
         self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
+        self.tip = float(cfg["tip_angle"])  # finger-tip angle last commanded (the arm interface reports proximals only)
 
     # ---- perception -------------------------------------------------------------------
     def perceive(self, goal: PickGoal) -> ObjectEstimate:
@@ -160,17 +161,17 @@ class Executor:
             q = r.q
         return qs
 
-    def _timed(self, plan: _Plan, phase: str, waypoints: List[np.ndarray]) -> np.ndarray:
+    def _timed(self, plan: _Plan, phase: str, waypoints: List[np.ndarray], floor: Optional[float] = None) -> np.ndarray:
         wp = np.asarray(waypoints)
-        traj = TR.plan(wp, self.lim, self.cfg, self.kin)
+        traj = TR.plan(wp, self.lim, self.cfg, self.kin, floor)
         plan.steps.append((phase, traj))
         plan.baseline += TR.constant_speed_duration(wp, float(self.cfg["baseline_speed"]))
         return wp[-1]
 
-    def _transit(self, plan: _Plan, phase: str, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    def _transit(self, plan: _Plan, phase: str, q0: np.ndarray, q1: np.ndarray, floor: Optional[float] = None) -> np.ndarray:
         """A joint-space move q0 -> q1; if that would sweep too near the table, go up to the safe height first."""
         try:
-            return self._timed(plan, phase, [q0, q1])
+            return self._timed(plan, phase, [q0, q1], floor)
         except TR.PlanningError as e:
             if "table" not in str(e) and "fingertips" not in str(e):
                 raise
@@ -184,20 +185,24 @@ class Executor:
         r = self._ik(up1, T1[:3, :3], [q1, wp[-1]])
         if r.q is None:
             raise TR.PlanningError(f"{phase}: {r.reason}")
-        self._timed(plan, phase, wp)
-        self._timed(plan, phase, [wp[-1], r.q])
+        self._timed(plan, phase, wp, floor)
+        self._timed(plan, phase, [wp[-1], r.q], floor)
         down = self._line(r.q, up1, T1[:3, 3], T1[:3, :3], phase) if up1[2] > T1[2, 3] + 1e-3 else [r.q]
-        return self._timed(plan, phase, down)
+        return self._timed(plan, phase, down, floor)
 
-    def _gripper(self, close: bool, open_angle: Optional[float] = None) -> Trajectory:
+    def _gripper(self, close: bool, open_angle: Optional[float] = None, tip: Optional[float] = None) -> Trajectory:
+        """Proximal fingers to closed / open (or `open_angle`), tips from their last commanded angle to `tip`."""
         c = self.cfg
-        now = np.asarray(self.arm.finger_positions(), float)
+        now = np.r_[np.asarray(self.arm.finger_positions(), float), [self.tip] * 2]
+        tip = self.tip if tip is None else float(tip)
         goal = float(c["finger_closed"] if close else (c["finger_open"] if open_angle is None else open_angle))
+        goal = np.array([goal, goal, tip, tip])
         T = float(c["close_time"])
         ts = np.linspace(0, T, 11)
-        ramp = np.clip(ts / max(abs(goal - now.mean()) / float(c["finger_velocity"]), 1e-3), 0, 1)
+        ramp = np.clip(ts / max(float(np.max(np.abs(goal - now))) / float(c["finger_velocity"]), 1e-3), 0, 1)
         q = np.stack([now + (goal - now) * a for a in ramp])
-        return Trajectory(list(K.FINGERS), ts, q)
+        self.tip = tip
+        return Trajectory(list(K.FINGERS) + list(K.TIPS), ts, q)
 
     def _run(self, plan: _Plan, feedback: Feedback, cancelled: Cancelled) -> str:
         for phase, traj in plan.steps:
@@ -207,9 +212,10 @@ class Executor:
                 return err
         return ""
 
-    def _run_gripper(self, close: bool, feedback: Feedback, cancelled: Cancelled, open_angle: Optional[float] = None) -> str:
+    def _run_gripper(self, close: bool, feedback: Feedback, cancelled: Cancelled, open_angle: Optional[float] = None,
+                     tip: Optional[float] = None) -> str:
         feedback("closing" if close else "opening")
-        return self.arm.execute(self._gripper(close, open_angle), cancelled)
+        return self.arm.execute(self._gripper(close, open_angle, tip), cancelled)
 
     # ---- actions ----------------------------------------------------------------------
     def plan_pick(self, est: ObjectEstimate) -> Tuple[Grasp, _Plan, _Plan]:
@@ -223,11 +229,11 @@ class Executor:
                 if pre.q is None:
                     raise TR.PlanningError(f"pre-grasp: {pre.reason}")
                 approach = _Plan()
-                self._transit(approach, "moving to pre-grasp", q0, pre.q)
+                self._transit(approach, "moving to pre-grasp", q0, pre.q, g.tcp_floor)
                 line = self._line(pre.q, g.pregrasp, g.position, R, "approach")
-                self._timed(approach, "approaching", line)
+                self._timed(approach, "approaching", line, g.tcp_floor)
                 lift = _Plan()
-                self._timed(lift, "lifting", self._line(line[-1], g.position, g.lift, R, "lift"))
+                self._timed(lift, "lifting", self._line(line[-1], g.position, g.lift, R, "lift"), g.tcp_floor)
                 return g, approach, lift
             except TR.PlanningError as e:
                 reasons.append(f"{g.kind} grasp: {e}")
@@ -246,43 +252,24 @@ class Executor:
             return Result(False, str(e), planning_time=time.perf_counter() - t0)
         res = Result(False, "", g, est, time.perf_counter() - t0, approach.duration + lift.duration,
                      approach.baseline + lift.baseline)
-        err = self._run_gripper(False, feedback, cancelled, g.open_angle) or self._run(approach, feedback, cancelled) \
+        err = self._run_gripper(False, feedback, cancelled, g.open_angle, g.tip_angle) or self._run(approach, feedback, cancelled) \
             or self._run_gripper(True, feedback, cancelled) or self._run(lift, feedback, cancelled)
         if err:
             res.message = err
             return res
-        if not self.holding():
+        if not self.holding(g.tip_angle):
             res.message = "the fingers closed on nothing: the grasp missed or the object slipped"
             return res
         self.held = g
         res.success, res.message = True, f"picked with a {g.kind} grasp"
-        if self.cfg.get("carry_after_pick", False):
-            res.message += self._carry(g, feedback, cancelled)
         feedback("done")
         return res
 
-    def _carry(self, g: Grasp, feedback: Feedback, cancelled: Cancelled) -> str:
-        """Takes the held object to carry_xyz, clear of the camera's view of the table (so the next command is
-        grounded on an unoccluded table). Failing to get there is no failure of the pick: it says so and holds."""
-        R = g.rotation()
-        q0 = np.asarray(self.arm.arm_positions(), float)
-        plan = _Plan()
-        try:
-            r = self._ik(np.asarray(self.cfg["carry_xyz"], float), R, [q0])
-            if r.q is None:
-                raise TR.PlanningError(r.reason)
-            self._transit(plan, "carrying", q0, r.q)
-        except TR.PlanningError as e:
-            return f"; holding it where it was lifted (no carry pose: {e})"
-        err = self._run(plan, feedback, cancelled)
-        if err:
-            return f"; holding it where it was lifted ({err})"
-        return ", carrying it clear of the table" if self.holding() else "; then it slipped while carrying"
-
-    def holding(self) -> bool:
-        """Something is between the fingers if they stalled short of their closed angle."""
+    def holding(self, tip: float = 0.0) -> bool:
+        """Something is between the fingers if they stalled with a gap between their inner faces (a thin object
+        pushed off-centre may let one finger travel almost to its closed angle while the other stops early)."""
         f = np.asarray(self.arm.finger_positions(), float)
-        return bool(np.all(f < float(self.cfg["finger_closed"]) - 0.08))
+        return finger_gap(f[0], f[1], tip, tip) > float(self.cfg["hold_min_gap"])
 
     def resolve_place(self, goal: PutGoal) -> np.ndarray:
         if goal.image is not None:
@@ -321,11 +308,11 @@ class Executor:
                     r = self._ik(above, R, [q0])
                     if r.q is None:
                         raise TR.PlanningError(f"above the target: {r.reason}")
-                    self._transit(plan, "moving above the target", q0, r.q)
+                    self._transit(plan, "moving above the target", q0, r.q, g.tcp_floor)
                     line = self._line(r.q, above, p, R, "lowering")
-                    self._timed(plan, "lowering", line)
+                    self._timed(plan, "lowering", line, g.tcp_floor)
                     retreat = _Plan()
-                    self._timed(retreat, "retreating", self._line(line[-1], p, p + [0, 0, float(self.cfg["pregrasp_height"])] - (R[:, 2] * 0.05 if g.kind == "side" else 0), R, "retreat"))
+                    self._timed(retreat, "retreating", self._line(line[-1], p, p + [0, 0, float(self.cfg["pregrasp_height"])] - (R[:, 2] * 0.05 if g.kind == "side" else 0), R, "retreat"), g.tcp_floor)
                     break
                 except TR.PlanningError as e:
                     plan = None

@@ -26,12 +26,13 @@ class ObjectEstimate:
     top: float               # z of the highest point (m)
     n_points: int = 0
     neighbours: Optional[np.ndarray] = None  # (N, 3) other points around it above the table, base frame
+    wide_z: Optional[float] = None  # height at which the object is widest (highest such band; m)
 
 
 @dataclass
 class Grasp:
     """A grasp: where the TCP closes, how the hand is turned, and the straight lines in and out."""
-    kind: str                # "top" | "side" | "rim"
+    kind: str                # "pad" | "top" | "side" | "rim"
     position: np.ndarray     # (3,) TCP at closing, base frame
     approach: np.ndarray     # (3,) unit approach direction (TCP z)
     closing: np.ndarray      # (3,) unit closing direction (TCP y)
@@ -39,6 +40,8 @@ class Grasp:
     lift: np.ndarray         # (3,) TCP after lifting
     width: float             # object width between the fingers (m)
     open_angle: float = 0.0  # proximal finger angle to pre-shape the hand to before the approach (rad; 0 = fully open)
+    tip_angle: float = 0.0   # finger-tip joint angle held through the grasp (rad; > 0 curls the pads in to stand upright)
+    tcp_floor: Optional[float] = None  # lowest TCP height that keeps this hand shape's fingertips off the table (m)
 
     def rotation(self) -> np.ndarray:
         z, y = self.approach, self.closing
@@ -60,12 +63,19 @@ def check_box(box: Sequence[float], width: int, height: int) -> tuple:
 def near_segments(points: np.ndarray, segments: Sequence[tuple], radius: float) -> np.ndarray:
     """Mask of points within `radius` of any of the 3-D segments (a, b): the robot's own body in the view."""
     mask = np.zeros(points.shape[:-1], bool)
+    if not points.size:
+        return mask
+    flat = points.reshape(-1, 3)
+    lo, hi = flat.min(axis=0) - radius, flat.max(axis=0) + radius
+    out = mask.reshape(-1)
     for a, b in segments:
         a, b = np.asarray(a, float), np.asarray(b, float)
+        if np.any(np.maximum(a, b) < lo) or np.any(np.minimum(a, b) > hi):
+            continue  # this link is nowhere near the points
         d = b - a
-        t = np.clip(((points - a) @ d) / max(d @ d, 1e-12), 0, 1)
-        mask |= np.linalg.norm(points - (a + t[..., None] * d), axis=-1) < radius
-    return mask
+        t = np.clip(((flat - a) @ d) / max(d @ d, 1e-12), 0, 1)
+        out |= np.einsum("ij,ij->i", flat - (a + t[:, None] * d), flat - (a + t[:, None] * d)) < radius * radius
+    return out.reshape(mask.shape)
 
 
 def _depth_edges(z: np.ndarray, jump: float) -> np.ndarray:
@@ -121,7 +131,7 @@ def segment_with_surroundings(depth: np.ndarray, K: Intrinsics, box: Sequence[fl
     pb_ = pc @ T_base_cam[:3, :3].T + T_base_cam[:3, 3]
     above = valid & (pb_[..., 2] > float(cfg["table_band"]))
     if len(robot):
-        above &= ~near_segments(pb_, robot, float(cfg["self_filter_radius"]))
+        above[above] = ~near_segments(pb_[above], robot, float(cfg["self_filter_radius"]))
     inbox = (u >= x1) & (u < x2) & (v >= y1) & (v < y2)
     obj = above & inbox & ~_depth_edges(z, float(cfg["depth_edge"]))  # edges split objects touching in the image
     n, labels = cv2.connectedComponents(obj.astype(np.uint8), connectivity=8)
@@ -147,7 +157,75 @@ def estimate(points: np.ndarray) -> ObjectEstimate:
     top = float(np.percentile(points[:, 2], 99.5))
     c = mean + major * (lo_a + hi_a) / 2 + minor * (lo_b + hi_b) / 2
     return ObjectEstimate(np.array([c[0], c[1], top / 2]), np.array([hi_a - lo_a, hi_b - lo_b, top]),
-                          float(math.atan2(major[1], major[0])), top, len(points))
+                          float(math.atan2(major[1], major[0])), top, len(points), wide_z=_widest_height(points, a, top))
+
+
+def _widest_height(points: np.ndarray, along: np.ndarray, top: float, band: float = 0.005) -> float:
+    """The highest height band whose spread along the major axis is within 5 % of the widest band's: where pads
+    should press (the equator of a ball, the top of a can, the rim of a bowl)."""
+    z = points[:, 2]
+    edges = np.arange(0.0, top + band, band)
+    widths = []
+    for lo in edges:
+        sel = (z >= lo) & (z < lo + band)
+        if sel.sum() >= 8:
+            p = np.percentile(along[sel], [2, 98])
+            widths.append((float(p[1] - p[0]), lo + band / 2))
+    if not widths:
+        return top / 2
+    w_max = max(w for w, _ in widths)
+    return max(zb for w, zb in widths if w >= 0.95 * w_max)
+
+
+def finger_face(q: float, tip: float, n: int = 12) -> np.ndarray:
+    """(n, 2) points on the inner face of one finger in its closing plane, end-effector frame: (offset from the hand's
+    centre line towards its own side, depth along the approach). q = proximal angle, tip = tip joint angle (rad)."""
+    t1 = U.FINGER_OPEN_ANGLE - q          # outward lean of the proximal segment from the approach axis
+    t2 = t1 - tip                         # ... and of the tip segment
+    pivot = np.array([U.FINGER_PIVOT[1], U.FINGER_PIVOT[2]])
+    knuckle = pivot + U.PROX_LEN * np.array([math.sin(t1), math.cos(t1)])
+    end = knuckle + U.TIP_LEN * np.array([math.sin(t2), math.cos(t2)])
+    s = np.linspace(0, 1, n)[:, None]
+    prox = pivot + s * (knuckle - pivot) + U.FINGER_T / 2 * np.array([-math.cos(t1), math.sin(t1)])
+    dist = knuckle + s * (end - knuckle) + U.FINGER_T / 2 * np.array([-math.cos(t2), math.sin(t2)])
+    return np.vstack([prox, dist])
+
+
+def finger_gap(q1: float, q2: float, tip1: float = 0.0, tip2: float = 0.0) -> float:
+    """Smallest distance between the two finger tips' inner faces at equal depth along the approach (m; < 0 if they
+    cross: nothing between them). Computed from the joint angles only, as a real gripper's driver would."""
+    n = 12  # the tip segments only: the proximal links are always closer together near the palm, never the contact
+    a, b = finger_face(q1, tip1, n)[n:], finger_face(q2, tip2, n)[n:]
+    lo, hi = max(a[:, 1].min(), b[:, 1].min()), min(a[:, 1].max(), b[:, 1].max())
+    if hi <= lo:
+        return math.inf
+    zs = np.linspace(lo, hi, 25)
+    ia, ib = np.argsort(a[:, 1]), np.argsort(b[:, 1])
+    return float(np.min(np.interp(zs, a[ia, 1], a[ia, 0]) + np.interp(zs, b[ib, 1], b[ib, 0])))
+
+
+def pad_shape(half_width: float) -> Optional[tuple]:
+    """(proximal angle, tip angle) at which the tip segments stand parallel to the approach with their inner faces
+    `half_width` from the centre line (a parallel-jaw grasp), or None if the fingers cannot span it that way."""
+    s = (half_width + U.FINGER_T / 2 - U.FINGER_PIVOT[1]) / U.PROX_LEN
+    if not 0.0 <= s <= math.sin(U.FINGER_OPEN_ANGLE):
+        return None
+    t1 = math.asin(s)
+    return U.FINGER_OPEN_ANGLE - t1, t1
+
+
+def pad_open_angle(half_width: float, tip: float) -> float:
+    """Proximal angle that puts the knuckles (the innermost point of upright-or-outward-leaning pads) `half_width`
+    from the centre line with the tips held at `tip`; 0 (fully open) if that is wider than the hand opens."""
+    s = (half_width + U.FINGER_T / 2 - U.FINGER_PIVOT[1]) / U.PROX_LEN
+    if s >= math.sin(U.FINGER_OPEN_ANGLE):
+        return 0.0
+    return float(max(0.0, U.FINGER_OPEN_ANGLE - math.asin(max(s, 0.0))))
+
+
+def pad_below_tcp(q: float, tip: float) -> float:
+    """How far along the approach the lowest point of the fingers lies beyond the TCP (m) at these joint angles."""
+    return float(finger_face(q, tip)[:, 1].max() + U.FINGER_T / 2 - U.TCP_Z)
 
 
 def _depth_limit(half_width: float) -> float:
@@ -220,6 +298,38 @@ def _clear_yaws(est: ObjectEstimate, minor_yaw: float, width: float, opening: fl
     return out
 
 
+def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.ndarray, radial: np.ndarray,
+                lift: np.ndarray, pre: float, cfg: Dict[str, Any]) -> List[Grasp]:
+    """Top grasps with the finger tips curled in so that they stand upright at the object's width: a parallel-jaw
+    pinch with flat pads, centred on the height where the object is widest. [] if the width is outside what the
+    pads can span (thin objects: fingertips; wide ones: open fingers)."""
+    hw = width / 2
+    shape = pad_shape(hw)
+    if shape is None:
+        return []
+    qc, tip = shape
+    q_open = pad_open_angle(hw + float(cfg["preshape_margin"]), tip)
+    # the fingers' lowest point over the closing sweep (open -> a little past contact) sets the TCP's floor
+    sweep = np.linspace(q_open, min(qc + float(cfg["pad_sweep_slack"]), float(cfg["finger_closed"])), 8)
+    floor = float(cfg["finger_table_clearance"]) + max(pad_below_tcp(q, tip) for q in sweep)
+    k = U.FINGER_PIVOT[2] + U.PROX_LEN * math.cos(tip)  # knuckle depth along the approach at contact
+    below = k + U.TIP_LEN / 2 - U.TCP_Z                  # pad centre lies this far beyond the TCP
+    top = est.top
+    zc = float(est.wide_z if est.wide_z is not None else top / 2)
+    zc = min(zc, top + U.TIP_LEN / 2 - float(cfg["pad_min_overlap"]))  # the pad covers the object's top part
+    zc = max(zc, floor - below)                                       # ... but the fingers stay off the table
+    pc = np.array([est.centroid[0], est.centroid[1], zc])
+    yaws = _clear_yaws(est, minor_yaw, width, q_open, zc, cfg)
+    out = []
+    for tilt in cfg["top_tilts"]:
+        for yaw in yaws:
+            closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+            a = _tilted(down, closing, radial, float(tilt))
+            p = pc - a * below
+            out.append(Grasp("pad", p, a, closing, p - a * pre, p + lift, width, q_open, tip, floor))
+    return out
+
+
 def radial_of(c: np.ndarray) -> np.ndarray:
     """Unit horizontal direction from the robot base to `c`."""
     r = np.array([c[0], c[1], 0.0])
@@ -244,6 +354,13 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
         out.append(Grasp("side", p, radial.copy(), closing, p - radial * float(cfg["side_standoff"]), p + lift,
                          float(min(est.extents[:2]))))
     minor_yaw = est.yaw + math.pi / 2
+    width = float(est.extents[1])
+    round_ = est.extents[0] <= float(cfg["round_ratio"]) * max(est.extents[1], 1e-6)
+    if round_:  # the far side of a round object is unseen: its across-view spread (the major axis) is the better width
+        width = float(est.extents[0])
+    pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("pad_grasps", True) else []
+    if pads:
+        return out + pads
     width = float(est.extents[1])
     depth = min(float(cfg["grasp_depth"]), _depth_limit(width / 2), h - 0.008)
     if width <= float(cfg["max_grasp_width"]) and (depth > 0.004 or h < floor):

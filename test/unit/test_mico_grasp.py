@@ -1,0 +1,48 @@
+"""Grasp geometry: the finger gap read from the joint angles, upright pads, and the fingertip floor."""
+import math
+
+import numpy as np
+import pytest
+
+from ingress_ros1 import config
+from ingress_ros1.robot import grasp as G
+from ingress_ros1.robot import urdf_gen as U
+
+
+def test_finger_gap_open_closed_and_one_sided():
+    assert G.finger_gap(1.45, 1.45) < 0  # closed on nothing: the fingers cross
+    assert G.finger_gap(0.0, 0.0) > 0.04  # open hand
+    # a 1.5 cm marker pushed off-centre: one finger nearly closed, the other stalled early -> still a gap
+    assert G.finger_gap(1.40, 1.0) > 0.005
+    # symmetric pads on a 6 cm object
+    q, tip = G.pad_shape(0.03)
+    assert G.finger_gap(q, q, tip, tip) == pytest.approx(0.06, abs=2e-3)
+
+
+@pytest.mark.parametrize("hw", [0.025, 0.035, 0.05, 0.06])
+def test_pad_shape_stands_the_tips_upright_at_the_width(hw):
+    q, tip = G.pad_shape(hw)
+    face = G.finger_face(q, tip)
+    distal = face[len(face) // 2:]  # the tip segment's inner face
+    assert np.allclose(distal[:, 0], hw, atol=1e-6)  # upright, hw from the centre line
+    q_open = G.pad_open_angle(hw + 0.015, tip)
+    widest = U.FINGER_PIVOT[1] + U.PROX_LEN * math.sin(U.FINGER_OPEN_ANGLE) - U.FINGER_T / 2  # knuckles, hand fully open
+    clear = G.finger_face(q_open, tip)[len(face) // 2:, 0].min() - hw
+    assert q_open < q and clear >= min(0.015, widest - hw) - 1e-6
+
+
+def test_pad_shape_rejects_what_pads_cannot_span():
+    assert G.pad_shape(0.01) is None  # thinner than the knuckles can meet
+    assert G.pad_shape(0.09) is None  # wider than the proximal links reach
+
+
+def test_pad_grasp_keeps_the_fingertips_off_the_table():
+    cfg = config.load("mico")
+    est = G.ObjectEstimate(np.array([0.35, 0.0, 0.0125]), np.array([0.15, 0.11, 0.025]), 0.0, 0.025, 500)
+    cands = G.candidates(est, cfg)
+    assert cands and cands[0].kind == "pad"
+    g = cands[0]
+    low = g.position[2] - G.pad_below_tcp(g.open_angle, g.tip_angle)
+    assert low >= cfg["finger_table_clearance"] - 1e-6  # preshaped hand at the grasp pose
+    assert g.position[2] >= g.tcp_floor - 1e-6
+    assert abs(g.closing @ np.array([0.0, 1.0, 0.0])) > 0.99  # across the book's narrow side
