@@ -53,6 +53,15 @@ class _Follower:
         print(f"  user : {text}", flush=True)
         self.pub.publish(self._String(text))
 
+    def result_after(self, n: int, timeout: float) -> dict:
+        """The newest grounding result once more than `n` have arrived."""
+        end = time.monotonic() + timeout
+        while len(self.results) <= n:
+            if time.monotonic() > end:
+                raise RuntimeError("the robot asked a question but no grounding result was published")
+            time.sleep(0.05)
+        return self.results[-1]
+
     def until(self, pred, timeout: float) -> str:
         """Prints robot lines until one satisfies `pred`; returns it ("" on timeout)."""
         end = time.monotonic() + timeout
@@ -136,21 +145,29 @@ def run(args: argparse.Namespace) -> int:
         print(f"[demo] stack up in {time.monotonic() - t_start:.0f} s; the user wants the red cup on the left "
               f"(object {target}) put on the plate", flush=True)
         remaining = lambda: max(5.0, args.timeout - (time.monotonic() - t_start))
+        def answer_questions(goal_box, correction: str, proceed: tuple) -> None:
+            """Answers each "Do you mean ...?" about the box it shows: yes when it is the goal, else the correction."""
+            for _ in range(4):
+                line = f.until(lambda s: s.endswith("?") or s.startswith(proceed + ("Sorry",)), remaining())
+                if not line.endswith("?") or "Where should I put it" in line:
+                    return
+                res = f.result_after(seen[0], 10.0)  # the question's grounding result comes on its own topic
+                seen[0] = len(f.results)
+                asked = res["boxes"][res["question_idx"]] if res["question_idx"] >= 0 else None
+                right = asked is not None and _iou(asked, goal_box) > 0.5
+                f.say("yes" if right else correction)
+
+        seen = [len(f.results)]
         f.say("pick up the cup")
-        for _ in range(4):
-            line = f.until(lambda s: s.endswith("?") or s.startswith(("OK, picking", "Sorry")), remaining())
-            if not line.endswith("?"):
-                break
-            res = f.results[-1]
-            asked = res["boxes"][res["question_idx"]] if res["question_idx"] >= 0 else None
-            right = asked is not None and _iou(asked, before[target]["box"]) > 0.5
-            f.say("yes" if right else "no, the red cup on the left")
+        answer_questions(before[target]["box"], "no, the red cup on the left", ("OK, picking",))
         line = f.until(lambda s: s.startswith(("I have", "Here is", "Sorry")), remaining())
         held = _objects()
         lifted = held[target]["position"][2] - table_z
         print(f"[demo] the red cup on the left is {100 * lifted:.1f} cm above the table", flush=True)
         if line.startswith("I have"):
+            seen[0] = len(f.results)
             f.say("put it on the plate")
+            answer_questions(before[plate]["box"], "no, the plate", ("OK, putting",))
             f.until(lambda s: s.startswith(("Done", "Sorry")), remaining())
         time.sleep(2.0)
         after = _objects()
@@ -160,7 +177,7 @@ def run(args: argparse.Namespace) -> int:
     _trajectory_plot(f.joints, out / "trajectory.png")
     c, p = np.array(after[target]["position"]), np.array(after[plate]["position"])
     off = float(np.hypot(*(c[:2] - p[:2])))
-    on_plate = off < 0.07 and c[2] > table_z + 0.005
+    on_plate = bool(off < 0.07 and c[2] > table_z + 0.005)
     (out / "result.json").write_text(json.dumps({"target": target, "plate": plate, "cup_position": c.tolist(),
                                                  "plate_position": p.tolist(), "offset_m": off, "on_plate": on_plate}))
     print(f"[demo] wrote {out}/grounding_*.png ({f.images}), final_scene.png, trajectory.png, result.json")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 import threading
+import time
 from dataclasses import dataclass
 from typing import Callable, Dict, Optional
 
@@ -38,6 +39,8 @@ class DialogueNode:
         self.wait_s, self.max_age = float(m["server_wait_s"]), float(m["max_frame_age_s"])
         self.retry_wait_s = float(m["ground_retry_wait_s"])
         self.point_timeout_s = float(m["point_timeout_s"])
+        self.fresh_wait_s = float(m["fresh_frame_wait_s"])
+        self.arm_done = 0.0  # when the last arm action ended (ROS time, s): frames from before may show it moving
         self.method = str(m.get("method") or "")
         self.lock = threading.Lock()
         self.latest: Dict[str, object] = {"image": None, "depth": None, "info": None}
@@ -80,8 +83,14 @@ class DialogueNode:
             pass
 
     def _snapshot(self) -> Scene:
-        with self.lock:
-            img, depth, info = self.latest["image"], self.latest["depth"], self.latest["info"]
+        end = time.monotonic() + self.fresh_wait_s
+        while True:  # a frame taken after the arm last stopped: one from before may show it moving over the table
+            with self.lock:
+                img, depth, info = self.latest["image"], self.latest["depth"], self.latest["info"]
+            if (img is not None and img.header.stamp.to_sec() >= self.arm_done) or time.monotonic() >= end \
+                    or rospy.is_shutdown():
+                break
+            time.sleep(0.05)
         if img is None:
             raise InputError(f"no camera image has arrived on {self.cfg['topics']['image']}")
         if img.header.stamp.to_sec() > 0 and (rospy.Time.now() - img.header.stamp).to_sec() > self.max_age:
@@ -136,6 +145,7 @@ class DialogueNode:
                     "put": lambda: PutItGoal(box=box, relation=target.relation, **extra)}[kind]()
 
             def finished(status, result):
+                self.arm_done = rospy.get_time()
                 ok = status == GoalStatus.SUCCEEDED and result is not None and result.success
                 msg = (result.message if result is not None else "") or GoalStatus.to_string(status).lower()
                 done(Outcome(ok, msg))

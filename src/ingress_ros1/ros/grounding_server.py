@@ -82,7 +82,7 @@ class GroundingServer:
         rgb = rgb_from_msg(img)
         d = depth_from_msg(depth) if depth is not None else None
         K = intrinsics_from_msg(info) if info is not None and info.width else None
-        if req.image.width == 0 and d is not None and K is not None:  # the live camera sees the robot; given images are used as they are
+        if d is not None and K is not None:  # the camera sees the robot: tf says where it was at the image's stamp
             d = remove_robot(d, K, self._robot_segments(img.header.frame_id, img.header.stamp),
                              float(self.ros["self_filter_radius"]))
         boxes = np.asarray(req.boxes, np.float64) if len(req.boxes) else None
@@ -91,18 +91,17 @@ class GroundingServer:
                                 self._viewpoints(self.frame_id, req.expression))
 
     def _robot_segments(self, cam_frame: str, stamp):
-        """The robot's link segments in the camera frame at the image's time (latest if tf has none then)."""
+        """The robot's link segments in the camera frame at the image's stamp (an unstamped image: the latest).
+        No waiting: robot_state_publisher keeps the buffer current, and a robot-less setup must not slow down."""
         links = self.ros.get("self_filter_links") or []
         names = sorted({n for pair in links for n in pair})
         pos = {}
         for n in names:
-            for t in (stamp, rospy.Time(0)):  # no waiting: robot_state_publisher keeps the buffer current
-                try:
-                    tf = self.tf.lookup_transform(cam_frame or "kinect2_rgb_optical_frame", n, t)
-                    pos[n] = _matrix(tf)[:3, 3]
-                    break
-                except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
-                    continue
+            try:
+                tf = self.tf.lookup_transform(cam_frame or "kinect2_rgb_optical_frame", n, stamp)
+                pos[n] = _matrix(tf)[:3, 3]
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
+                continue
         missing = [n for n in names if n not in pos]
         if missing and not self._warned_self_filter:
             rospy.logwarn("grounding_server: no tf for %s: the robot is not filtered out of the depth", ", ".join(missing))

@@ -94,20 +94,21 @@ class Kinect2SimNode:
             self.mirror.load(self.world, self.arm_model)
 
     def _render(self):
-        """The current camera frame; with the camera process only the pose snapshot holds the world lock."""
+        """(frame, stamp): the camera frame and the moment the world looked like it (before the ~1 s render, so
+        tf at that stamp shows the arm where the image does); only the pose snapshot holds the world lock."""
         if self.mirror is None:
             with self.lock:
-                return self.world.render()
+                return self.world.render(), rospy.Time.now()
         from ..world.render_mirror import snapshot
         with self.lock:
-            pose = snapshot(self.world, self.arm_model)
-        return self.mirror.render(self.world, pose)
+            pose, stamp = snapshot(self.world, self.arm_model), rospy.Time.now()
+        return self.mirror.render(self.world, pose), stamp
 
     def publish_frame(self, _event=None) -> None:
         if rospy.is_shutdown():
             return
-        frame = self._render()
-        header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
+        frame, stamp = self._render()
+        header = Header(stamp=stamp, frame_id=self.frame_id)
         depth = frame.depth
         if self.depth_encoding == "16UC1":
             depth = np.clip(np.round(depth * 1000.0), 0, 65535)
@@ -131,7 +132,7 @@ class Kinect2SimNode:
         return self._reset_resp(True, f"scene with {len(spec.objects)} objects", spec.to_json())
 
     def on_get_objects(self, _req):
-        frame = self._render()
+        frame, _ = self._render()
         with self.lock:
             truth = self.world.ground_truth(frame)
         objs = [{k: v for k, v in asdict(o).items() if k != "body_id"} for o in truth]

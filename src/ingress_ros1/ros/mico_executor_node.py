@@ -73,6 +73,10 @@ class RosArm(ArmInterface):
     def finger_positions(self) -> np.ndarray:
         return self._read(K.FINGERS)
 
+    def tip_positions(self):
+        with self._lock:
+            return np.array([self._q[n] for n in K.TIPS]) if all(n in self._q for n in K.TIPS) else None
+
     def execute(self, traj: Trajectory, cancelled) -> str:
         from ingress_ros1.msg import FollowJointTrajectoryGoal
         jt = JointTrajectory(joint_names=list(traj.names))
@@ -166,6 +170,8 @@ class MicoExecutorNode:
                              cancelled=server.is_preempt_requested)
             fill(res, out)
             res.success, res.message = out.success, out.message
+            rospy.loginfo("mico_executor: %s %s: %s", server.action_server.ns, "succeeded" if out.success else "failed",
+                          out.message)
             if out.message == "cancelled":
                 server.set_preempted(res, out.message)
             elif out.success:
