@@ -27,6 +27,7 @@ ik_restarts: 6                        # random IK restarts tried after the given
 cartesian_steps: 6                    # IK waypoints on a straight approach or lift line
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
+short_approach_ratio: 0.5             # when the pre-grasp (or the point above a place) is out of reach, try a straight line this fraction as long
 lift_height: 0.15                     # lift the object by this much after closing (m)
 lift_back: 0.05                       # ... while moving this far back towards the robot (m)
 top_tilts: [0.0, 0.35, 0.7, 1.0]           # top grasps lean this much away from the robot when upright is out of reach (rad)
@@ -34,6 +35,7 @@ grasp_depth: 0.035                    # top-down: TCP goes this far below the ob
 min_tcp_height: 0.028                 # TCP never goes below the table top + this (m): fingertips clear the table
 low_object_height: 0.06               # objects lower than this are gripped with the fingertips just above their half height (m)
 side_grasp_min_height: 0.14           # objects taller than this are grasped from the side (m)
+side_grasp_fallback_height: 0.07     # objects at least this tall get a side grasp as the last candidate (far ones) (m)
 side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
 max_grasp_width: 0.15                 # the open hand spans this much (m): wider objects are grasped by their rim
@@ -42,12 +44,19 @@ pad_grasps: true                      # objects the upright finger pads can span
 pad_min_overlap: 0.028                # pads cover at least this much of the object below its top (m)
 pad_sweep_slack: 0.25                 # the fingertip floor allows for the fingers closing this far past the expected contact (rad)
 finger_table_clearance: 0.004         # the lowest point of the fingers stays this far above the table (m)
+tip_pinch_grasps: true                # objects too wide for the pads are pinched by the tip links alone, hand fully open
+tip_pinch_min_height: 0.025           # tip pinch only for objects at least this tall (m)
+tip_pinch_margin: 0.012               # tip pinch: the opened tips pass this far outside the object (m)
+tip_pinch_depth: 0.012                # tip pinch: the tip ends go this far below the object's top (m)
+tip_pinch_squeeze: 0.5                # tip pinch: the tips are commanded this far past the contact angle (they stall on the object) (rad)
 preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
 round_ratio: 1.35                     # objects whose footprint is at most this elongated may be gripped from any side
 neighbour_window_px: 60               # points this many pixels round the box are checked for where the fingers land
 hold_min_gap: 0.002                   # something is held when the fingers' inner faces stopped at least this far apart (m)
+hold_stall: 0.05                      # ... and the closing joints stopped at least this short of their targets (rad)
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
+place_in_hand_offset: true            # PutIt corrects for an object held off-centre between the fingers (from the finger angles)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)
 place_side_gap: 0.05                  # "left of the box": gap between the box side and the placed object (m)
 point_height: 0.25                    # PointAt: hand height above the target (m)
@@ -58,6 +67,7 @@ settle_time: 0.15                     # after a trajectory ends, wait this long 
 goal_tolerance: 0.02                  # arm joints must end within this of the trajectory's last point (rad)
 segment_min_points: 20                # fewest pixels inside a box that make an object (else the goal is rejected)
 self_filter_radius: 0.075             # depth points this close to the arm's own links (at its current joints) are the robot, not the object (m)
+extent_trim_points: 3                 # object extents: this many points are dropped at each end of the footprint spread (stray pixels)
 table_band: 0.006                     # points lower than this above the table top are table, not object (m)
 segment_merge_gap: 0.012             # depth-edge components of one box closer than this in 3-D are one object (a cup's wall and its inside) (m)
 depth_edge: 0.015                     # a depth jump bigger than this between neighbouring pixels separates two objects (m)

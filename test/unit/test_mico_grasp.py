@@ -46,3 +46,22 @@ def test_pad_grasp_keeps_the_fingertips_off_the_table():
     assert low >= cfg["finger_table_clearance"] - 1e-6  # preshaped hand at the grasp pose
     assert g.position[2] >= g.tcp_floor - 1e-6
     assert abs(g.closing @ np.array([0.0, 1.0, 0.0])) > 0.99  # across the book's narrow side
+
+
+def test_wide_object_gets_a_tip_pinch_that_opens_round_it():
+    cfg = config.load("mico")
+    est = G.ObjectEstimate(np.array([0.32, 0.05, 0.025]), np.array([0.14, 0.138, 0.05]), 0.3, 0.05, 5000, wide_z=0.048)
+    g = G.candidates(est, cfg)[0]
+    assert g.kind == "tip pinch" and g.close_tip > g.tip_angle
+    face = G.finger_face(g.open_angle, g.tip_angle)
+    n = len(face) // 2
+    assert face[n + 3 * n // 4, 0] >= 0.07 + cfg["tip_pinch_margin"] - 1e-6  # the opened tips pass outside the rim
+    knuckle_height = g.position[2] + (U.TCP_Z - face[n, 1])
+    assert knuckle_height > est.top  # the knuckles stay above the bowl; only the tip links reach down beside it
+    assert g.position[2] - G.pad_below_tcp(g.open_angle, g.tip_angle) >= cfg["finger_table_clearance"] - 1e-6
+
+
+def test_plate_is_too_flat_for_a_tip_pinch():
+    cfg = config.load("mico")
+    est = G.ObjectEstimate(np.array([0.32, 0.05, 0.01]), np.array([0.155, 0.154, 0.02]), 0.3, 0.02, 5000)
+    assert all(g.kind != "tip pinch" for g in G.candidates(est, cfg))

@@ -15,7 +15,8 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
-from .grasp import Grasp, GoalError, ObjectEstimate, candidates, estimate, finger_gap, segment_with_surroundings
+from .grasp import (Grasp, GoalError, ObjectEstimate, candidates, estimate, finger_gap, held_offset,
+                    segment_with_surroundings)
 from .mico_sim import Trajectory
 from ..world.camera import Intrinsics
 
@@ -32,6 +33,9 @@ class ArmInterface:
 
     def finger_positions(self) -> np.ndarray:  # 2 proximal finger joints (rad)
         raise NotImplementedError
+
+    def tip_positions(self) -> Optional[np.ndarray]:  # 2 finger-tip joints (rad), None if the arm does not report them
+        return None
 
     def execute(self, traj: Trajectory, cancelled: Cancelled) -> str:
         """Plays `traj` to the end: "" when done, "cancelled" after a cancel stopped the arm, else an error."""
@@ -110,6 +114,7 @@ class Executor:
         self.kin = kin or K.Kinematics(int(cfg["ik_iterations"]), float(cfg["ik_tolerance"]), int(cfg["ik_restarts"]))
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
+        self.held_offset = 0.0  # held object's centre from the TCP along the closing axis, from the finger angles (m)
         self.home = np.asarray(cfg["home_q"], float)
         self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
         self.tip = float(cfg["tip_angle"])  # finger-tip angle last commanded (the arm interface reports proximals only)
@@ -121,7 +126,7 @@ class Executor:
             T = _finite(np.asarray(im.T_base_cam, float).ravel(), 16, "camera pose").reshape(4, 4)
             pts, around = segment_with_surroundings(im.depth, im.K, im.box, T, self.cfg, self.robot_segments(),
                                                     int(self.cfg["neighbour_window_px"]))
-            est = estimate(pts)
+            est = estimate(pts, int(self.cfg["extent_trim_points"]))
             est.neighbours = around
             return est
         if goal.point is None:
@@ -191,11 +196,12 @@ class Executor:
         return self._timed(plan, phase, down, floor)
 
     def _gripper(self, close: bool, open_angle: Optional[float] = None, tip: Optional[float] = None) -> Trajectory:
-        """Proximal fingers to closed / open (or `open_angle`), tips from their last commanded angle to `tip`."""
+        """Proximal fingers to closed (or `open_angle`) / open (or `open_angle`), tips from their last commanded angle
+        to `tip`."""
         c = self.cfg
         now = np.r_[np.asarray(self.arm.finger_positions(), float), [self.tip] * 2]
         tip = self.tip if tip is None else float(tip)
-        goal = float(c["finger_closed"] if close else (c["finger_open"] if open_angle is None else open_angle))
+        goal = float(c["finger_closed"] if close else c["finger_open"]) if open_angle is None else float(open_angle)
         goal = np.array([goal, goal, tip, tip])
         T = float(c["close_time"])
         ts = np.linspace(0, T, 11)
@@ -226,8 +232,12 @@ class Executor:
             try:
                 R = g.rotation()
                 pre = self._ik(g.pregrasp, R, [q0])
-                if pre.q is None:
-                    raise TR.PlanningError(f"pre-grasp: {pre.reason}")
+                if pre.q is None:  # far objects: a shorter straight approach may still be in reach
+                    short = g.position + (g.pregrasp - g.position) * float(self.cfg["short_approach_ratio"])
+                    pre2 = self._ik(short, R, [q0])
+                    if pre2.q is None:
+                        raise TR.PlanningError(f"pre-grasp: {pre.reason}")
+                    pre, g.pregrasp = pre2, short
                 approach = _Plan()
                 self._transit(approach, "moving to pre-grasp", q0, pre.q, g.tcp_floor)
                 line = self._line(pre.q, g.pregrasp, g.position, R, "approach")
@@ -253,23 +263,35 @@ class Executor:
         res = Result(False, "", g, est, time.perf_counter() - t0, approach.duration + lift.duration,
                      approach.baseline + lift.baseline)
         err = self._run_gripper(False, feedback, cancelled, g.open_angle, g.tip_angle) or self._run(approach, feedback, cancelled) \
-            or self._run_gripper(True, feedback, cancelled) or self._run(lift, feedback, cancelled)
+            or self._run_gripper(True, feedback, cancelled, g.close_proximal, g.close_tip) or self._run(lift, feedback, cancelled)
         if err:
             res.message = err
             return res
-        if not self.holding(g.tip_angle):
+        if not self.holding(g):
             res.message = "the fingers closed on nothing: the grasp missed or the object slipped"
             return res
         self.held = g
+        f = np.asarray(self.arm.finger_positions(), float)
+        t = self._tips(g)
+        self.held_offset = held_offset(f[0], f[1], t[0], t[1]) if self.cfg.get("place_in_hand_offset", True) else 0.0
         res.success, res.message = True, f"picked with a {g.kind} grasp"
         feedback("done")
         return res
 
-    def holding(self, tip: float = 0.0) -> bool:
-        """Something is between the fingers if they stalled with a gap between their inner faces (a thin object
-        pushed off-centre may let one finger travel almost to its closed angle while the other stops early)."""
-        f = np.asarray(self.arm.finger_positions(), float)
-        return finger_gap(f[0], f[1], tip, tip) > float(self.cfg["hold_min_gap"])
+    def _tips(self, g: Grasp) -> np.ndarray:
+        t = self.arm.tip_positions()
+        return np.asarray(t, float) if t is not None else np.full(2, g.close_tip if g.close_tip is not None else g.tip_angle)
+
+    def holding(self, g: Grasp) -> bool:
+        """Something is between the fingers if the closing joints stalled short of their targets with a gap left
+        between the tips' inner faces (a thin object pushed off-centre may let one finger travel almost to its
+        closed angle while the other stops early)."""
+        f, t = np.asarray(self.arm.finger_positions(), float), self._tips(g)
+        prox = float(self.cfg["finger_closed"]) if g.close_proximal is None else g.close_proximal
+        tip = g.tip_angle if g.close_tip is None else g.close_tip
+        stall = float(self.cfg["hold_stall"])
+        stalled = np.any(prox - f > stall) or (g.close_tip is not None and np.any(tip - t > stall))
+        return bool(stalled) and finger_gap(f[0], f[1], t[0], t[1]) > float(self.cfg["hold_min_gap"])
 
     def resolve_place(self, goal: PutGoal) -> np.ndarray:
         if goal.image is not None:
@@ -298,13 +320,15 @@ class Executor:
             z = target[2] + g.position[2] + float(self.cfg["place_clearance"])
             q0 = np.asarray(self.arm.arm_positions(), float)
             plan, reasons = None, []
-            for R in self._place_rotations(g, target):
+            tries = [(R, k) for k in (1.0, float(self.cfg["short_approach_ratio"])) for R in self._place_rotations(g, target)]
+            for R, k in tries:
                 try:
                     plan = _Plan()
-                    p = np.array([target[0], target[1], z])
-                    above = p - R[:, 2] * float(self.cfg["pregrasp_height"])  # back along the approach, as when picking
+                    # the object sits held_offset along the closing axis from the TCP: move the TCP so that it lands on the target
+                    p = np.array([target[0], target[1], z]) - R[:, 1] * self.held_offset
+                    above = p - R[:, 2] * float(self.cfg["pregrasp_height"]) * k  # back along the approach, as when picking
                     if g.kind == "side":
-                        above = p - R[:, 2] * float(self.cfg["side_standoff"]) + [0, 0, 0.03]
+                        above = p - R[:, 2] * float(self.cfg["side_standoff"]) * k + [0, 0, 0.03]
                     r = self._ik(above, R, [q0])
                     if r.q is None:
                         raise TR.PlanningError(f"above the target: {r.reason}")
@@ -323,7 +347,7 @@ class Executor:
             return Result(False, str(e), planning_time=time.perf_counter() - t0)
         res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
                      plan.baseline + retreat.baseline, target)
-        err = self._run(plan, feedback, cancelled) or self._run_gripper(False, feedback, cancelled)
+        err = self._run(plan, feedback, cancelled) or self._run_gripper(False, feedback, cancelled, None, g.tip_angle)
         if not err:
             self.held = None
             err = self._run(retreat, feedback, cancelled)

@@ -32,7 +32,7 @@ class ObjectEstimate:
 @dataclass
 class Grasp:
     """A grasp: where the TCP closes, how the hand is turned, and the straight lines in and out."""
-    kind: str                # "pad" | "top" | "side" | "rim"
+    kind: str                # "pad" | "tip pinch" | "top" | "side" | "rim"
     position: np.ndarray     # (3,) TCP at closing, base frame
     approach: np.ndarray     # (3,) unit approach direction (TCP z)
     closing: np.ndarray      # (3,) unit closing direction (TCP y)
@@ -42,6 +42,8 @@ class Grasp:
     open_angle: float = 0.0  # proximal finger angle to pre-shape the hand to before the approach (rad; 0 = fully open)
     tip_angle: float = 0.0   # finger-tip joint angle held through the grasp (rad; > 0 curls the pads in to stand upright)
     tcp_floor: Optional[float] = None  # lowest TCP height that keeps this hand shape's fingertips off the table (m)
+    close_proximal: Optional[float] = None  # proximal angle commanded to close (None: finger_closed)
+    close_tip: Optional[float] = None       # tip angle commanded to close (None: the tips hold tip_angle)
 
     def rotation(self) -> np.ndarray:
         z, y = self.approach, self.closing
@@ -144,16 +146,26 @@ def segment_with_surroundings(depth: np.ndarray, K: Intrinsics, box: Sequence[fl
     return pb_[keep], pb_[above & ~near]
 
 
-def estimate(points: np.ndarray) -> ObjectEstimate:
-    """Footprint centre, extents and major-axis yaw from the points' xy spread (PCA), top from the highest points."""
+def _trimmed(v: np.ndarray, k: int) -> tuple:
+    """(k-th smallest, k-th largest) of v (k capped so that small point sets keep most of their spread)."""
+    k = int(min(max(k, 0), max(len(v) // 50, 0)))
+    s = np.partition(v, [k, len(v) - 1 - k])
+    return float(s[k]), float(s[len(v) - 1 - k])
+
+
+def estimate(points: np.ndarray, trim: int = 3) -> ObjectEstimate:
+    """Footprint centre, extents and major-axis yaw from the points' xy spread (PCA; `trim` points dropped at each
+    end), top from the highest points."""
     xy = points[:, :2]
     mean = xy.mean(axis=0)
     w, vecs = np.linalg.eigh(np.cov((xy - mean).T) + 1e-12 * np.eye(2))
     major = vecs[:, int(np.argmax(w))]
     minor = np.array([-major[1], major[0]])
     a, b = (xy - mean) @ major, (xy - mean) @ minor
-    lo_a, hi_a = np.percentile(a, [1, 99])
-    lo_b, hi_b = np.percentile(b, [1, 99])
+    # trimmed extremes: the 1st/99th percentiles of a round footprint's points lie ~4 % of its radius inside its
+    # edge (a 14 cm bowl measured 12.7 cm); a fixed count of points per side only drops stray edge pixels
+    lo_a, hi_a = _trimmed(a, trim)
+    lo_b, hi_b = _trimmed(b, trim)
     top = float(np.percentile(points[:, 2], 99.5))
     c = mean + major * (lo_a + hi_a) / 2 + minor * (lo_b + hi_b) / 2
     return ObjectEstimate(np.array([c[0], c[1], top / 2]), np.array([hi_a - lo_a, hi_b - lo_b, top]),
@@ -202,6 +214,15 @@ def finger_gap(q1: float, q2: float, tip1: float = 0.0, tip2: float = 0.0) -> fl
     zs = np.linspace(lo, hi, 25)
     ia, ib = np.argsort(a[:, 1]), np.argsort(b[:, 1])
     return float(np.min(np.interp(zs, a[ia, 1], a[ia, 0]) + np.interp(zs, b[ib, 1], b[ib, 0])))
+
+
+def held_offset(q1: float, q2: float, tip1: float = 0.0, tip2: float = 0.0) -> float:
+    """Where the held object's centre sits along the closing axis (TCP y, + towards finger 1) from the finger angles:
+    halfway between the two tip links' innermost points (m). A grasp that pushed the object off-centre shows here."""
+    n = 12
+    y1 = float(finger_face(q1, tip1, n)[n:, 0].min())
+    y2 = float(finger_face(q2, tip2, n)[n:, 0].min())
+    return (y1 - y2) / 2
 
 
 def pad_shape(half_width: float) -> Optional[tuple]:
@@ -330,6 +351,50 @@ def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.nd
     return out
 
 
+def _tip_pinch_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.ndarray, radial: np.ndarray,
+                      lift: np.ndarray, pre: float, cfg: Dict[str, Any]) -> List[Grasp]:
+    """Objects too wide for upright pads (bowls, small plates, big books): the hand fully open, the knuckles above the
+    object's top, and only the tip links swing in to pinch its outer wall just below the rim, nearly upright (a
+    straight finger would lean out ~35 degrees there and squeeze the rim out downwards). [] if even that cannot span it."""
+    if est.top < float(cfg["tip_pinch_min_height"]):
+        return []  # a plate's rim leaves the tip ends no wall to press on: the rim grasp below
+    hw = width / 2
+    q = float(cfg["finger_open"])
+    margin = float(cfg["tip_pinch_margin"])
+    n = 12
+
+    def end_inner(tip: float) -> float:  # the tip link's inner face 3/4 of the way to its end (where the rim meets it)
+        return float(finger_face(q, tip, n)[n + 3 * n // 4, 0])
+
+    taus = np.linspace(0.0, 1.6, 161)
+    inner = np.array([end_inner(t) for t in taus])
+    if inner[0] < hw + margin:
+        return []  # the hand cannot open wide enough
+    tip_open = float(taus[np.flatnonzero(inner >= hw + margin)[-1]])
+    hits = np.flatnonzero(inner <= hw)
+    if not len(hits):
+        return []
+    tip_c = float(taus[hits[0]])
+    if tip_c - tip_open < 0.05:
+        return []
+    sweep = np.linspace(tip_open, min(tip_c + float(cfg["pad_sweep_slack"]), 2.0), 8)
+    floor = float(cfg["finger_table_clearance"]) + max(pad_below_tcp(q, t) for t in sweep)
+    end_depth = float(finger_face(q, tip_c, n)[-1, 1] - U.TCP_Z)  # tip end beyond the TCP at contact
+    z_end = max(est.top - float(cfg["tip_pinch_depth"]), float(cfg["finger_table_clearance"]) + U.FINGER_T)
+    z = max(z_end + end_depth, floor)
+    pc = np.array([est.centroid[0], est.centroid[1], z])
+    yaws = _clear_yaws(est, minor_yaw, width, q, z, cfg)
+    out = []
+    for tilt in cfg["top_tilts"]:
+        for yaw in yaws:
+            closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+            a = _tilted(down, closing, radial, float(tilt))
+            p = pc.copy()
+            out.append(Grasp("tip pinch", p, a, closing, p - a * pre, p + lift, width, q, tip_open, floor,
+                             close_proximal=q, close_tip=min(tip_c + float(cfg["tip_pinch_squeeze"]), 2.0)))
+    return out
+
+
 def radial_of(c: np.ndarray) -> np.ndarray:
     """Unit horizontal direction from the robot base to `c`."""
     r = np.array([c[0], c[1], 0.0])
@@ -337,7 +402,8 @@ def radial_of(c: np.ndarray) -> np.ndarray:
 
 
 def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
-    """Grasps to try, best first: a side grasp for tall objects, then top-down across the narrow side, else rim."""
+    """Grasps to try, best first: a side grasp for tall objects, then top-down: upright pads, a tip pinch for wide
+    objects, fingertips for thin ones, else a rim grasp; a side grasp last for objects of medium height."""
     out: List[Grasp] = []
     c = est.centroid
     down = np.array([0.0, 0.0, -1.0])
@@ -348,11 +414,21 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     h = float(est.extents[2])
     radial = np.array([c[0], c[1], 0.0])
     radial /= max(np.linalg.norm(radial), 1e-9)
-    if h >= float(cfg["side_grasp_min_height"]):
+    side: List[Grasp] = []
+    if h >= float(cfg["side_grasp_fallback_height"]):
         p = np.array([c[0], c[1], max(h * float(cfg["side_grasp_height_ratio"]), floor + 0.03)])
         closing = np.array([-radial[1], radial[0], 0.0])
-        out.append(Grasp("side", p, radial.copy(), closing, p - radial * float(cfg["side_standoff"]), p + lift,
-                         float(min(est.extents[:2]))))
+        side.append(Grasp("side", p, radial.copy(), closing, p - radial * float(cfg["side_standoff"]), p + lift,
+                          float(min(est.extents[:2]))))
+    if h >= float(cfg["side_grasp_min_height"]):  # tall objects: the side grasp first
+        return _top_candidates(est, cfg, side, c, down, lift, floor, pre, h, radial)
+    # shorter ones: a side grasp is the last resort (for far ones, which a top-down hand cannot reach)
+    return _top_candidates(est, cfg, out, c, down, lift, floor, pre, h, radial) + side
+
+
+def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], c: np.ndarray, down: np.ndarray,
+                    lift: np.ndarray, floor: float, pre: float, h: float, radial: np.ndarray) -> List[Grasp]:
+    """The top-down candidates after `out` (pads, tip pinch, fingertips, or a rim grasp for wide objects)."""
     minor_yaw = est.yaw + math.pi / 2
     width = float(est.extents[1])
     round_ = est.extents[0] <= float(cfg["round_ratio"]) * max(est.extents[1], 1e-6)
@@ -361,6 +437,9 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("pad_grasps", True) else []
     if pads:
         return out + pads
+    wide = _tip_pinch_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("tip_pinch_grasps", True) else []
+    if wide:
+        return out + wide
     width = float(est.extents[1])
     depth = min(float(cfg["grasp_depth"]), _depth_limit(width / 2), h - 0.008)
     if width <= float(cfg["max_grasp_width"]) and (depth > 0.004 or h < floor):

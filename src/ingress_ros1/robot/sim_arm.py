@@ -21,6 +21,9 @@ class SimArm(ArmInterface):
     def finger_positions(self) -> np.ndarray:
         return self.sim.positions()[6:8]
 
+    def tip_positions(self) -> np.ndarray:
+        return self.sim.positions()[8:10]
+
     def step(self, seconds: float, cancelled: Cancelled = lambda: False) -> bool:
         """Runs the physics for `seconds` of sim time; False if cancelled on the way (the arm is then stopped)."""
         for _ in range(int(round(seconds / self.sim.dt))):
