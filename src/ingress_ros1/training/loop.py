@@ -25,6 +25,23 @@ def step(model, opt, loss) -> None:
     opt.step()
 
 
+def set_lr(opt, base: float, epoch: int, n_epochs: int, final_factor: float = 1.0, final_epochs: int = 0) -> float:
+    """The learning rate of an epoch: `base`, and `base * final_factor` for the last `final_epochs` epochs of the
+    run (a function of the epoch only, so a resumed run keeps the same schedule)."""
+    lr = base * (final_factor if epoch >= n_epochs - final_epochs else 1.0)
+    for g in opt.param_groups:
+        g["lr"] = lr
+    return lr
+
+
+def train_seconds(history: List[Dict[str, float]], this_run: float) -> float:
+    """Training time of the whole run: the per-epoch times in the history (a resumed run counts its earlier
+    epochs too), or this process's time for a history without them."""
+    if history and all("seconds" in h for h in history):
+        return round(sum(h["seconds"] for h in history), 1)
+    return round(this_run, 1)
+
+
 def save_state(path: Path, model, opt, epoch: int, history: List[Dict[str, float]], extra: Dict[str, Any]) -> None:
     tmp = Path(str(path) + ".tmp")
     torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "epoch": epoch, "history": history,

@@ -83,13 +83,16 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
     t_start = time.time()
     for ep in range(start, n_epochs):
         ex = examples(train_rs, rng, cfg["variants_per_region"])  # fresh paraphrases each epoch
+        loop.set_lr(opt, cfg["lr"], ep, n_epochs, cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
+        t_ep = time.time()
         tl = _epoch_loss(model, train_rs, ex, cfg, rng, opt, progress, f"S-LSTM epoch {ep + 1}/{n_epochs}")
         vl = _epoch_loss(model, val_rs, val_ex, cfg, rng, None, progress, "validation") if val_ex else float("nan")
-        history.append({"epoch": ep, "train_loss": tl, "val_loss": vl})
+        history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
         print(f"S-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     arch = {"feat_dim": cfg["feat_dim"], "hidden": cfg["hidden"]}
-    extra = {"arch": arch, "history": history, "train_regions": len(ex), "vocab_size": len(vocab), "seed": seed, "train_seconds": round(time.time() - t_start, 1)}
+    extra = {"arch": arch, "history": history, "train_regions": len(ex), "vocab_size": len(vocab), "seed": seed,
+             "train_seconds": loop.train_seconds(history, time.time() - t_start)}
     checkpoint.save(out, model, "slstm", extra)
     loop.plot_losses(history, out.with_suffix(".png"), "S-LSTM")
     return extra
