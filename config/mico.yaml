@@ -47,7 +47,7 @@ finger_table_clearance: 0.004         # the lowest point of the fingers stays th
 tip_pinch_grasps: true                # objects too wide for the pads are pinched by the tip links alone, hand fully open
 tip_pinch_min_height: 0.025           # tip pinch only for objects at least this tall (m)
 tip_pinch_margin: 0.012               # tip pinch: the opened tips pass this far outside the object (m)
-tip_pinch_depth: 0.012                # tip pinch: the tip ends go this far below the object's top (m)
+tip_pinch_depth: 0.02                 # tip pinch: the tip ends go this far below the object's top (lower than 1.2 cm, medium bowls swung out) (m)
 tip_pinch_squeeze: 0.5                # tip pinch: the tips are commanded this far past the contact angle (they stall on the object) (rad)
 preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
 round_ratio: 1.35                     # objects whose footprint is at most this elongated may be gripped from any side
