@@ -25,6 +25,8 @@ def add_parser(subs) -> str:
 
 
 def _reason(msg: str) -> str:
+    if msg.startswith("picked with"):  # the executor's pick succeeded, the hold check after it did not
+        return "lifted, then dropped (or not lifted 5 cm) within the hold check"
     return re.sub(r"\(.*", "", re.sub(r"\[.*?\]|\d+(\.\d+)?", "#", msg)).strip()[:70]
 
 
