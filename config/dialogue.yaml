@@ -17,7 +17,7 @@ manager:
   ground_retry_wait_s: 120.0           # after a failed /ingress/ground call ("let me try again"), wait this long for it to respawn
   server_wait_s: 2.0                   # how long to wait for a service / action server before calling it absent
   fresh_frame_wait_s: 4.0              # after an arm action, wait up to this long for a camera frame taken once the arm stopped
-  max_frame_age_s: 5.0                 # a camera frame older than this is not snapshotted
+  max_frame_age_s: 10.0                # a camera frame older than this is not snapshotted (as grounding.yaml max_image_age_s)
   method: ingress                      # grounding method for /ingress/ground ("" = the server's default)
   tick_s: 0.1                          # how often timeouts are checked (s)
 bridge:

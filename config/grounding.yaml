@@ -45,7 +45,7 @@ ros:                                  # grounding_server node
   image_topic: /kinect2/qhd/image_color_rect   # colour stream used when a request has no image
   depth_topic: /kinect2/qhd/image_depth_rect   # registered depth stream
   info_topic: /kinect2/qhd/camera_info         # intrinsics
-  max_image_age_s: 5.0                # a latest frame older than this is "no recent image", never used
+  max_image_age_s: 10.0               # a latest frame older than this is "no recent image", never used (the simulated Kinect renders ~1 frame/s, stamped before its ~1 s render; on a loaded CPU frames get 5 s old)
   tf_timeout_s: 0.3                   # wait this long for the user_view / robot_view transforms
   user_frame: user_view               # tf frame of the user's viewpoint
   robot_frame: robot_view             # tf frame of the robot's viewpoint

@@ -80,6 +80,23 @@ class GroundingService(unittest.TestCase):
         self.assertTrue(ok.success, ok.message)
         self.assertNotEqual(ok.referred_idx, 0)
 
+    def test_rosservice_tool_from_a_terminal(self):
+        """What a user types: `rosservice call /ingress/ground "{expression: ...}"` on the live camera; the YAML it
+        prints names the box of the object the expression describes (checked against the simulator's truth)."""
+        import yaml
+        o = next(o for o in self.objects if sum(p["category"] == o["category"] for p in self.objects) == 1)
+        expr = f"the {o['colour']} {o['category']}"
+        out = subprocess.run(["rosservice", "call", "/ingress/ground", "{expression: '%s'}" % expr],
+                             capture_output=True, text=True, timeout=120)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        r = yaml.safe_load(out.stdout)
+        self.assertTrue(r["success"], r["message"])
+        boxes = np.array(r["boxes"]).reshape(-1, 4)
+        a, b = boxes[r["referred_idx"]], np.array(o["box"], float)
+        inter = max(0, min(a[2], b[2]) - max(a[0], b[0])) * max(0, min(a[3], b[3]) - max(a[1], b[1]))
+        iou = inter / ((a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter)
+        self.assertGreater(iou, 0.5, f"{expr!r} -> box {a.tolist()}, the object is at {b.tolist()}")
+
     def test_service_agrees_with_cli(self):
         tmp = Path(tempfile.mkdtemp())
         rgb, depth = rgb_from_msg(self.rgb_msg), depth_from_msg(self.depth_msg)
