@@ -107,14 +107,23 @@ class Kinect2SimNode:
     def publish_frame(self, _event=None) -> None:
         if rospy.is_shutdown():
             return
-        frame, stamp = self._render()
+        try:
+            frame, stamp = self._render()
+        except (OSError, RuntimeError, EOFError):
+            if rospy.core.is_shutdown_requested():  # the render process was closed under a frame in flight
+                return
+            raise
         header = Header(stamp=stamp, frame_id=self.frame_id)
         depth = frame.depth
         if self.depth_encoding == "16UC1":
             depth = np.clip(np.round(depth * 1000.0), 0, 65535)
-        self.pub_info.publish(camera_info_msg(frame.K, header))
-        self.pub_rgb.publish(to_image_msg(frame.rgb[:, :, ::-1], "bgr8", header))
-        self.pub_depth.publish(to_image_msg(depth, self.depth_encoding, header))
+        try:
+            self.pub_info.publish(camera_info_msg(frame.K, header))
+            self.pub_rgb.publish(to_image_msg(frame.rgb[:, :, ::-1], "bgr8", header))
+            self.pub_depth.publish(to_image_msg(depth, self.depth_encoding, header))
+        except rospy.ROSException:
+            if not rospy.core.is_shutdown_requested():  # only "publish() to a closed topic" while shutting down is expected
+                raise
 
     def on_reset(self, req):
         try:

@@ -46,6 +46,8 @@ def snapshot(world: Any, arm: Optional[ArmModel]) -> Pose:
 
 def _serve(conn, cfg: Dict[str, Any]) -> None:
     """Child process: a SimWorld copy answering ("load", spec_json, arm) and ("render", pose, seed)."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C / roslaunch's SIGINT is the parent's to handle; we end at EOF
     from .scene import SceneSpec
     from .sim_world import SimWorld
     world = SimWorld(dict(cfg, settle_steps=0))
@@ -76,6 +78,10 @@ def _serve(conn, cfg: Dict[str, Any]) -> None:
                 conn.send(("ok", (f.rgb, f.depth, f.seg)))
             else:
                 conn.send(("error", f"unknown request {msg[0]!r}"))
+        except (BrokenPipeError, EOFError, OSError) as e:
+            if isinstance(e, (BrokenPipeError, EOFError)) or conn.closed:
+                return  # the parent is gone (shut down): nothing to answer
+            conn.send(("error", f"{type(e).__name__}: {e}"))
         except Exception as e:  # report to the parent, keep serving
             conn.send(("error", f"{type(e).__name__}: {e}"))
 
