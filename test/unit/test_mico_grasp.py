@@ -65,3 +65,16 @@ def test_plate_is_too_flat_for_a_tip_pinch():
     cfg = config.load("mico")
     est = G.ObjectEstimate(np.array([0.32, 0.05, 0.01]), np.array([0.155, 0.154, 0.02]), 0.3, 0.02, 5000)
     assert all(g.kind != "tip pinch" for g in G.candidates(est, cfg))
+
+
+def test_far_round_object_also_gets_pads_closing_across_the_radial_direction():
+    """Seen from behind the robot, a far apple looks short along the view (its far half is hidden): besides the
+    grasps across that narrow side, it gets pads closing across the radial direction, which can lean outwards."""
+    cfg = config.load("mico")
+    c = np.array([0.52, 0.12, 0.027])
+    radial = c[:2] / np.linalg.norm(c[:2])
+    est = G.ObjectEstimate(c, np.array([0.051, 0.035, 0.053]), math.atan2(radial[1], radial[0]) + math.pi / 2, 0.053, 700)
+    across = [g for g in G.candidates(est, cfg) if g.kind == "pad" and abs(g.closing[:2] @ radial) < 1e-6]
+    assert across and any(g.approach[:2] @ radial > 0.3 for g in across)  # leaning away from the robot
+    near = G.ObjectEstimate(c * 0.6, est.extents, est.yaw, est.top, 700)
+    assert not [g for g in G.candidates(near, cfg) if g.kind == "pad"]  # near: only the usual fingertip grasps

@@ -320,7 +320,7 @@ def _clear_yaws(est: ObjectEstimate, minor_yaw: float, width: float, opening: fl
 
 
 def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.ndarray, radial: np.ndarray,
-                lift: np.ndarray, pre: float, cfg: Dict[str, Any]) -> List[Grasp]:
+                lift: np.ndarray, pre: float, cfg: Dict[str, Any], yaws: Optional[List[float]] = None) -> List[Grasp]:
     """Top grasps with the finger tips curled in so that they stand upright at the object's width: a parallel-jaw
     pinch with flat pads, centred on the height where the object is widest. [] if the width is outside what the
     pads can span (thin objects: fingertips; wide ones: open fingers)."""
@@ -340,7 +340,7 @@ def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.nd
     zc = min(zc, top + U.TIP_LEN / 2 - float(cfg["pad_min_overlap"]))  # the pad covers the object's top part
     zc = max(zc, floor - below)                                       # ... but the fingers stay off the table
     pc = np.array([est.centroid[0], est.centroid[1], zc])
-    yaws = _clear_yaws(est, minor_yaw, width, q_open, zc, cfg)
+    yaws = _clear_yaws(est, minor_yaw, width, q_open, zc, cfg) if yaws is None else yaws
     out = []
     for tilt in cfg["top_tilts"]:
         for yaw in yaws:
@@ -423,7 +423,18 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     if h >= float(cfg["side_grasp_min_height"]):  # tall objects: the side grasp first
         return _top_candidates(est, cfg, side, c, down, lift, floor, pre, h, radial)
     # shorter ones: a side grasp is the last resort (for far ones, which a top-down hand cannot reach)
-    return _top_candidates(est, cfg, out, c, down, lift, floor, pre, h, radial) + side
+    return _top_candidates(est, cfg, out, c, down, lift, floor, pre, h, radial) + _far_pads(est, cfg, down, radial, lift, pre) + side
+
+
+def _far_pads(est: ObjectEstimate, cfg: Dict[str, Any], down: np.ndarray, radial: np.ndarray, lift: np.ndarray,
+              pre: float) -> List[Grasp]:
+    """Far objects: pads closing across the radial direction, so that the hand can lean away from the robot (seen
+    from behind the robot, a round object's unseen far half makes its narrow side look radial)."""
+    c = est.centroid
+    if math.hypot(c[0], c[1]) < float(cfg["far_reach"]) or not cfg.get("pad_grasps", True):
+        return []
+    yaw = math.atan2(radial[1], radial[0]) + math.pi / 2
+    return _pad_grasps(est, float(est.extents[0]), yaw, down, radial, lift, pre, cfg, [yaw, yaw + math.pi])
 
 
 def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], c: np.ndarray, down: np.ndarray,
