@@ -57,7 +57,7 @@ hold_min_gap: 0.002                   # something is held when the fingers' inne
 hold_stall: 0.05                      # ... and the closing joints stopped at least this short of their targets (rad)
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
-place_in_hand_offset: true            # PutIt corrects for an object held off-centre between the fingers (from the finger angles)
+place_in_hand_offset: true            # PutIt also corrects for an object held off-centre between the fingers (from the finger angles); the grasp point's offset from the object's centre is always corrected
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)
 place_side_gap: 0.05                  # "left of the box": gap between the box side and the placed object (m)
 point_height: 0.25                    # PointAt: hand height above the target (m)

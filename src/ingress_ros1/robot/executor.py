@@ -114,7 +114,7 @@ class Executor:
         self.kin = kin or K.Kinematics(int(cfg["ik_iterations"]), float(cfg["ik_tolerance"]), int(cfg["ik_restarts"]))
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
-        self.held_offset = 0.0  # held object's centre from the TCP along the closing axis, from the finger angles (m)
+        self.held_offset = np.zeros(3)  # held object's centre from the TCP in the hand frame (m)
         self.home = np.asarray(cfg["home_q"], float)
         self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
         self.tip = float(cfg["tip_angle"])  # finger-tip angle last commanded (the arm interface reports proximals only)
@@ -273,7 +273,13 @@ class Executor:
         self.held = g
         f = np.asarray(self.arm.finger_positions(), float)
         t = self._tips(g)
-        self.held_offset = held_offset(f[0], f[1], t[0], t[1]) if self.cfg.get("place_in_hand_offset", True) else 0.0
+        # where the object's centre is in the hand frame: the grasp point's offset from the estimated centre (a rim
+        # grasp holds a plate by its edge) plus how far off-centre the fingers hold it (from their angles)
+        R = g.rotation()
+        d = np.array([est.centroid[0], est.centroid[1], g.position[2]]) - g.position
+        self.held_offset = R.T @ d
+        if self.cfg.get("place_in_hand_offset", True):
+            self.held_offset[1] += held_offset(f[0], f[1], t[0], t[1])
         res.success, res.message = True, f"picked with a {g.kind} grasp"
         feedback("done")
         return res
@@ -324,8 +330,9 @@ class Executor:
             for R, k in tries:
                 try:
                     plan = _Plan()
-                    # the object sits held_offset along the closing axis from the TCP: move the TCP so that it lands on the target
-                    p = np.array([target[0], target[1], z]) - R[:, 1] * self.held_offset
+                    # the object's centre sits held_offset from the TCP (hand frame): move the TCP so that the centre lands on the target
+                    off = R @ self.held_offset
+                    p = np.array([target[0] - off[0], target[1] - off[1], z])
                     above = p - R[:, 2] * float(self.cfg["pregrasp_height"]) * k  # back along the approach, as when picking
                     if g.kind == "side":
                         above = p - R[:, 2] * float(self.cfg["side_standoff"]) * k + [0, 0, 0.03]
