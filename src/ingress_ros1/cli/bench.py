@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
     for n in sizes:
         o = res["offline"][str(n)]
         ros = res.get("ros", {}).get(str(n))
-        extra = f"{ros['p50']:8.1f} {ros['p50'] - o['ingress']['p50']:+9.1f}" if ros else ""
+        extra = f"{ros['p50']:8.1f} {ros['p50'] - ros['server_p50']:+9.1f}" if ros else ""
         print(f"{n:7d} {o['ingress']['p50']:10.1f}ms {o['ingress']['p95']:6.1f}ms {o['exhaustive']['p50']:13.1f}ms "
               f"{o['speedup_p50']:8.1f}x {extra}")
     print("cost split (ms, two-stage, mean): " + "; ".join(

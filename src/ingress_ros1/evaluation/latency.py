@@ -38,6 +38,9 @@ def _stats(ms: Sequence[float]) -> Dict[str, float]:
 
 def offline(grounder, sizes: List[int], repeats: int) -> Dict:
     out = {}
+    warm = scene_request(sizes[0])
+    for method in ("ingress", "exhaustive"):  # first calls pay for lazy torch/NLTK set-up: not part of a query
+        grounder.ground(GroundingRequest(warm.rgb, warm.expression, warm.depth, warm.camera, warm.boxes.copy()), method)
     for n in sizes:
         base = scene_request(n)
         row = {}
@@ -58,7 +61,9 @@ def offline(grounder, sizes: List[int], repeats: int) -> Dict:
 
 
 def over_ros(sizes: List[int], repeats: int) -> Dict:
-    """p50/p95 of /ingress/ground called with the image, depth and boxes in the request (grounding.launch)."""
+    """p50/p95 of /ingress/ground called with the image, depth and boxes in the request (grounding.launch), and
+    `server_p50`, the pipeline's own time inside the node for the same calls: the difference is what ROS adds
+    (serialisation, transport, message conversion), measured in one run."""
     import rospy
     from std_msgs.msg import Header
 
@@ -77,6 +82,7 @@ def over_ros(sizes: List[int], repeats: int) -> Dict:
             info = camera_info_msg(req.camera, h)
             flat = req.boxes.reshape(-1).tolist()
             ms, server = [], []
+            srv(image=img, depth=dep, camera_info=info, expression=req.expression, boxes=flat)  # warm-up
             for _ in range(repeats):
                 t0 = time.perf_counter()
                 r = srv(image=img, depth=dep, camera_info=info, expression=req.expression, boxes=flat)

@@ -100,7 +100,7 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     if p20 is not None:
         row("offline p50 at 20 objects", "<= 20 ms", f"{p20:.1f} ms", p20 <= 20)
     if "ros" in lat and "20" in lat["ros"]:
-        add = lat["ros"]["20"]["p50"] - p20
+        add = lat["ros"]["20"]["p50"] - lat["ros"]["20"].get("server_p50", p20)
         row("ROS round trip adds", "<= 5 ms", f"{add:+.1f} ms", add <= 5)
     L += ["", "### Disambiguation (simulated user)", "",
           f"{dis['trials']} trials on scenes with 2-7 look-alikes (mean {dis['mean_lookalikes']:.1f}); the command names "
@@ -118,9 +118,11 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
         o = lat["offline"][str(n)]
         ros = lat.get("ros", {}).get(str(n))
         L.append(f"| {n} | {o['ingress']['p50']:.1f} ms | {o['ingress']['p95']:.1f} ms | {o['exhaustive']['p50']:.1f} ms | "
-                 f"{o['speedup_p50']:.1f}x | " + (f"{ros['p50']:.1f} ms | {ros['p50'] - o['ingress']['p50']:+.1f} ms |"
+                 f"{o['speedup_p50']:.1f}x | " + (f"{ros['p50']:.1f} ms | {ros['p50'] - ros.get('server_p50', o['ingress']['p50']):+.1f} ms |"
                                                   if ros else "- | - |"))
-    L += ["", "Cost split of the two-stage pipeline (mean ms per query):", "",
+    L += ["", "ROS adds = the service round trip minus the pipeline's own time inside the node for the same calls "
+          "(serialisation, transport, message conversion; one run, one process each).", "",
+          "Cost split of the two-stage pipeline (mean ms per query):", "",
           "| objects | " + " | ".join(k for k in lat["offline"][next(iter(lat["offline"]))]["ingress"]["stages_ms"]) + " |",
           "|---|" + "---|" * len(lat["offline"][next(iter(lat["offline"]))]["ingress"]["stages_ms"])]
     for n in sorted(int(k) for k in lat["offline"]):

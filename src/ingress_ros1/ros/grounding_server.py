@@ -56,6 +56,8 @@ class GroundingServer:
         self.pub_result = rospy.Publisher("/ingress/grounding_result", String, queue_size=10)
         from ingress_ros1.srv import Ground, GroundResponse
         self._resp = GroundResponse
+        self.picture, self.picture_cv = None, threading.Condition()
+        threading.Thread(target=self._draw_pictures, name="grounding_pictures", daemon=True).start()
         rospy.Service("/ingress/ground", Ground, self.on_ground)
         rospy.loginfo("grounding_server: /ingress/ground ready")
 
@@ -123,18 +125,37 @@ class GroundingServer:
         return out
 
     def on_ground(self, req):
-        t0 = time.time()
         try:
             g = self._request(req)
+            t0 = time.perf_counter()
             res = self.grounder.ground(g, req.method or "ingress")
+            seconds = time.perf_counter() - t0
         except InputError as e:
             rospy.logwarn("ground(%r): %s", req.expression[:80], e)
             return self._resp(success=False, message=str(e), referred_idx=-1, question_idx=-1)
         except Exception as e:  # a bug must not take the service down; say what happened
             rospy.logerr("ground(%r) failed: %r", req.expression[:80], e)
             return self._resp(success=False, message=f"internal error: {e!r}", referred_idx=-1, question_idx=-1)
-        self._publish(g, res)
-        return self._to_response(res, time.time() - t0)
+        header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
+        self._publish(g, res, header)
+        with self.picture_cv:  # drawn by a worker: the ~20 ms picture never delays the answer
+            self.picture = (g, res, header)
+            self.picture_cv.notify()
+        return self._to_response(res, seconds)
+
+    def _draw_pictures(self) -> None:
+        """Publishes the annotated picture of the latest answer; one superseded before it was drawn is skipped
+        (every answer is still on /ingress/grounding_result), so a burst of requests cannot pile up images."""
+        while not rospy.is_shutdown():
+            with self.picture_cv:
+                if self.picture is None:
+                    self.picture_cv.wait(0.5)
+                    continue
+                (g, res, header), self.picture = self.picture, None
+            try:
+                self.pub_img.publish(to_image_msg(annotate(g.rgb, res, g.expression), "rgb8", header))
+            except rospy.ROSException:  # shutting down: the topic is closed
+                return
 
     def _to_response(self, res: GroundingResult, seconds: float):
         pt = PointStamped(header=Header(stamp=rospy.Time.now(), frame_id=self.frame_id))
@@ -147,9 +168,8 @@ class GroundingServer:
                           viewpoint=res.viewpoint, expression_used=res.expression_used, has_point=res.point is not None,
                           point=pt, seconds=seconds)
 
-    def _publish(self, g: GroundingRequest, res: GroundingResult) -> None:
-        header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
-        self.pub_img.publish(to_image_msg(annotate(g.rgb, res, g.expression), "rgb8", header))
+    def _publish(self, g: GroundingRequest, res: GroundingResult, header: Header) -> None:
+        """The result as JSON (for rosbag) and the RViz markers; the picture is drawn by _draw_pictures."""
         d = res.to_dict()
         d.pop("timings")
         d["expression"] = g.expression
