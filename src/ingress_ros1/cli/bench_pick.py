@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import collections
 import json
+from pathlib import Path
 import re
 import time
 
@@ -21,6 +22,8 @@ def add_parser(subs) -> str:
     p.add_argument("--scenes", type=int, default=200, help="number of seeded scenes (one pick each)")
     p.add_argument("--first-seed", type=int, default=0, help="seed of the first scene")
     p.add_argument("--json", default=None, help="write the figures and per-scene rows to this JSON file")
+    p.add_argument("--report", default=None, help="rewrite the MICO section of this BENCHMARKS.md with the figures")
+    p.add_argument("--from-json", default=None, help="no picking: write --report from a JSON an earlier run wrote")
     return "bench-pick"
 
 
@@ -31,6 +34,15 @@ def _reason(msg: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.from_json:
+        if not args.report:
+            raise InputError("--from-json needs --report (the BENCHMARKS.md to write)")
+        try:
+            d = json.loads(Path(args.from_json).read_text())
+            figs, rows = d["figures"], d["rows"]
+        except (OSError, ValueError, KeyError) as e:
+            raise InputError(f"cannot read bench-pick results from '{args.from_json}': {e}") from None
+        return _report(args, figs, rows, d.get("command", "ingress bench-pick"))
     if args.scenes < 1:
         raise InputError("--scenes must be at least 1")
     from ..robot.executor import PutGoal
@@ -66,9 +78,17 @@ def run(args: argparse.Namespace) -> int:
     figs = summarise(rows)
     figs["wall_s"] = round(time.time() - t0, 1)
     print(json.dumps(figs, indent=1))
+    command = f"ingress bench-pick --scenes {args.scenes}" + (f" --first-seed {args.first_seed}" if args.first_seed else "")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"figures": figs, "rows": rows}, f, indent=1)
+            json.dump({"figures": figs, "rows": rows, "command": command}, f, indent=1)
+    return _report(args, figs, rows, command) if args.report else 0
+
+
+def _report(args: argparse.Namespace, figs: dict, rows: list, command: str) -> int:
+    from ..evaluation import pick_report
+    pick_report.write(Path(args.report), figs, rows, command)
+    print(f"[bench-pick] wrote the MICO section of {args.report}")
     return 0
 
 

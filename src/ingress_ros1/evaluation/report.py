@@ -134,12 +134,16 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     return "\n".join(L)
 
 
-def write(path: Path, text: str) -> None:
-    """Replaces this generator's section of BENCHMARKS.md, keeping the sections others write (the arm's)."""
+def replace_section(path: Path, begin: str, end: str, text: str) -> None:
+    """Replaces the text between `begin` and `end` in BENCHMARKS.md (or adds it), keeping everything else."""
     old = path.read_text() if path.exists() else "# Benchmarks\n"
-    if BEGIN in old and END in old:
-        new = old[:old.index(BEGIN)] + text + old[old.index(END) + len(END):]
+    if begin in old and end in old:
+        new = old[:old.index(begin)] + text + old[old.index(end) + len(end):]
     else:
-        head, _, rest = old.partition("\n")
-        new = head + "\n\n" + text + "\n" + rest
+        new = old.rstrip("\n") + "\n\n" + text + "\n"
     path.write_text(new)
+
+
+def write(path: Path, text: str) -> None:
+    """Replaces the grounding section of BENCHMARKS.md, keeping the sections others write (the arm's)."""
+    replace_section(path, BEGIN, END, text)
