@@ -2,9 +2,11 @@
 seed: 7                      # seeds Python, numpy and torch: the same data gives the same checkpoint
 threads: 2                   # torch CPU threads
 slstm:
-  epochs: 14                 # passes over the training regions
+  epochs: 16                 # passes over the training regions (was 14; +2 at the lower lr below)
   batch: 96                  # regions per step (each with all its descriptions)
   lr: 0.002                  # Adam learning rate (the paper used a pretrained DenseCap; we train from scratch)
+  lr_final_epochs: 2         # the last N epochs run at lr x lr_final_factor (0 = constant lr, as before)
+  lr_final_factor: 0.1       # lr multiplier of those last epochs
   weight_decay: 0.00001      # Adam L2
   variants_per_region: 2     # paraphrased descriptions per region per epoch, besides the canonical one
   depth_dropout: 0.2         # share of samples whose depth-derived features are zeroed, so RGB-only input works

@@ -92,3 +92,15 @@ def test_caption_parsing():
     assert metrics.caption_names_colour("the orange orange", "orange", "orange")
     assert not metrics.caption_names_colour("the orange", "orange", "orange")
     assert metrics.caption_names_colour("the gray mug", "grey", "mug")
+
+
+def test_lr_drop_for_the_last_epochs_and_resumed_training_time():
+    from ingress_ros1.training import loop
+    opt = torch.optim.Adam([torch.nn.Parameter(torch.zeros(1))], lr=1.0)
+    lrs = [loop.set_lr(opt, 0.002, ep, 16, 0.1, 2) for ep in range(16)]
+    assert lrs[:14] == [0.002] * 14 and lrs[14:] == pytest.approx([0.0002, 0.0002])
+    assert opt.param_groups[0]["lr"] == pytest.approx(0.0002)
+    assert loop.set_lr(opt, 0.002, 15, 16) == 0.002  # no drop configured
+    # a resumed run counts the epochs of the earlier process (their seconds are in the history)
+    assert loop.train_seconds([{"seconds": 50.0}, {"seconds": 60.0}], 60.0) == 110.0
+    assert loop.train_seconds([{"epoch": 0}], 42.0) == 42.0

@@ -140,14 +140,18 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     n_epochs = epochs or cfg["epochs"]
     t_start = time.time()
     for ep in range(start, n_epochs):
+        loop.set_lr(opt, cfg["sgd_lr"] if cfg["optimizer"] == "sgd" else cfg["lr"], ep, n_epochs,
+                    cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
+        t_ep = time.time()
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}")
         vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation") \
             if val_items else float("nan")
-        history.append({"epoch": ep, "train_loss": tl, "val_loss": vl})
+        history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"]},
-             "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed, "train_seconds": round(time.time() - t_start, 1),
+             "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
+             "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
     checkpoint.save(out, model, "rlstm", extra)
     loop.plot_losses(history, out.with_suffix(".png"), "R-LSTM (MIL negative-bag margin)")
