@@ -77,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
         sc.close()
     figs = summarise(rows)
     figs["wall_s"] = round(time.time() - t0, 1)
+    from ..evaluation.pick_report import commit
+    figs["commit"] = commit()  # the code that ran, so a report written later from the JSON names it
     print(json.dumps(figs, indent=1))
     command = f"ingress bench-pick --scenes {args.scenes}" + (f" --first-seed {args.first_seed}" if args.first_seed else "")
     if args.json:
