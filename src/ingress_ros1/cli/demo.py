@@ -36,6 +36,9 @@ class _Follower:
         rospy.Subscriber("/ingress/grounding_result", String, lambda m: self.results.append(json.loads(m.data)))
         rospy.Subscriber("/ingress/grounding_image", Image, self._image, queue_size=5, buff_size=2 ** 24)
         rospy.Subscriber("/joint_states", JointState, self._joint, queue_size=50)
+        from ingress_ros1.msg import PointAtActionResult
+        self.points_done = 0  # /mico/point_at results seen: the user looks where the robot points before answering
+        rospy.Subscriber("/mico/point_at/result", PointAtActionResult, self._pointed, queue_size=5)
         self.pub = rospy.Publisher("/ingress/utterance", String, queue_size=5)
         self._String = String
 
@@ -45,6 +48,16 @@ class _Follower:
         from ..ros.image_msgs import rgb_from_msg
         self.images += 1
         cv2.imwrite(str(self.out / f"grounding_{self.images}.png"), rgb_from_msg(msg)[:, :, ::-1])
+
+    def _pointed(self, _msg) -> None:
+        self.points_done += 1
+
+    def wait_pointing(self, n: int, timeout: float) -> None:
+        """Waits until more than `n` pointing gestures have ended (or `timeout`): a person answers "do you mean
+        this one?" after seeing which object the arm shows."""
+        end = time.monotonic() + timeout
+        while self.points_done <= n and time.monotonic() < end:
+            time.sleep(0.05)
 
     def _joint(self, msg) -> None:
         self.joints.append((msg.header.stamp.to_sec(), list(msg.name), list(msg.position)))
@@ -153,11 +166,13 @@ def run(args: argparse.Namespace) -> int:
                     return
                 res = f.result_after(seen[0], 10.0)  # the question's grounding result comes on its own topic
                 seen[0] = len(f.results)
+                f.wait_pointing(pointed[0], 30.0)
+                pointed[0] = f.points_done
                 asked = res["boxes"][res["question_idx"]] if res["question_idx"] >= 0 else None
                 right = asked is not None and _iou(asked, goal_box) > 0.5
                 f.say("yes" if right else correction)
 
-        seen = [len(f.results)]
+        seen, pointed = [len(f.results)], [f.points_done]
         f.say("pick up the cup")
         answer_questions(before[target]["box"], "no, the red cup on the left", ("OK, picking",))
         line = f.until(lambda s: s.startswith(("I have", "Here is", "Sorry")), remaining())
