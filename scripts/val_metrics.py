@@ -18,37 +18,24 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 
 def by_relation(slstm, rlstm, rs, root: Path, limit: int):
-    import numpy as np
     import torch
 
-    from ingress_ros1.models.features import encode
     from ingress_ros1.models.pair_features import pair_features
+    from ingress_ros1.training.metrics import relational_pairs
     from ingress_ros1.training.train_rlstm import same_category
     rel_of = {}
     for im in rs.images:
         p = root / Path(im.image).parent / "expressions.json"
         if p.exists():
             rel_of.update({e["id"]: e["relation"] for e in json.loads(p.read_text())})
-    feats, whole = encode(slstm.encoder, rs.crops, rs.geom), encode(slstm.encoder, rs.whole, rs.whole_geom)
-    ok, cnt, n = defaultdict(int), defaultdict(int), 0
+    ok, cnt = defaultdict(int), defaultdict(int)
     with torch.no_grad():
-        for ii, im in enumerate(rs.images):
-            N = len(im.boxes)
-            refs = [r for r in range(N) for _ in range(N)]
-            ctxs = [c if c != r else -1 for r in range(N) for c in range(N)]
-            f = feats[im.first:im.first + N]
-            fc = f[np.maximum(ctxs, 0)].clone()
-            fc[np.array(ctxs) < 0] = whole[ii]
-            g = rs.geom[im.first:im.first + N]
-            for rec in im.records:
-                if rec.kind != "relational" or n >= limit:
-                    continue
-                n += 1
-                sp = torch.from_numpy(pair_features(im.boxes, g, refs, ctxs, same_category(im, rec.target), im.width, im.height))
-                cel = rlstm.cel(rlstm.condition(f[refs], fc, sp), rec.expression)
-                rel = rel_of.get(rec.id, "?")
-                cnt[rel] += 1
-                ok[rel] += refs[int(torch.argmin(cel))] == rec.target
+        for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
+            sp = torch.from_numpy(pair_features(im.boxes, g, refs, ctxs, same_category(im, rec.target), im.width, im.height))
+            cel = rlstm.cel(rlstm.condition(fr, fc, sp), rec.expression)
+            rel = rel_of.get(rec.id, "?")
+            cnt[rel] += 1
+            ok[rel] += refs[int(torch.argmin(cel))] == rec.target
     for rel in sorted(cnt, key=lambda r: -cnt[r]):
         print(f"  {rel:16s} {cnt[rel]:5d}  {100 * ok[rel] / cnt[rel]:5.1f} %")
 

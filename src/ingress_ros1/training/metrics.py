@@ -57,30 +57,47 @@ def slstm_metrics(model, rs: RegionSet) -> Dict[str, float]:
 
 
 @torch.no_grad()
+def all_pairs(feats, whole, im, ii: int):
+    """Every ordered pair of image ii's regions, c == r standing for the whole image:
+    (refs, ctxs, referent features, context features)."""
+    N = len(im.boxes)
+    refs = [r for r in range(N) for _ in range(N)]
+    ctxs = [c if c != r else -1 for r in range(N) for c in range(N)]
+    f = feats[im.first:im.first + N]
+    fc = f[np.maximum(ctxs, 0)].clone()
+    fc[np.array(ctxs) < 0] = whole[ii]
+    return refs, ctxs, f[refs], fc
+
+
+def relational_pairs(slstm, rs: RegionSet, limit: int):
+    """The first `limit` relational expressions, each with all pairs of its image:
+    (image, record, refs, ctxs, referent features, context features, region geometry)."""
+    feats, whole = encode(slstm.encoder, rs.crops, rs.geom), encode(slstm.encoder, rs.whole, rs.whole_geom)
+    n = 0
+    for ii, im in enumerate(rs.images):
+        refs, ctxs, fr, fc = all_pairs(feats, whole, im, ii)
+        g = rs.geom[im.first:im.first + len(im.boxes)]
+        for rec in im.records:
+            if rec.kind != "relational":
+                continue
+            if n >= limit:
+                return
+            n += 1
+            yield im, rec, refs, ctxs, fr, fc, g
+
+
 def rlstm_metrics(slstm, rlstm, rs: RegionSet, limit: int = 2000) -> Dict[str, float]:
     """Share of relational expressions whose lowest-loss pair (over all ordered pairs and whole-image contexts)
     has the right referred object; R' = the target's category (oracle first stage) and R' = all regions."""
     from ..models.pair_features import pair_features
     from .train_rlstm import same_category
-    feats, whole = encode(slstm.encoder, rs.crops, rs.geom), encode(slstm.encoder, rs.whole, rs.whole_geom)
     ok = {"oracle_set": 0, "all_set": 0}
     n = 0
-    for ii, im in enumerate(rs.images):
-        N = len(im.boxes)
-        refs = [r for r in range(N) for _ in range(N)]
-        ctxs = [c if c != r else -1 for r in range(N) for c in range(N)]  # c == r stands for the whole image
-        f = feats[im.first:im.first + N]
-        fr = f[refs]
-        fc = f[np.maximum(ctxs, 0)].clone()
-        fc[np.array(ctxs) < 0] = whole[ii]
-        g = rs.geom[im.first:im.first + N]
-        for rec in im.records:
-            if rec.kind != "relational" or n >= limit:
-                continue
-            n += 1
-            for mode, rel in (("oracle_set", same_category(im, rec.target)), ("all_set", list(range(N)))):
-                sp = torch.from_numpy(pair_features(im.boxes, g, refs, ctxs, rel, im.width, im.height))
-                cel = rlstm.cel(rlstm.condition(fr, fc, sp), rec.expression)
-                ok[mode] += refs[int(torch.argmin(cel))] == rec.target
+    for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
+        n += 1
+        for mode, rel in (("oracle_set", same_category(im, rec.target)), ("all_set", list(range(len(im.boxes))))):
+            sp = torch.from_numpy(pair_features(im.boxes, g, refs, ctxs, rel, im.width, im.height))
+            cel = rlstm.cel(rlstm.condition(fr, fc, sp), rec.expression)
+            ok[mode] += refs[int(torch.argmin(cel))] == rec.target
     return {"pair_top1_oracle_set": ok["oracle_set"] / max(n, 1), "pair_top1_all_set": ok["all_set"] / max(n, 1),
             "relational_expressions": n}
