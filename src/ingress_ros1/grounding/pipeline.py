@@ -32,6 +32,7 @@ class Grounder:
         torch.set_num_threads(int(self.cfg["threads"]))
         self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
+        self._whole_memo: Optional[tuple] = None  # (image, its whole-image feature), see _whole
         warm_up()
         # one throw-away query so that the first real request pays for nothing (lazy torch/sklearn set-up)
         self.ground(GroundingRequest(np.full((64, 64, 3), 128, np.uint8), "the red cup",
@@ -128,8 +129,16 @@ class Grounder:
                                expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t)
 
     def _whole(self, rgb: np.ndarray, W: int, H: int) -> torch.Tensor:
+        """The whole image's region feature (the R-LSTM's context "image"); the relational stage and every question
+        candidate need it, so it is kept for the image it was computed from (by identity, so concurrent requests
+        never share it)."""
+        memo = self._whole_memo
+        if memo is not None and memo[0] is rgb:
+            return memo[1]
         g = RF.geometry(np.array([[0, 0, W, H]]), W, H)
-        return self.slstm.features(torch.from_numpy(RF.normalise_crops(RF.whole_image(rgb))), torch.from_numpy(g))[0]
+        whole = self.slstm.features(torch.from_numpy(RF.normalise_crops(RF.whole_image(rgb))), torch.from_numpy(g))[0]
+        self._whole_memo = (rgb, whole)
+        return whole
 
     def _pairs(self, refs_set: List[int], ctx_set: List[int], boxes, geo_boxes, geom, feats, whole, rel, W, H):
         refs, ctxs = [], []
