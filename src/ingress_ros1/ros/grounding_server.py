@@ -23,17 +23,7 @@ from ..grounding.self_filter import remove_robot
 from ..grounding.types import GroundingRequest, GroundingResult
 from ..grounding.visualise import annotate
 from .image_msgs import depth_from_msg, intrinsics_from_msg, rgb_from_msg, to_image_msg
-
-
-def _matrix(tf) -> np.ndarray:
-    q, p = tf.transform.rotation, tf.transform.translation
-    x, y, z, w = q.x, q.y, q.z, q.w
-    R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = R, [p.x, p.y, p.z]
-    return T
+from .tf_frames import matrix_from_transform
 
 
 class GroundingServer:
@@ -101,7 +91,7 @@ class GroundingServer:
         for n in names:
             try:
                 tf = self.tf.lookup_transform(cam_frame or "kinect2_rgb_optical_frame", n, stamp)
-                pos[n] = _matrix(tf)[:3, 3]
+                pos[n] = matrix_from_transform(tf)[:3, 3]
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
                 continue
         missing = [n for n in names if n not in pos]
@@ -119,7 +109,7 @@ class GroundingServer:
                 continue
             try:
                 tf = self.tf.lookup_transform(frame, cam_frame, rospy.Time(0), rospy.Duration(self.ros["tf_timeout_s"]))
-                out[name] = _matrix(tf)
+                out[name] = matrix_from_transform(tf)
             except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException):
                 pass
         return out

@@ -24,19 +24,9 @@ from ..robot.executor import ArmInterface, Executor, ImageTarget, PickGoal, Poin
 from ..robot.grasp import GoalError
 from ..robot.mico_sim import Trajectory
 from .image_msgs import depth_from_msg, intrinsics_from_msg
+from .tf_frames import matrix_from_transform
 
 BASE = "mico_base"
-
-
-def _matrix(tf) -> np.ndarray:
-    q, t = tf.transform.rotation, tf.transform.translation
-    x, y, z, w = q.x, q.y, q.z, q.w
-    T = np.eye(4)
-    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    T[:3, 3] = [t.x, t.y, t.z]
-    return T
 
 
 class RosArm(ArmInterface):
@@ -126,7 +116,7 @@ class MicoExecutorNode:
             tf = self.tf.lookup_transform(BASE, frame, rospy.Time(0), rospy.Duration(2.0))
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException) as e:
             raise GoalError(f"no transform from '{frame}' to {BASE}: {e}") from None
-        return _matrix(tf)
+        return matrix_from_transform(tf)
 
     def _image(self, box, depth_msg, info) -> Optional[ImageTarget]:
         if len(box) == 0:

@@ -1,4 +1,5 @@
-"""Rotation/translation -> geometry_msgs TransformStamped, for the static frames the simulator publishes."""
+"""Rotation/translation <-> geometry_msgs TransformStamped: the static frames the simulator publishes, and 4x4
+matrices of the transforms nodes look up in tf2."""
 from __future__ import annotations
 
 import numpy as np
@@ -21,7 +22,7 @@ def quaternion_from_matrix(R: np.ndarray):
 
 def transform(parent: str, child: str, R: np.ndarray, t, stamp=None) -> TransformStamped:
     msg = TransformStamped()
-    msg.header.stamp = stamp or rospy.Time.now()
+    msg.header.stamp = stamp if stamp is not None else rospy.Time.now()  # Time(0) is falsy but valid
     msg.header.frame_id, msg.child_frame_id = parent, child
     msg.transform.translation.x, msg.transform.translation.y, msg.transform.translation.z = map(float, t)
     q = quaternion_from_matrix(R)
@@ -32,3 +33,15 @@ def transform(parent: str, child: str, R: np.ndarray, t, stamp=None) -> Transfor
 def yaw_matrix(yaw: float) -> np.ndarray:
     c, s = np.cos(yaw), np.sin(yaw)
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
+
+
+def matrix_from_transform(tf: TransformStamped) -> np.ndarray:
+    """4x4 homogeneous matrix of a looked-up transform (child frame -> parent frame)."""
+    q, p = tf.transform.rotation, tf.transform.translation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    T = np.eye(4)
+    T[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    T[:3, 3] = [p.x, p.y, p.z]
+    return T
