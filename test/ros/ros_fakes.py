@@ -16,10 +16,12 @@ CAMERA_TOPICS = ("/kinect2/qhd/image_color_rect", "/kinect2/qhd/image_depth_rect
 
 
 class FakeArm:
-    """/mico/point_at, pick_up and put_it servers that succeed after `seconds`, recording (action, box) per goal."""
+    """/mico/point_at, pick_up and put_it servers that succeed after `seconds` (or `duration(action, box)`),
+    recording (action, box) per goal and the actions that were preempted."""
 
-    def __init__(self, seconds=0.2):
-        self.goals, self.seconds = [], seconds
+    def __init__(self, seconds=0.2, duration=None):
+        self.goals, self.preempted = [], []
+        self.duration = duration or (lambda name, box: seconds)
         self.servers = [actionlib.SimpleActionServer(name, typ, execute_cb=self._exec(name, res), auto_start=False)
                         for name, typ, res in (("/mico/point_at", PointAtAction, PointAtResult),
                                                ("/mico/pick_up", PickUpAction, PickUpResult),
@@ -31,13 +33,14 @@ class FakeArm:
         def run(goal):
             self.goals.append((name, list(goal.box)))
             server = next(s for s in self.servers if s.action_server.ns == name)
-            end = time.monotonic() + self.seconds
-            while time.monotonic() < end and not server.is_preempt_requested():
+            end = time.monotonic() + self.duration(name, list(goal.box))
+            while time.monotonic() < end and not rospy.is_shutdown():
+                if server.is_preempt_requested():
+                    self.preempted.append(name)
+                    server.set_preempted(result_type(success=False, message="preempted"))
+                    return
                 time.sleep(0.02)
-            if server.is_preempt_requested():
-                server.set_preempted(result_type(success=False, message="preempted"))
-            else:
-                server.set_succeeded(result_type(success=True, message=""))
+            server.set_succeeded(result_type(success=True, message=""))
         return run
 
 

@@ -2,37 +2,39 @@
 """rostest: dialogue_manager with scripted fakes of /ingress/ground and the /mico/* actions, over the real topics."""
 import http.client
 import json
+import os
 import subprocess
 import sys
 import threading
 import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header, String
 
-from ingress_ros1.msg import PickUpAction, PickUpResult, PointAtAction, PointAtResult, PutItAction, PutItResult
 from ingress_ros1.srv import Ground, GroundResponse
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ros_fakes import FakeArm  # noqa: E402
 
 BOXES = [[10, 10, 50, 60], [100, 10, 150, 60], [200, 10, 250, 60]]
 FLAT = [float(v) for b in BOXES for v in b]
 
 
-class Fakes:
-    """The grounding service and arm action servers, recording what the dialogue manager asked for."""
+def _duration(name, box):
+    """The bottle's pick is long, to be stopped; every other goal takes 0.3 s."""
+    return 30.0 if name == "/mico/pick_up" and box == BOXES[2] else 0.3
+
+
+class Fakes(FakeArm):
+    """The grounding service and the arm action servers, recording what the dialogue manager asked for."""
 
     def __init__(self):
-        self.ground_reqs, self.goals, self.preempted = [], [], []
+        super().__init__(duration=_duration)
+        self.ground_reqs = []
         rospy.Service("/ingress/ground", Ground, self.ground)
-        self.servers = [actionlib.SimpleActionServer(name, typ, execute_cb=self._exec(name, res), auto_start=False)
-                        for name, typ, res in (("/mico/point_at", PointAtAction, PointAtResult),
-                                               ("/mico/pick_up", PickUpAction, PickUpResult),
-                                               ("/mico/put_it", PutItAction, PutItResult))]
-        for s in self.servers:
-            s.start()
 
     def ground(self, req):
         self.ground_reqs.append(req)
@@ -46,21 +48,6 @@ class Fakes:
                                   boxes=FLAT)
         return GroundResponse(success=True, referred_idx=0, is_ambiguous=True, candidate_idxs=[0, 1],
                               question="Do you mean the red cup on the right?", question_idx=0, boxes=FLAT)
-
-    def _exec(self, name, result_type):
-        def run(goal):
-            self.goals.append((name, list(goal.box)))
-            server = next(s for s in self.servers if s.action_server.ns == name)
-            slow = name == "/mico/pick_up" and list(goal.box) == BOXES[2]  # the bottle: a long pick, to be stopped
-            end = time.monotonic() + (30.0 if slow else 0.3)
-            while time.monotonic() < end and not rospy.is_shutdown():
-                if server.is_preempt_requested():
-                    self.preempted.append(name)
-                    server.set_preempted(result_type(success=False, message="preempted"))
-                    return
-                time.sleep(0.02)
-            server.set_succeeded(result_type(success=True, message=""))
-        return run
 
 
 class DialogueRos(unittest.TestCase):
