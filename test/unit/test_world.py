@@ -13,8 +13,9 @@ from ingress_ros1.world.catalog import CATEGORIES, COLOURS
 from ingress_ros1.world.scene import SceneError, SceneSpec, sample_scene
 from ingress_ros1.world.sim_world import SimWorld
 
-# Shapes whose convex collision hull lies visibly outside the rendered mesh (openings, thin or curved parts).
-HOLLOW = {"bowl", "plate", "mug", "cup", "banana", "toy duck", "teddy bear", "marker"}
+# Shapes whose convex collision hull lies visibly outside the rendered mesh (openings, thin or curved parts). Bowls
+# and plates collide as a compound of convex pieces that follows the mesh, so their depth must match the ray hits.
+HOLLOW = {"mug", "cup", "banana", "toy duck", "teddy bear", "marker"}
 ROOT = Path(__file__).resolve().parents[2]
 
 
@@ -101,6 +102,23 @@ def test_depth_matches_ray_cast(world, world_cfg):
             assert frame.depth[v, u] > z_hit - 0.01, (o.category, frame.depth[v, u], z_hit)
         else:
             assert abs(frame.depth[v, u] - z_hit) < 0.01, (o.category, frame.depth[v, u], z_hit)
+
+
+def test_bowls_and_plates_are_hollow(world, world_cfg):
+    """A small ball dropped into a bowl or onto a plate comes to rest on its inner floor, not on a solid hull's top."""
+    from ingress_ros1.world.catalog import SIZES
+    from ingress_ros1.world.scene import ObjectSpec
+    spec = SceneSpec(0, [ObjectSpec("bowl", "red", "large", -0.15, 0.0, 0.0), ObjectSpec("plate", "white", "medium", 0.15, 0.0, 0.0)])
+    world.load(spec)
+    cid, top = world.client, world_cfg["table_top_z"]
+    sphere = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.005, physicsClientId=cid)
+    balls = [pb.createMultiBody(0.01, sphere, -1, [x, 0.0, top + 0.12], physicsClientId=cid) for x in (-0.15, 0.15)]
+    world.step(480)
+    z = [pb.getBasePositionAndOrientation(b, physicsClientId=cid)[0][2] - top for b in balls]
+    for b in balls:
+        pb.removeBody(b, physicsClientId=cid)
+    assert z[0] < 0.02 < 0.05 * SIZES["large"], z  # bowl: floor at ~7 mm, rim at 5.5 cm
+    assert z[1] < 0.019, z                          # plate: centre at 1 cm, rim at 2 cm (+ the ball's 5 mm radius)
 
 
 def test_object_positions_agree_with_depth(world, world_cfg):

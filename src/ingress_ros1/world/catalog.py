@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Dict, Optional, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 from . import meshes as M
 
@@ -50,19 +50,52 @@ def _cup(s: float) -> M.Mesh:
         M.disc(r * 0.7, 0.0, up=False))
 
 
-def _bowl(s: float) -> M.Mesh:
+def _bowl_profiles(s: float):
+    """(outer, inner) (r, z) profiles of a bowl: outer from the foot ring up to the rim, inner from the rim down."""
     r, h = 0.07 * s, 0.05 * s
     outer = [(r * math.sin(t) if t > 0.3 else r * 0.45, h * (1 - math.cos(t))) for t in [0.0] + [0.3 + i * 0.127 for i in range(10)]]
     outer[0] = (r * 0.45, 0.0)
     inner = [(pr * 0.9, pz + 0.004) for pr, pz in reversed(outer[1:])]
+    return outer, inner
+
+
+def _bowl(s: float) -> M.Mesh:
+    outer, inner = _bowl_profiles(s)
+    r = 0.07 * s
     return M.revolve(outer + [(outer[-1][0] * 0.95, outer[-1][1])] + inner).merge(M.disc(r * 0.45, 0.0, up=False)).merge(
         M.disc(inner[-1][0], inner[-1][1]))
 
 
-def _plate(s: float) -> M.Mesh:
+BOWL_WALL_BANDS = ((1, 4), (4, 6), (6, 8), (8, 10))  # outer-profile points spanned by one convex piece of the wall
+
+
+def _bowl_collision(s: float) -> List[List[Tuple[float, float]]]:
+    """Convex cross-sections of a bowl's material: the foot and floor (round the axis) and the wall in four bands
+    (each band's hull fills < 1.5 mm of the curved inside)."""
+    outer, inner = _bowl_profiles(s)
+    inn = list(reversed(inner))  # inn[j - 1] lies inside outer[j]
+    secs = [[(0.0, 0.0), outer[0], outer[1], inn[0], (0.0, inn[0][1])]]
+    for a, b in BOWL_WALL_BANDS:
+        sec = outer[a:b + 1]
+        if b == len(outer) - 1:
+            sec = sec + [(outer[-1][0] * 0.95, outer[-1][1])]
+        secs.append(sec + inn[a - 1:b][::-1])
+    return secs
+
+
+def _plate_profile(s: float) -> List[Tuple[float, float]]:
     r = 0.1 * s
-    return M.revolve([(r * 0.6, 0.0), (r * 0.95, 0.008), (r, 0.018), (r * 0.97, 0.02), (r * 0.6, 0.01), (0.001, 0.01)]).merge(
-        M.disc(r * 0.6, 0.0, up=False))
+    return [(r * 0.6, 0.0), (r * 0.95, 0.008), (r, 0.018), (r * 0.97, 0.02), (r * 0.6, 0.01), (0.001, 0.01)]
+
+
+def _plate(s: float) -> M.Mesh:
+    return M.revolve(_plate_profile(s)).merge(M.disc(0.1 * s * 0.6, 0.0, up=False))
+
+
+def _plate_collision(s: float) -> List[List[Tuple[float, float]]]:
+    """Convex cross-sections of a plate: the flat centre (round the axis) and the raised rim round it."""
+    p = _plate_profile(s)
+    return [[(0.0, 0.0), p[0], p[4], (0.0, p[4][1])], p[:5]]
 
 
 def _bottle(s: float) -> M.Mesh:
@@ -112,14 +145,18 @@ class Category:
     urdf_roll: float = 0.0  # roll that stands the pybullet_data model upright
     shape_words: Tuple[str, ...] = field(default_factory=tuple)
     banded: bool = False  # painted with two white bands (toy balls), which also tells them from fruit
+    # convex (r, z) cross-sections of a hollow revolved shape's material: pybullet collides a moving mesh as its
+    # convex hull (a bowl or plate would be a solid lump); these make a compound that keeps the hollow. None: the hull
+    collision: Optional[Callable[[float], List[List[Tuple[float, float]]]]] = None
 
 
 _ALL = tuple(COLOURS)
 CATEGORIES: Dict[str, Category] = {c.name: c for c in [
     Category("mug", _mug, ("red", "green", "blue", "yellow", "white", "black", "purple", "grey"), 0.052, 0.25),
     Category("cup", _cup, ("red", "green", "blue", "yellow", "white", "pink", "orange"), 0.038, 0.05),
-    Category("bowl", _bowl, ("red", "green", "blue", "white", "yellow", "grey"), 0.072, 0.2),
-    Category("plate", _plate, ("white", "blue", "red", "green", "yellow"), 0.102, 0.2, shape_words=("flat", "round")),
+    Category("bowl", _bowl, ("red", "green", "blue", "white", "yellow", "grey"), 0.072, 0.2, collision=_bowl_collision),
+    Category("plate", _plate, ("white", "blue", "red", "green", "yellow"), 0.102, 0.2, shape_words=("flat", "round"),
+             collision=_plate_collision),
     Category("bottle", _bottle, ("green", "blue", "brown", "white", "red"), 0.032, 0.3, True, shape_words=("tall",)),
     Category("can", _can, ("red", "blue", "green", "yellow", "grey", "black"), 0.034, 0.25, True),
     Category("box", lambda s: M.box(0.08 * s, 0.05 * s, 0.11 * s), ("red", "blue", "yellow", "brown", "white", "green"), 0.05, 0.15, True, shape_words=("square",)),

@@ -113,6 +113,48 @@ def disc(radius: float, z: float, segments: int = 32, up: bool = True) -> Mesh:
     return m
 
 
+def revolved_hulls(sections: Sequence[Sequence[Tuple[float, float]]], segments: int = 32) -> List[List[Vertex]]:
+    """Convex pieces (vertex lists) of a solid of revolution given as convex (r, z) cross-sections of its material:
+    a section that touches the axis (r = 0) is revolved whole (one convex piece); any other is swept over each of
+    `segments` equal sectors (the same angles as `revolve`, so the pieces' faces lie on the visual mesh's facets).
+    pybullet can only collide a moving mesh as its convex hull, which fills a bowl or a plate; a compound of these
+    pieces keeps the hollow."""
+    out: List[List[Vertex]] = []
+    angles = [2 * math.pi * s / segments for s in range(segments + 1)]
+    for sec in sections:
+        if min(r for r, _ in sec) <= 1e-9:
+            out.append([(r * math.cos(a), r * math.sin(a), z) for a in angles[:-1] for r, z in sec if r > 1e-9]
+                       + [(0.0, 0.0, z) for r, z in sec if r <= 1e-9])
+            continue
+        for s in range(segments):
+            out.append([(r * math.cos(a), r * math.sin(a), z) for a in (angles[s], angles[s + 1]) for r, z in sec])
+    return out
+
+
+def hulls_obj(pieces: Sequence[Sequence[Vertex]]) -> str:
+    """A Wavefront OBJ with one object (`o`) per convex piece, each as its triangulated hull: pybullet makes a
+    compound of one convex shape per object."""
+    import numpy as np
+    from scipy.spatial import ConvexHull
+    lines: List[str] = []
+    base = 1
+    for k, piece in enumerate(pieces):
+        pts = np.asarray(piece, float)
+        hull = ConvexHull(pts)
+        used = sorted(set(hull.simplices.ravel().tolist()))
+        index = {v: i for i, v in enumerate(used)}
+        lines.append(f"o part{k}")
+        lines += [f"v {pts[v, 0]:.5f} {pts[v, 1]:.5f} {pts[v, 2]:.5f}" for v in used]
+        centre = pts[used].mean(axis=0)
+        for tri in hull.simplices:
+            a, b, c = (pts[v] for v in tri)
+            if np.dot(np.cross(b - a, c - a), a - centre) < 0:  # outward winding
+                tri = tri[[0, 2, 1]]
+            lines.append("f " + " ".join(str(base + index[v]) for v in tri))
+        base += len(used)
+    return "\n".join(lines) + "\n"
+
+
 def sphere_profile(radius: float, n: int = 12, squash: float = 1.0, dent: float = 0.0) -> List[Tuple[float, float]]:
     """(r, z) profile of a sphere resting on z = 0, optionally squashed and dented at the poles (apple)."""
     pts = []

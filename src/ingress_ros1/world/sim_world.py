@@ -15,6 +15,7 @@ from .bullet import connect_direct, pb, pybullet_data
 
 from . import camera as C
 from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
+from .meshes import hulls_obj, revolved_hulls
 from .scene import ObjectSpec, SceneSpec, validate
 
 CACHE = Path(os.environ.get("INGRESS_CACHE", Path(tempfile.gettempdir()) / "ingress_ros1_cache"))
@@ -102,7 +103,10 @@ class SimWorld:
             pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], textureUniqueId=-1, physicsClientId=cid)
         else:
             path = self._mesh_file(o.category, o.size)
-            col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
+            # hollow shapes (bowls, plates) collide as a compound of convex pieces that keeps their inside; the rest
+            # as the convex hull of the visual mesh (what pybullet does with a moving mesh)
+            col_path = self._collision_file(o.category, o.size) if cat.collision else path
+            col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(col_path), physicsClientId=cid)
             vis = pb.createVisualShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
             body = pb.createMultiBody(cat.mass * s ** 3, col, vis, [o.x, o.y, z0], orn, physicsClientId=cid)
             if o.label or cat.banded:
@@ -114,7 +118,14 @@ class SimWorld:
         return body
 
     def _mesh_file(self, category: str, size: str) -> Path:
-        obj = CATEGORIES[category].build(SIZES[size]).to_obj()
+        return self._cached_obj(category, size, CATEGORIES[category].build(SIZES[size]).to_obj())
+
+    def _collision_file(self, category: str, size: str) -> Path:
+        """OBJ with one object per convex piece of the category's collision cross-sections (pybullet: a compound)."""
+        pieces = revolved_hulls(CATEGORIES[category].collision(SIZES[size]))
+        return self._cached_obj(category, size + "_collision", hulls_obj(pieces))
+
+    def _cached_obj(self, category: str, size: str, obj: str) -> Path:
         path = CACHE / f"{category.replace(' ', '_')}_{size}_{hashlib.sha1(obj.encode()).hexdigest()[:8]}.obj"
         if not path.exists():
             CACHE.mkdir(parents=True, exist_ok=True)
