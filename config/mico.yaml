@@ -41,6 +41,8 @@ side_grasp_height_ratio: 0.45         # side grasp at this fraction of the objec
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
 max_grasp_width: 0.15                 # the open hand spans this much (m): wider objects are grasped by their rim
 rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
+rim_round_width: 0.13                 # circular objects at least this wide that pads and the tip pinch cannot span get the rim grasp, not fingertips across them (m)
+rim_round_ratio: 1.15                 # ... circular: footprint at most this elongated (plates measure ~1.0, books ~1.36)
 pad_grasps: true                      # objects the upright finger pads can span are pinched between them (tips curled in)
 pad_min_overlap: 0.028                # pads cover at least this much of the object below its top (m)
 pad_sweep_slack: 0.25                 # the fingertip floor allows for the fingers closing this far past the expected contact (rad)

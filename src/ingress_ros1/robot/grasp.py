@@ -453,7 +453,11 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
         return out + wide
     width = float(est.extents[1])
     depth = min(float(cfg["grasp_depth"]), _depth_limit(width / 2), h - 0.008)
-    if width <= float(cfg["max_grasp_width"]) and (depth > 0.004 or h < floor):
+    # a round object this wide (a plate) is too wide for fingertips closing across it: they would meet a low edge
+    # 7 cm from the TCP with nothing upright to press on; its rim is gripped instead
+    rim_only = (float(est.extents[0]) >= float(cfg["rim_round_width"])
+                and est.extents[0] <= float(cfg["rim_round_ratio"]) * max(est.extents[1], 1e-6))
+    if width <= float(cfg["max_grasp_width"]) and (depth > 0.004 or h < floor) and not rim_only:
         z = max(est.top - max(depth, 0.0), floor)
         if h < float(cfg["low_object_height"]):  # low objects: fingertips meet them just above half height
             z = max(z, 0.55 * h + _tip_drop(width / 2))
