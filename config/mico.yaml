@@ -28,7 +28,7 @@ cartesian_steps: 6                    # IK waypoints on a straight approach or l
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
 pregrasp_height: 0.10                 # TCP starts its straight descent this far above the grasp point (m)
 far_reach: 0.48                       # objects farther than this from the base also get pads closing across the radial direction (m)
-short_approach_ratio: 0.5             # when the pre-grasp (or the point above a place) is out of reach, try a straight line this fraction as long
+short_approach_ratio: 0.5             # when the pre-grasp (or the point above a place) is out of reach, try a straight line this fraction as long (PutIt then also this fraction squared)
 lift_height: 0.15                     # lift the object by this much after closing (m)
 lift_back: 0.05                       # ... while moving this far back towards the robot (m)
 top_tilts: [0.0, 0.35, 0.7, 1.0]           # top grasps lean this much away from the robot when upright is out of reach (rad)

@@ -115,6 +115,7 @@ class Executor:
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
         self.held_offset = np.zeros(3)  # held object's centre from the TCP in the hand frame (m)
+        self.held_qs: List[np.ndarray] = []  # the pick's pre-grasp and grasp joints: IK seeds for putting it down
         self.home = np.asarray(cfg["home_q"], float)
         self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
         self.tip = float(cfg["tip_angle"])  # finger-tip angle last commanded (the arm interface reports proximals only)
@@ -244,6 +245,7 @@ class Executor:
                 self._timed(approach, "approaching", line, g.tcp_floor)
                 lift = _Plan()
                 self._timed(lift, "lifting", self._line(line[-1], g.position, g.lift, R, "lift"), g.tcp_floor)
+                self.held_qs = [line[-1], pre.q]
                 return g, approach, lift
             except TR.PlanningError as e:
                 reasons.append(f"{g.kind} grasp: {e}")
@@ -326,7 +328,8 @@ class Executor:
             z = target[2] + g.position[2] + float(self.cfg["place_clearance"])
             q0 = np.asarray(self.arm.arm_positions(), float)
             plan, reasons = None, []
-            tries = [(R, k) for k in (1.0, float(self.cfg["short_approach_ratio"])) for R in self._place_rotations(g, target)]
+            short = float(self.cfg["short_approach_ratio"])
+            tries = [(R, k) for k in (1.0, short, short * short) for R in self._place_rotations(g, target)]
             for R, k in tries:
                 try:
                     plan = _Plan()
@@ -336,14 +339,16 @@ class Executor:
                     above = p - R[:, 2] * float(self.cfg["pregrasp_height"]) * k  # back along the approach, as when picking
                     if g.kind == "side":
                         above = p - R[:, 2] * float(self.cfg["side_standoff"]) * k + [0, 0, 0.03]
-                    r = self._ik(above, R, [q0])
+                    r = self._ik(above, R, [q0] + self.held_qs)
                     if r.q is None:
                         raise TR.PlanningError(f"above the target: {r.reason}")
                     self._transit(plan, "moving above the target", q0, r.q, g.tcp_floor)
                     line = self._line(r.q, above, p, R, "lowering")
                     self._timed(plan, "lowering", line, g.tcp_floor)
                     retreat = _Plan()
-                    self._timed(retreat, "retreating", self._line(line[-1], p, p + [0, 0, float(self.cfg["pregrasp_height"])] - (R[:, 2] * 0.05 if g.kind == "side" else 0), R, "retreat"), g.tcp_floor)
+                    # back out the way the hand came down (a side grasp: up and back)
+                    away = p + [0, 0, float(self.cfg["pregrasp_height"])] - R[:, 2] * 0.05 if g.kind == "side" else above
+                    self._timed(retreat, "retreating", self._line(line[-1], p, away, R, "retreat"), g.tcp_floor)
                     break
                 except TR.PlanningError as e:
                     plan = None
