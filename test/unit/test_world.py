@@ -121,6 +121,16 @@ def test_bowls_and_plates_are_hollow(world, world_cfg):
     assert z[1] < 0.019, z                          # plate: centre at 1 cm, rim at 2 cm (+ the ball's 5 mm radius)
 
 
+@pytest.mark.parametrize("category", ["teddy bear", "toy duck"])
+def test_pybullet_data_models_stand_where_the_spec_puts_them(world, category):
+    """The teddy's URDF origin lies 13-17 cm off its shape: the world centres the footprint on the spec's (x, y)."""
+    from ingress_ros1.world.scene import ObjectSpec
+    for size, yaw in (("large", 0.0), ("small", 2.0)):
+        world.load(SceneSpec(0, [ObjectSpec(category, "white", size, 0.1, -0.05, yaw)]))
+        lo, hi = pb.getAABB(world.bodies[0], -1, physicsClientId=world.client)
+        assert np.hypot((lo[0] + hi[0]) / 2 - 0.1, (lo[1] + hi[1]) / 2 + 0.05) < 0.015, (category, size, lo, hi)
+
+
 def test_object_positions_agree_with_depth(world, world_cfg):
     """Back-projecting an object's mask with depth lands its points near the object's known position."""
     world.load(sample_scene(3, 6, world_cfg))

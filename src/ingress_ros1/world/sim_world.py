@@ -100,6 +100,12 @@ class SimWorld:
         if cat.urdf:
             body = pb.loadURDF(cat.urdf, [o.x, o.y, z0 + 0.03 * s], pb.getQuaternionFromEuler([cat.urdf_roll, 0, o.yaw]),
                                globalScaling=cat.urdf_scale * s, physicsClientId=cid)
+            # the pybullet_data models' origins lie off their shapes (the teddy's by 13-17 cm): centre the shape's
+            # footprint on (x, y), where the layout sampler gave it room (scene set-up, before any physics step)
+            lo, hi = pb.getAABB(body, -1, physicsClientId=cid)
+            pos, q = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+            shift = [o.x - (lo[0] + hi[0]) / 2, o.y - (lo[1] + hi[1]) / 2, 0.0]
+            pb.resetBasePositionAndOrientation(body, [pos[0] + shift[0], pos[1] + shift[1], pos[2]], q, physicsClientId=cid)
             pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], textureUniqueId=-1, physicsClientId=cid)
         else:
             path = self._mesh_file(o.category, o.size)
