@@ -115,6 +115,7 @@ class Executor:
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
         self.held_offset = np.zeros(3)  # held object's centre from the TCP in the hand frame (m)
+        self.grasp_offset = np.zeros(3)  # ... the part of it that is the grasp point's offset from the estimated centre
         self.held_qs: List[np.ndarray] = []  # the pick's pre-grasp and grasp joints: IK seeds for putting it down
         self.home = np.asarray(cfg["home_q"], float)
         self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
@@ -273,18 +274,21 @@ class Executor:
             res.message = "the fingers closed on nothing: the grasp missed or the object slipped"
             return res
         self.held = g
-        f = np.asarray(self.arm.finger_positions(), float)
-        t = self._tips(g)
         # where the object's centre is in the hand frame: the grasp point's offset from the estimated centre (a rim
-        # grasp holds a plate by its edge) plus how far off-centre the fingers hold it (from their angles)
-        R = g.rotation()
+        # grasp holds a plate by its edge) plus how far off-centre the fingers hold it (from their angles, read again
+        # when it is put down: a held object can slide between the fingers while the arm moves)
         d = np.array([est.centroid[0], est.centroid[1], g.position[2]]) - g.position
-        self.held_offset = R.T @ d
-        if self.cfg.get("place_in_hand_offset", True):
-            self.held_offset[1] += held_offset(f[0], f[1], t[0], t[1])
+        self.grasp_offset = g.rotation().T @ d
+        self._update_held_offset(g)
         res.success, res.message = True, f"picked with a {g.kind} grasp"
         feedback("done")
         return res
+
+    def _update_held_offset(self, g: Grasp) -> None:
+        self.held_offset = self.grasp_offset.copy()
+        if self.cfg.get("place_in_hand_offset", True):
+            f, t = np.asarray(self.arm.finger_positions(), float), self._tips(g)
+            self.held_offset[1] += held_offset(f[0], f[1], t[0], t[1])
 
     def _tips(self, g: Grasp) -> np.ndarray:
         t = self.arm.tip_positions()
@@ -325,6 +329,7 @@ class Executor:
             if self.held is None:
                 raise GoalError("the hand holds nothing to put down")
             g = self.held
+            self._update_held_offset(g)
             z = target[2] + g.position[2] + float(self.cfg["place_clearance"])
             q0 = np.asarray(self.arm.arm_positions(), float)
             plan, reasons = None, []

@@ -58,6 +58,7 @@ class Scenario:
         """Arm at rest, objects loaded and settled, the camera view rendered."""
         self.sim.reset(self.cfg["home_q"], self.cfg["finger_open"])
         self.executor.held = None
+        self.executor.tip = float(self.cfg["tip_angle"])  # the reset put the finger tips back there
         self.world.load(spec)
         self.frame = self.world.render()
         self.truth = self.world.ground_truth(self.frame)
