@@ -60,6 +60,8 @@ hold_stall: 0.05                      # ... and the closing joints stopped at le
 hold_check_time: 1.0                  # after lifting, the object must stay held for this long (s)
 lifted_min: 0.05                      # an object counts as lifted when it rose this much (m)
 place_in_hand_offset: true            # PutIt also corrects for an object held off-centre between the fingers (from the finger angles); the grasp point's offset from the object's centre is always corrected
+rim_hangs: true                       # PutIt: an object held by its rim hangs from the fingers with its centre of mass under them (a pinch of a thin rim holds no torque): that point goes over the target, lowered from high enough to hang clear (else as if held rigidly)
+rim_hang_clearance: 0.03              # PutIt: a rim-held object is lowered from this far plus its width above its release point (it hangs below the fingers) (m)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)
 place_side_gap: 0.05                  # "left of the box": gap between the box side and the placed object (m)
 point_height: 0.25                    # PointAt: hand height above the target (m)

@@ -116,6 +116,7 @@ class Executor:
         self.held: Optional[Grasp] = None
         self.held_offset = np.zeros(3)  # held object's centre from the TCP in the hand frame (m)
         self.grasp_offset = np.zeros(3)  # ... the part of it that is the grasp point's offset from the estimated centre
+        self.held_size = 0.0  # the held object's largest footprint extent (m)
         self.held_qs: List[np.ndarray] = []  # the pick's pre-grasp and grasp joints: IK seeds for putting it down
         self.home = np.asarray(cfg["home_q"], float)
         self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
@@ -279,6 +280,7 @@ class Executor:
         # when it is put down: a held object can slide between the fingers while the arm moves)
         d = np.array([est.centroid[0], est.centroid[1], g.position[2]]) - g.position
         self.grasp_offset = g.rotation().T @ d
+        self.held_size = float(max(est.extents[:2]))
         self._update_held_offset(g)
         res.success, res.message = True, f"picked with a {g.kind} grasp"
         feedback("done")
@@ -334,14 +336,24 @@ class Executor:
             q0 = np.asarray(self.arm.arm_positions(), float)
             plan, reasons = None, []
             short = float(self.cfg["short_approach_ratio"])
-            tries = [(R, k) for k in (1.0, short, short * short) for R in self._place_rotations(g, target)]
-            for R, k in tries:
+            rots = self._place_rotations(g, target)
+            rigid = [(R, k, self.held_offset, False) for k in (1.0, short, short * short) for R in rots]
+            tries = rigid
+            if g.kind == "rim" and self.cfg.get("rim_hangs", True):
+                # two fingers on a thin rim hold no torque: the object hangs with its centre of mass under them; set
+                # it down with that point over the target, coming down from high enough that it hangs clear of the
+                # table (where that is out of reach, as if it were held rigidly)
+                hanging = self.held_offset - self.grasp_offset
+                tries = [(R, 1.0, hanging, True) for R in rots] + rigid
+            for R, k, held, hangs in tries:
                 try:
                     plan = _Plan()
-                    # the object's centre sits held_offset from the TCP (hand frame): move the TCP so that the centre lands on the target
-                    off = R @ self.held_offset
+                    # the object's centre sits `held` from the TCP (hand frame): move the TCP so that the centre lands on the target
+                    off = R @ held
                     p = np.array([target[0] - off[0], target[1] - off[1], z])
                     above = p - R[:, 2] * float(self.cfg["pregrasp_height"]) * k  # back along the approach, as when picking
+                    if hangs:
+                        above = p + [0, 0, max(float(self.cfg["pregrasp_height"]), self.held_size + float(self.cfg["rim_hang_clearance"]))]
                     if g.kind == "side":
                         above = p - R[:, 2] * float(self.cfg["side_standoff"]) * k + [0, 0, 0.03]
                     r = self._ik(above, R, [q0] + self.held_qs)
