@@ -12,16 +12,21 @@ from .vocab import Vocab
 
 
 class RLSTM(nn.Module):
-    def __init__(self, vocab: Vocab, feat_dim: int = 256, cond_dim: int = 256, hidden: int = 256):
+    def __init__(self, vocab: Vocab, feat_dim: int = 256, cond_dim: int = 256, hidden: int = 256,
+                 spatial_hidden: int = 0):
         super().__init__()
         self.vocab = vocab
-        self.cond = nn.Sequential(nn.Linear(2 * feat_dim + SPATIAL_DIM, cond_dim), nn.ReLU(inplace=True),
+        # spatial_hidden > 0: the spatial features get their own layer before they meet the region features
+        self.spatial = nn.Sequential(nn.Linear(SPATIAL_DIM, spatial_hidden), nn.ReLU(inplace=True)) \
+            if spatial_hidden else nn.Identity()
+        sp_out = spatial_hidden or SPATIAL_DIM
+        self.cond = nn.Sequential(nn.Linear(2 * feat_dim + sp_out, cond_dim), nn.ReLU(inplace=True),
                                   nn.Linear(cond_dim, cond_dim), nn.ReLU(inplace=True))
         self.lm = CaptionLSTM(len(vocab), cond_dim, hidden=hidden)
 
     def condition(self, f_ref: torch.Tensor, f_ctx: torch.Tensor, spatial: torch.Tensor) -> torch.Tensor:
         """Region features of R and Rc (S-LSTM's encoder) + pair spatial features -> the LSTM's conditioning."""
-        return self.cond(torch.cat([f_ref, f_ctx, spatial], 1))
+        return self.cond(torch.cat([f_ref, f_ctx, self.spatial(spatial)], 1))
 
     def cel(self, cond: torch.Tensor, expression: str) -> torch.Tensor:
         """Average cross-entropy of one expression for every pair: (P,), one batched forward pass."""

@@ -131,7 +131,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     feats, whole = region_features(slstm, train_rs)
     vfeats, vwhole = region_features(slstm, val_rs)
     vocab = Vocab.build([r.expression for _, r in items])
-    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"])
+    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0))
     if cfg["optimizer"] == "sgd":  # the paper's choice
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
@@ -149,7 +149,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
-    extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"]},
+    extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
+                      "spatial_hidden": cfg.get("spatial_hidden", 0)},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
