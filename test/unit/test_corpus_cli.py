@@ -31,6 +31,20 @@ def test_two_scenes_render_into_a_valid_manifest(tmp_path):
             n = notes[rec.id]
             assert (n["relation"] is None) == (rec.kind == "self")
             assert all(0 <= i < len(rec.boxes) and i != rec.target for i in n["landmarks"])
+            assert rec.target in n["pool"] and all(0 <= i < len(rec.boxes) for i in n["pool"])
+            same_kind = [i for i, o in indexed.items() if o["category"] == indexed[rec.target]["category"]]
+            if "the " + indexed[rec.target]["category"] + " " in rec.expression + " " and rec.kind == "self":
+                assert set(n["pool"]) <= set(same_kind)  # "the cup ..." pools only cups
+    # scripts/add_pools.py regenerates the same pools for a corpus written without them
+    paths = sorted(out.glob("scenes/*/expressions.json"))
+    before = [json.loads(p.read_text()) for p in paths]
+    for p, notes in zip(paths, before):
+        p.write_text(json.dumps([{k: v for k, v in n.items() if k != "pool"} for n in notes]))
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    done = subprocess.run([sys.executable, os.path.join(root, "scripts", "add_pools.py"), "--data", str(out)],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert [json.loads(p.read_text()) for p in paths] == before
 
 
 def _cli(*args):

@@ -88,11 +88,18 @@ def _render_scene(world, job: Job, index: int) -> SceneResult:
     cam = {"fx": K.fx, "fy": K.fy, "cx": K.cx, "cy": K.cy}
     records = [manifest.Record(f"{index:06d}_{e.target}_{k}", f"{rel_dir}/rgb.png", f"{rel_dir}/depth.npy" if job.depth else None,
                                cam, boxes, box_of[e.target], e.text, split, e.kind) for k, e in enumerate(exprs)]
-    notes = [{"id": r.id, "template": e.template, "relation": e.meaning.relation,
-              "landmarks": [box_of.get(candidates(d, objs)[0].index) for d in e.meaning.landmarks]}
-             for r, e in zip(records, exprs)]
+    notes = expression_notes([r.id for r in records], exprs, objs, box_of)
     (d / "expressions.json").write_text(json.dumps(notes, indent=1))
     return SceneResult(index, split, records, [e.template for e in exprs])
+
+
+def expression_notes(ids: Sequence[str], exprs, objs, box_of: Dict[int, int]) -> List[Dict]:
+    """expressions.json rows: template, relation, landmark boxes, and the pool (the boxes that the referent's own
+    description matches: the set that "leftmost" or "closest to" counts over, R' of an oracle first stage)."""
+    return [{"id": i, "template": e.template, "relation": e.meaning.relation,
+             "landmarks": [box_of.get(candidates(d, objs)[0].index) for d in e.meaning.landmarks],
+             "pool": sorted(box_of[o.index] for o in candidates(e.meaning.target, objs) if o.index in box_of)}
+            for i, e in zip(ids, exprs)]
 
 
 def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: bool = True,
@@ -133,7 +140,8 @@ def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: boo
         "objects_json": "scenes/{scene:06d}/objects.json (per object: category, colour, size, label, position, yaw, box, "
                         "visible_pixels, box_index = index into the manifest's boxes or null)",
         "expressions_json": "scenes/{scene:06d}/expressions.json (per manifest id: template, relation, landmarks = box "
-                            "indices of the context objects the expression names)",
+                            "indices of the context objects the expression names, pool = box indices that the referent's own "
+                            "description matches: the set that superlatives count over)",
         "manifest": "manifest.jsonl", "vocabulary": sorted(words),
     }
     (out / "info.json").write_text(json.dumps(info, indent=1))
