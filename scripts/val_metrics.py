@@ -4,7 +4,7 @@
         [--split val] [--skip-slstm] [--limit 2000] [--by-relation]
 
 Prints the same figures as models/README.md (training/metrics.py), and with --by-relation the R-LSTM pair
-figure (R' = target's category) per relation of the corpus's expressions.json."""
+figure (R' = the oracle first stage's set) per relation of the corpus's expressions.json."""
 from __future__ import annotations
 
 import argparse
@@ -18,24 +18,18 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 
 def by_relation(slstm, rlstm, rs, root: Path, limit: int):
-    import torch
-
-    from ingress_ros1.models.pair_features import pair_features
-    from ingress_ros1.training.metrics import relational_pairs
-    from ingress_ros1.training.train_rlstm import same_category
+    from ingress_ros1.training.metrics import lowest_loss_referent, relational_pairs
+    from ingress_ros1.training.regions import oracle_set
     rel_of = {}
     for im in rs.images:
         p = root / Path(im.image).parent / "expressions.json"
         if p.exists():
             rel_of.update({e["id"]: e["relation"] for e in json.loads(p.read_text())})
     ok, cnt = defaultdict(int), defaultdict(int)
-    with torch.no_grad():
-        for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
-            sp = torch.from_numpy(pair_features(im.boxes, g, refs, ctxs, same_category(im, rec.target), im.width, im.height))
-            cel = rlstm.cel(rlstm.condition(fr, fc, sp), rec.expression)
-            rel = rel_of.get(rec.id, "?")
-            cnt[rel] += 1
-            ok[rel] += refs[int(torch.argmin(cel))] == rec.target
+    for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
+        rel = rel_of.get(rec.id, "?")
+        cnt[rel] += 1
+        ok[rel] += lowest_loss_referent(rlstm, im, rec, refs, ctxs, fr, fc, g, oracle_set(im, rec)) == rec.target
     for rel in sorted(cnt, key=lambda r: -cnt[r]):
         print(f"  {rel:16s} {cnt[rel]:5d}  {100 * ok[rel] / cnt[rel]:5.1f} %")
 

@@ -9,7 +9,7 @@ from ingress_ros1.models import checkpoint
 from ingress_ros1.models.features import encode
 from ingress_ros1.models.vocab import MAX_LEN, Vocab, tokenize
 from ingress_ros1.training import metrics
-from ingress_ros1.training.regions import load
+from ingress_ros1.training.regions import load, oracle_set
 from ingress_ros1.training.train_rlstm import train as train_rlstm
 from ingress_ros1.training.train_slstm import train as train_slstm
 
@@ -83,6 +83,28 @@ def test_metrics_run_on_held_out_split(tiny_models, tiny_dataset):
     assert m["regions"] > 0 and 0 <= m["caption_category_acc"] <= 1
     mr = metrics.rlstm_metrics(s, r, rs)
     assert mr["relational_expressions"] > 0 and 0 <= mr["pair_top1_oracle_set"] <= 1
+
+
+def test_oracle_set_is_the_description_pool_and_pairs_stay_inside_it(tiny_models, tiny_dataset):
+    d, _, _ = tiny_models
+    s, _ = checkpoint.load(d / "s.pt", "slstm")
+    r, _ = checkpoint.load(d / "r.pt", "rlstm")
+    rs = load(str(tiny_dataset), ["train", "val", "testA", "testB"], progress=False)
+    n = 0
+    for im, rec, refs, ctxs, fr, fc, g in metrics.relational_pairs(s, rs, 50):
+        pool = oracle_set(im, rec)
+        assert pool == im.pools[rec.id] and rec.target in pool
+        n += 1
+        # the lowest-loss referent is one of R' whatever R' is, here a single other region
+        other = next(i for i in range(len(im.boxes)) if i != rec.target)
+        assert metrics.lowest_loss_referent(r, im, rec, refs, ctxs, fr, fc, g, [other]) == other
+    assert n > 0
+    im = rs.images[0]
+    rec = im.records[0]
+    im.pools = {}  # a manifest without the corpus's notes: the target's category (truth), else every region
+    assert oracle_set(im, rec) == [i for i, o in enumerate(im.truth) if o["category"] == im.truth[rec.target]["category"]]
+    im.truth = None
+    assert oracle_set(im, rec) == list(range(len(im.boxes)))
 
 
 def test_caption_parsing():

@@ -8,8 +8,9 @@ import torch
 
 from ..corpus.attributes import COLOUR_WORDS, NOUNS
 from ..models.features import encode
+from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
-from .regions import RegionSet
+from .regions import RegionSet, oracle_set
 
 _NOUN_TOKENS = sorted(((tuple(tokenize(n)), cat) for cat, forms in NOUNS.items() for f in forms for n in f),
                       key=lambda x: -len(x[0]))
@@ -87,17 +88,25 @@ def relational_pairs(slstm, rs: RegionSet, limit: int):
 
 
 def rlstm_metrics(slstm, rlstm, rs: RegionSet, limit: int = 2000) -> Dict[str, float]:
-    """Share of relational expressions whose lowest-loss pair (over all ordered pairs and whole-image contexts)
-    has the right referred object; R' = the target's category (oracle first stage) and R' = all regions."""
-    from ..models.pair_features import pair_features
-    from .train_rlstm import same_category
+    """Share of relational expressions whose lowest-loss pair has the right referred object. Pairs are formed as
+    the grounding pipeline forms them: referent R in R', context any other region or the whole image.
+    oracle_set: R' from a perfect first stage (the expression's description pool, regions.oracle_set);
+    all_set: R' = every region (no first stage)."""
     ok = {"oracle_set": 0, "all_set": 0}
     n = 0
     for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
         n += 1
-        for mode, rel in (("oracle_set", same_category(im, rec.target)), ("all_set", list(range(len(im.boxes))))):
-            sp = torch.from_numpy(pair_features(im.boxes, g, refs, ctxs, rel, im.width, im.height))
-            cel = rlstm.cel(rlstm.condition(fr, fc, sp), rec.expression)
-            ok[mode] += refs[int(torch.argmin(cel))] == rec.target
+        for mode, rel in (("oracle_set", oracle_set(im, rec)), ("all_set", list(range(len(im.boxes))))):
+            ok[mode] += lowest_loss_referent(rlstm, im, rec, refs, ctxs, fr, fc, g, rel) == rec.target
     return {"pair_top1_oracle_set": ok["oracle_set"] / max(n, 1), "pair_top1_all_set": ok["all_set"] / max(n, 1),
             "relational_expressions": n}
+
+
+@torch.no_grad()
+def lowest_loss_referent(rlstm, im, rec, refs, ctxs, fr, fc, g, rel: List[int]) -> int:
+    """The referent of the lowest-CEL pair among the pairs whose referent is in R' = rel."""
+    keep = np.flatnonzero(np.isin(refs, rel))
+    r, c = [refs[i] for i in keep], [ctxs[i] for i in keep]
+    sp = torch.from_numpy(pair_features(im.boxes, g, r, c, rel, im.width, im.height))
+    cel = rlstm.cel(rlstm.condition(fr[keep], fc[keep], sp), rec.expression)
+    return r[int(torch.argmin(cel))]

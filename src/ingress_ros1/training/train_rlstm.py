@@ -21,7 +21,7 @@ from ..models.pair_features import pair_features
 from ..models.rlstm import RLSTM
 from ..models.vocab import Vocab
 from . import loop
-from .regions import ImageRegions, RegionSet, load
+from .regions import ImageRegions, RegionSet, load, oracle_set
 
 
 @dataclass
@@ -34,19 +34,14 @@ class Bags:
     referent: np.ndarray  # 0 = the target, k > 0 = k-th negative
 
 
-def same_category(im: ImageRegions, target: int) -> List[int]:
-    if not im.truth:
-        return list(range(len(im.boxes)))
-    cat = im.truth[target]["category"]
-    return [i for i, o in enumerate(im.truth) if o["category"] == cat]
-
-
-def referents(im: ImageRegions, target: int, k: int, rng: np.random.Generator) -> List[int]:
-    same = [i for i in same_category(im, target) if i != target]
-    other = [i for i in range(len(im.boxes)) if i != target and i not in same]
-    rng.shuffle(same)
+def referents(im: ImageRegions, rec, k: int, rng: np.random.Generator) -> List[int]:
+    """The target, then k negative referents: the other members of its description pool first (the distractors
+    the expression must rule out), then any other region."""
+    pool = [i for i in oracle_set(im, rec) if i != rec.target]
+    other = [i for i in range(len(im.boxes)) if i != rec.target and i not in pool]
+    rng.shuffle(pool)
     rng.shuffle(other)
-    return [target] + (same + other)[:k]
+    return [rec.target] + (pool + other)[:k]
 
 
 def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, cfg, rng, augment: bool) -> Bags:
@@ -54,11 +49,11 @@ def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, c
     for j, (ii, rec) in enumerate(items):
         im = rs.images[ii]
         n = len(im.boxes)
-        rel = same_category(im, rec.target)
+        rel = oracle_set(im, rec)
         if augment and n > len(rel) and rng.random() < cfg["extra_set_prob"]:
             rel = rel + [int(rng.choice([i for i in range(n) if i not in rel]))]
         refs, ctxs, rid = [], [], []
-        for k, r in enumerate(referents(im, rec.target, cfg["negatives"], rng)):
+        for k, r in enumerate(referents(im, rec, cfg["negatives"], rng)):
             cs = [c for c in range(n) if c != r] + [-1]
             refs += [r] * len(cs)
             ctxs += cs
