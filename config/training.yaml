@@ -14,9 +14,12 @@ slstm:
   feat_dim: 256              # region feature size
   hidden: 256                # LSTM hidden size
 rlstm:
-  epochs: 8                  # passes over the relational expressions (was 14 with 2 negatives; 8 with 3 fit the CPU budget)
+  epochs: 8                  # passes of items_per_epoch expressions each
   batch: 16                  # expressions per step (the paper's batch size)
-  items_per_epoch: 6000      # expressions sampled per epoch (the CPU budget; all are seen over the epochs)
+  items_per_epoch: 6000      # expressions drawn per epoch (the CPU budget; all are seen over the epochs)
+  relation_balance: 1.0      # draw relation n-times-rarer n^balance times as often: 0 = as in the data, 1 = every relation
+                             # alike (val pair figure 64.7 -> 74.3 % after 4 epochs; left/right superlatives 50 -> 100 %:
+                             # at the data's mix "left" was learnt from the offset to any context, not from the rank)
   optimizer: adam            # adam | sgd. The paper used SGD (lr 0.01, batch 16); on a 2-core budget Adam reaches
                              # a lower validation loss in the same steps (measured: 3.37 vs 4.21 after 6 small epochs)
   lr: 0.002                  # Adam learning rate
@@ -24,12 +27,11 @@ rlstm:
   lr_final_factor: 0.1       # lr multiplier of those last epochs (S-LSTM: val loss 1.064 -> 1.027 in one such epoch)
   sgd_lr: 0.01               # SGD learning rate (the paper's), with optimizer: sgd
   momentum: 0.9              # SGD momentum (not stated in the paper), with optimizer: sgd
-  margin: 1.0                # negative-bag margin (mean per-word nats) of the MIL loss (was 0.3)
-  neg_weight: 2.0            # weight of the margin term against the generation term (was 1.0); 3 epochs of
-                             # margin 1.0 / weight 2.0 / 7 negatives: val pair top-1 42 % (1 ep) -> 54 % (3 ep)
-  negatives: 3               # negative referents per expression, same-category distractors first (was 2; 3 covers
-                             # nearly all same-category distractors: 87 % of the old model's val errors)
-  extra_set_prob: 0.5        # chance of adding a random other object to the relevant set R' (robustness to stage 1)
+  margin: 1.0                # negative-bag margin (mean per-word nats) of the MIL loss (0.3 gave the same val figure)
+  neg_weight: 2.0            # weight of the margin term against the generation term
+  negatives: 3               # negative referents per expression: the rest of the description pool first, then others
+  extra_set_prob: 0.0        # chance of adding a random other object to R' in training (0.5 before pools were recorded;
+                             # it blurred the rank features that superlatives need)
   cond_dim: 128              # conditioning vector size
   hidden: 192                # LSTM hidden size
-  spatial_hidden: 64         # the pair spatial features get their own layer of this size first (0 = fed raw, as before)
+  spatial_hidden: 64         # the pair spatial features get their own layer of this size first (0 = fed raw)

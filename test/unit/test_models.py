@@ -93,7 +93,7 @@ def test_oracle_set_is_the_description_pool_and_pairs_stay_inside_it(tiny_models
     n = 0
     for im, rec, refs, ctxs, fr, fc, g in metrics.relational_pairs(s, rs, 50):
         pool = oracle_set(im, rec)
-        assert pool == im.pools[rec.id] and rec.target in pool
+        assert pool == im.notes[rec.id]["pool"] and rec.target in pool
         n += 1
         # the lowest-loss referent is one of R' whatever R' is, here a single other region
         other = next(i for i in range(len(im.boxes)) if i != rec.target)
@@ -101,7 +101,7 @@ def test_oracle_set_is_the_description_pool_and_pairs_stay_inside_it(tiny_models
     assert n > 0
     im = rs.images[0]
     rec = im.records[0]
-    im.pools = {}  # a manifest without the corpus's notes: the target's category (truth), else every region
+    im.notes = {}  # a manifest without the corpus's notes: the target's category (truth), else every region
     assert oracle_set(im, rec) == [i for i, o in enumerate(im.truth) if o["category"] == im.truth[rec.target]["category"]]
     im.truth = None
     assert oracle_set(im, rec) == list(range(len(im.boxes)))
@@ -126,3 +126,17 @@ def test_lr_drop_for_the_last_epochs_and_resumed_training_time():
     # a resumed run counts the epochs of the earlier process (their seconds are in the history)
     assert loop.train_seconds([{"seconds": 50.0}, {"seconds": 60.0}], 60.0) == 110.0
     assert loop.train_seconds([{"epoch": 0}], 42.0) == 42.0
+
+
+def test_relation_balanced_sampling_weights():
+    from types import SimpleNamespace
+    from ingress_ros1.training.train_rlstm import sampling_weights
+    recs = [SimpleNamespace(id=str(i)) for i in range(4)]
+    notes = {"0": {"relation": "left_of"}, "1": {"relation": "left_of"}, "2": {"relation": "left_of"}, "3": {"relation": "middle"}}
+    rs = SimpleNamespace(images=[SimpleNamespace(notes=notes)])
+    items = [(0, r) for r in recs]
+    assert np.allclose(sampling_weights(rs, items, 0.0), 0.25)  # as in the data
+    w = sampling_weights(rs, items, 1.0)  # each relation gets half the mass
+    assert np.isclose(w[:3].sum(), 0.5) and np.isclose(w[3], 0.5)
+    rs.images[0].notes = {}  # no notes (RefCOCO): uniform
+    assert np.allclose(sampling_weights(rs, items, 1.0), 0.25)

@@ -67,10 +67,14 @@ def run(args: argparse.Namespace) -> int:
     for key, name, goal in (("caption_category_acc", "S-LSTM greedy caption names the right category", ">= 90 %"),
                             ("caption_colour_acc", "S-LSTM greedy caption names the right colour", ">= 90 %"),
                             ("self_rank_top1", "lowest S-LSTM CEL of a self-referential expression is its target", ">= 90 %"),
-                            ("pair_top1_oracle_set", "R-LSTM lowest-loss pair has the right referent (R' = target's category)", ">= 85 %"),
+                            ("pair_top1_oracle_set", "R-LSTM lowest-loss pair has the right referent (R' = description pool)", ">= 85 %"),
                             ("pair_top1_all_set", "R-LSTM lowest-loss pair has the right referent (R' = all regions)", "-")):
         lines.append(f"| {name} | {goal} | " + " | ".join(pct(rows[k][key]) for k in ("testA", "testB", "testA+testB")) + " |")
     n = rows["testA+testB"]
+    lines += ["", "R-LSTM pairs are formed as the grounding pipeline forms them: referent R in R', context any other "
+              "region or the whole image. R' = description pool is a perfect first stage: the regions that the "
+              "referent's own words match (\"the blue item on the far left\" -> the blue objects; the corpus records "
+              "it in expressions.json); R' = all regions is no first stage."]
     lines += ["", f"Counts (testA+testB): {n['regions']} regions, {n['self_expressions']} self-referential and "
               f"{n['relational_expressions']} relational expressions.", "",
               "Example greedy captions: " + "; ".join(f'"{c}"' for c in n["examples"][:6]) + ".", "",

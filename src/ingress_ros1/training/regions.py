@@ -27,13 +27,13 @@ class ImageRegions:
     first: int
     truth: Optional[List[Dict]] = None  # per box: category, colour, size, label (when objects.json exists)
     records: List[manifest.Record] = field(default_factory=list)
-    pools: Dict[str, List[int]] = field(default_factory=dict)  # per record id: boxes its referent's description matches
+    notes: Dict[str, Dict] = field(default_factory=dict)  # per record id: the corpus's expressions.json row (relation, pool)
 
 
 def oracle_set(im: ImageRegions, rec: manifest.Record) -> List[int]:
     """R' of a perfect first stage: the expression's description pool where the corpus recorded it ("the blue
     item" -> every blue object), else the target's category, else every region (RefCOCO without categories)."""
-    pool = im.pools.get(rec.id)
+    pool = im.notes.get(rec.id, {}).get("pool")
     if pool and rec.target in pool:
         return list(pool)
     if not im.truth:
@@ -63,12 +63,10 @@ def _truth_for(img_path: Path, n_boxes: int) -> Optional[List[Dict]]:
     return out if all(o is not None for o in out) else None
 
 
-def _pools_for(img_path: Path) -> Dict[str, List[int]]:
-    """Description pools per expression id from the corpus's expressions.json (empty where it has none)."""
+def _notes_for(img_path: Path) -> Dict[str, Dict]:
+    """The corpus's notes per expression id (relation, landmarks, pool) from expressions.json; empty elsewhere."""
     p = img_path.parent / "expressions.json"
-    if not p.exists():
-        return {}
-    return {e["id"]: e["pool"] for e in json.loads(p.read_text()) if e.get("pool") is not None}
+    return {e["id"]: e for e in json.loads(p.read_text())} if p.exists() else {}
 
 
 def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, progress: bool = True) -> RegionSet:
@@ -91,7 +89,7 @@ def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, 
     for img, recs in by_image.items():
         boxes = RF.boxes_array(recs[0].boxes)
         images.append(ImageRegions(img, recs[0].split, 0, 0, boxes, first, _truth_for(root / img, len(boxes)), recs,
-                                   _pools_for(root / img)))
+                                   _notes_for(root / img)))
         first += len(boxes)
     if cache and cache_path.exists():
         z = np.load(cache_path)

@@ -5,6 +5,7 @@ or the whole image, scored by its best pair; each negative bag is the same expre
 referred region. Loss = NLL(best positive pair) + w * mean(relu(margin + NLL(pos) - NLL(best pair of neg)))."""
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass
 import time
 from pathlib import Path
@@ -87,9 +88,19 @@ def relational_items(rs: RegionSet):
     return [(ii, r) for ii, im in enumerate(rs.images) for r in im.records if r.kind == "relational"]
 
 
-def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=True, desc="") -> float:
-    """One epoch: a random `items_per_epoch` sample of the expressions when training, all of them when validating."""
-    order = rng.permutation(len(items))[:cfg["items_per_epoch"]] if opt else np.arange(len(items))
+def sampling_weights(rs: RegionSet, items, balance: float) -> np.ndarray:
+    """Per-item sampling probabilities: a relation with n expressions gets n^(1 - balance) of the mass (0 = as in
+    the data, 1 = every relation alike). Without relation notes (RefCOCO) every item weighs the same."""
+    rel = [rs.images[ii].notes.get(r.id, {}).get("relation") for ii, r in items]
+    counts = Counter(rel)
+    w = np.array([counts[x] ** -balance for x in rel], float)
+    return w / w.sum()
+
+
+def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=True, desc="", weights=None) -> float:
+    """One epoch: `items_per_epoch` expressions drawn by `weights` when training, all of them when validating."""
+    n_draw = min(cfg["items_per_epoch"], len(items))
+    order = rng.choice(len(items), size=n_draw, replace=False, p=weights) if opt else np.arange(len(items))
     model.train(opt is not None)
     total, n = 0.0, 0
     bar = tqdm(range(0, len(order), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
@@ -133,12 +144,14 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
     state, fingerprint, start, history = loop.start_run(out, fresh, model, opt, vocab, cfg, seed, data_dir)
     n_epochs = epochs or cfg["epochs"]
+    weights = sampling_weights(train_rs, items, cfg.get("relation_balance", 0.0))
     t_start = time.time()
     for ep in range(start, n_epochs):
         loop.set_lr(opt, cfg["sgd_lr"] if cfg["optimizer"] == "sgd" else cfg["lr"], ep, n_epochs,
                     cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
         t_ep = time.time()
-        tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}")
+        tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}",
+                    weights)
         vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation") \
             if val_items else float("nan")
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
