@@ -25,7 +25,8 @@ self_stage:
   min_cluster_gap: 0.35               # K-means clusters closer than this (normalised units) are merged: all relevant
   beam: 1                             # decoding width of the captions compared by METEOR (1 = greedy)
 relational_stage:
-  context_regions: relevant           # contexts Rc: "relevant" (R' only, the paper) or "all" regions, plus the whole image
+  context_regions: all                # contexts Rc: "relevant" (R' only, the paper) or "all" regions, plus the whole image; all since
+                                      # R-LSTM R' is the description pool, so landmarks lie outside it (val 600: 63.2 vs 62.5 %)
   self_weight: 1.0                    # the referent's S-LSTM CEL is added to each pair's R-LSTM CEL with this weight
   cel_scale: 1.0                      # as self_stage
   meteor_weight: 1.0                  # as self_stage
