@@ -122,16 +122,27 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
                                                   if ros else "- | - |"))
     L += ["", "ROS adds = the service round trip minus the pipeline's own time inside the node for the same calls "
           "(serialisation, transport, message conversion; one run, one process each).", "",
-          "Cost split of the two-stage pipeline (mean ms per query):", "",
-          "| objects | " + " | ".join(k for k in lat["offline"][next(iter(lat["offline"]))]["ingress"]["stages_ms"]) + " |",
-          "|---|" + "---|" * len(lat["offline"][next(iter(lat["offline"]))]["ingress"]["stages_ms"])]
-    for n in sorted(int(k) for k in lat["offline"]):
-        st = lat["offline"][str(n)]["ingress"]["stages_ms"]
-        L.append(f"| {n} | " + " | ".join(f"{v:.1f}" for v in st.values()) + " |")
+          "Cost split of the two-stage pipeline (mean ms per query; - = the stage did not run for that query):", ""]
+    L += cost_split_table(lat["offline"])
     L += ["", "![latency](figures/latency.png)", "", "### Commands", ""]
     L += [f"- {k}: `{v}`" for k, v in commands.items()]
     L += ["", END]
     return "\n".join(L)
+
+
+def cost_split_table(offline: Dict[str, Dict]) -> list:
+    """Markdown rows of the per-stage times: one column per stage that ran at any size (a query that needs no
+    question has no question stage), in the order the pipeline runs them."""
+    sizes = sorted(int(k) for k in offline)
+    stages: list = []
+    for n in sizes:
+        stages += [k for k in offline[str(n)]["ingress"]["stages_ms"] if k not in stages]
+    stages.sort(key=lambda k: k == "total")  # the sum last, after stages that only some sizes ran
+    rows = ["| objects | " + " | ".join(stages) + " |", "|---|" + "---|" * len(stages)]
+    for n in sizes:
+        st = offline[str(n)]["ingress"]["stages_ms"]
+        rows.append(f"| {n} | " + " | ".join(f"{st[k]:.1f}" if k in st else "-" for k in stages) + " |")
+    return rows
 
 
 def replace_section(path: Path, begin: str, end: str, text: str) -> None:
