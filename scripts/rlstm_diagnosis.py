@@ -1,0 +1,81 @@
+"""Per relation, where an R-LSTM checkpoint goes wrong (the table of docs/RLSTM_EXPERIMENTS.md), on a tuning split.
+
+    .venv/bin/python scripts/rlstm_diagnosis.py --data data/corpus [--rlstm models/rlstm.pt] [--limit 1000]
+
+Columns (R' = the expression's description pool, as in the pair figure):
+  pair      the lowest-loss pair has the target as its referent (the pair figure)
+  features  the target's pair features say what the corpus says: closer/farther counts with the true landmark,
+            front/back/left ranks in the pool (relations with such a feature only)
+  ref|lm    with the true landmark as the context, the target is the best referent
+  lm|ref    with the target as the referent, the true landmark is the best context"""
+from __future__ import annotations
+
+import argparse
+import sys
+from collections import Counter, defaultdict
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
+
+RANK_FEATURE = {"closest_to": ("closer", 0), "farthest_from": ("farther", 0), "leftmost": ("left_rank", 0),
+                "rightmost": ("right_rank", 0), "frontmost": ("front_rank", 0), "backmost": ("behind_rank", 0)}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--data", default="data/corpus")
+    ap.add_argument("--slstm", default="models/slstm.pt")
+    ap.add_argument("--rlstm", default="models/rlstm.pt")
+    ap.add_argument("--split", default="val")
+    ap.add_argument("--limit", type=int, default=1000)
+    a = ap.parse_args()
+    if a.split in ("testA", "testB"):
+        print("refusing: diagnose on val (or train), never on the test splits", file=sys.stderr)
+        return 2
+    import torch
+
+    from ingress_ros1.models import checkpoint
+    from ingress_ros1.models.pair_features import LAYOUT, pair_features
+    from ingress_ros1.training.metrics import relational_pairs
+    from ingress_ros1.training.regions import load, oracle_set
+    torch.set_num_threads(2)
+    slstm, _ = checkpoint.load(Path(a.slstm), "slstm")
+    rlstm, _ = checkpoint.load(Path(a.rlstm), "rlstm")
+    rs = load(a.data, [a.split], progress=False)
+    st = defaultdict(Counter)
+    with torch.no_grad():
+        for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, a.limit):
+            note = im.notes.get(rec.id, {})
+            rel, lms = note.get("relation", "?"), note.get("landmarks") or []
+            S = oracle_set(im, rec)
+            keep = np.flatnonzero(np.isin(refs, S))
+            rr, cc = np.array(refs)[keep], np.array(ctxs)[keep]
+            sp = pair_features(im.boxes, g, rr, cc, S, im.width, im.height)
+            cel = rlstm.cel(rlstm.condition(fr[keep], fc[keep], torch.from_numpy(sp)), rec.expression).numpy()
+            s = st[rel]
+            s["n"] += 1
+            s["pair"] += rr[cel.argmin()] == rec.target
+            mine = np.flatnonzero(rr == rec.target)
+            if rel in RANK_FEATURE:
+                block, slot = RANK_FEATURE[rel]
+                c = lms[0] if lms else -1
+                f = pair_features(im.boxes, g, [rec.target], [c], S, im.width, im.height)[0]
+                s["features"] += f[LAYOUT[block]][slot] == 1
+                s["with_feature"] += 1
+            if lms:
+                at_lm = np.flatnonzero(cc == lms[0])
+                s["ref|lm"] += rr[at_lm[cel[at_lm].argmin()]] == rec.target
+                s["lm|ref"] += cc[mine[cel[mine].argmin()]] in lms
+                s["with_landmark"] += 1
+    pc = lambda k, d: f"{100 * k / d:5.1f} %" if d else "      -"
+    print(f"{'relation':16s} {'n':>5s}  {'pair':>7s}  {'features':>8s}  {'ref|lm':>7s}  {'lm|ref':>7s}")
+    for rel, s in sorted(st.items(), key=lambda x: -x[1]["n"]):
+        print(f"{rel:16s} {s['n']:5d}  {pc(s['pair'], s['n'])}  {pc(s['features'], s['with_feature']):>8s}  "
+              f"{pc(s['ref|lm'], s['with_landmark'])}  {pc(s['lm|ref'], s['with_landmark'])}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
