@@ -3,35 +3,66 @@
     .venv/bin/python scripts/val_metrics.py --data data/corpus [--slstm models/slstm.pt] [--rlstm models/rlstm.pt]
         [--split val] [--skip-slstm] [--limit 2000] [--by-relation]
 
-Prints the same figures as models/README.md (training/metrics.py), and with --by-relation the R-LSTM pair
-figure (R' = the oracle first stage's set) per relation of the corpus's expressions.json."""
+Prints the same figures as models/README.md (training/metrics.py), and with --by-relation, per relation of the
+corpus's expressions.json, where the R-LSTM goes wrong (R' = the description pool, as in the pair figure):
+  pair      the lowest-loss pair has the target as its referent (the pair figure)
+  features  the target's pair features say what the corpus says: closer/farther counts with the true landmark,
+            left/right/front/back ranks in the pool (relations with such a feature only)
+  ref|lm    with the true landmark as the context, the target is the best referent
+  lm|ref    with the target as the referent, the true landmark is the best context"""
 from __future__ import annotations
 
 import argparse
 import json
 import sys
 import time
-from collections import defaultdict
+from collections import Counter, defaultdict
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 
-def by_relation(slstm, rlstm, rs, root: Path, limit: int):
-    from ingress_ros1.training.metrics import lowest_loss_referent, relational_pairs
+RANK_FEATURE = {"closest_to": ("closer", 0), "farthest_from": ("farther", 0), "leftmost": ("left_rank", 0),
+                "rightmost": ("right_rank", 0), "frontmost": ("front_rank", 0), "backmost": ("behind_rank", 0)}
+
+
+def by_relation(slstm, rlstm, rs, limit: int) -> None:
+    import numpy as np
+    import torch
+
+    from ingress_ros1.models.pair_features import LAYOUT, pair_features
+    from ingress_ros1.training.metrics import relational_pairs
     from ingress_ros1.training.regions import oracle_set
-    rel_of = {}
-    for im in rs.images:
-        p = root / Path(im.image).parent / "expressions.json"
-        if p.exists():
-            rel_of.update({e["id"]: e["relation"] for e in json.loads(p.read_text())})
-    ok, cnt = defaultdict(int), defaultdict(int)
-    for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
-        rel = rel_of.get(rec.id, "?")
-        cnt[rel] += 1
-        ok[rel] += lowest_loss_referent(rlstm, im, rec, refs, ctxs, fr, fc, g, oracle_set(im, rec)) == rec.target
-    for rel in sorted(cnt, key=lambda r: -cnt[r]):
-        print(f"  {rel:16s} {cnt[rel]:5d}  {100 * ok[rel] / cnt[rel]:5.1f} %")
+    st = defaultdict(Counter)
+    with torch.no_grad():
+        for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
+            note = im.notes.get(rec.id, {})
+            rel, lms = note.get("relation", "?"), note.get("landmarks") or []
+            S = oracle_set(im, rec)
+            keep = np.flatnonzero(np.isin(refs, S))
+            rr, cc = np.array(refs)[keep], np.array(ctxs)[keep]
+            sp = pair_features(im.boxes, g, rr, cc, S, im.width, im.height)
+            cel = rlstm.cel(rlstm.condition(fr[keep], fc[keep], torch.from_numpy(sp)), rec.expression).numpy()
+            s = st[rel]
+            s["n"] += 1
+            s["pair"] += rr[cel.argmin()] == rec.target
+            mine = np.flatnonzero(rr == rec.target)
+            if rel in RANK_FEATURE:
+                block, slot = RANK_FEATURE[rel]
+                c = lms[0] if lms else -1
+                f = pair_features(im.boxes, g, [rec.target], [c], S, im.width, im.height)[0]
+                s["features"] += f[LAYOUT[block]][slot] == 1
+                s["with_feature"] += 1
+            if lms:
+                at_lm = np.flatnonzero(cc == lms[0])
+                s["ref|lm"] += rr[at_lm[cel[at_lm].argmin()]] == rec.target
+                s["lm|ref"] += cc[mine[cel[mine].argmin()]] in lms
+                s["with_landmark"] += 1
+    pc = lambda k, d: f"{100 * k / d:5.1f} %" if d else "      -"
+    print(f"{'relation':16s} {'n':>5s}  {'pair':>7s}  {'features':>8s}  {'ref|lm':>7s}  {'lm|ref':>7s}")
+    for rel, s in sorted(st.items(), key=lambda x: -x[1]["n"]):
+        print(f"{rel:16s} {s['n']:5d}  {pc(s['pair'], s['n'])}  {pc(s['features'], s['with_feature']):>8s}  "
+              f"{pc(s['ref|lm'], s['with_landmark'])}  {pc(s['lm|ref'], s['with_landmark'])}")
 
 
 def main() -> int:
@@ -67,7 +98,7 @@ def main() -> int:
     print(json.dumps({"split": a.split, "slstm": a.slstm, "rlstm": a.rlstm, **out,
                       "seconds": round(time.time() - t0, 1)}))
     if a.by_relation and not a.skip_rlstm:
-        by_relation(s, r, rs, Path(a.data), a.limit)
+        by_relation(s, r, rs, a.limit)
     return 0
 
 
