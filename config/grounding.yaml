@@ -1,6 +1,6 @@
 # INGRESS grounding pipeline (./ingress ground, grounding_server node). Paper constants are marked (paper).
 slstm_model: models/slstm.pt          # S-LSTM checkpoint (relative to the package root)
-rlstm_model: models/rlstm.pt          # R-LSTM checkpoint
+rlstm_model: models/rlstm.pt          # R-LSTM checkpoint (its pair loss adds the landmark prior at the weight it was trained with: training.yaml rlstm.landmark_prior)
 threads: 2                            # torch CPU threads
 max_expression_chars: 300             # longer expressions are refused (the networks read at most 15 words anyway)
 max_proposals: 100                    # more boxes than this are refused

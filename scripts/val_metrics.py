@@ -30,6 +30,7 @@ def by_relation(slstm, rlstm, rs, limit: int) -> None:
     import numpy as np
     import torch
 
+    from ingress_ros1.models.landmark_prior import pair_cel
     from ingress_ros1.models.pair_features import LAYOUT, pair_features
     from ingress_ros1.training.metrics import relational_pairs
     from ingress_ros1.training.regions import oracle_set
@@ -42,7 +43,8 @@ def by_relation(slstm, rlstm, rs, limit: int) -> None:
             keep = np.flatnonzero(np.isin(refs, S))
             rr, cc = np.array(refs)[keep], np.array(ctxs)[keep]
             sp = pair_features(im.boxes, g, rr, cc, S, im.width, im.height)
-            cel = rlstm.cel(rlstm.condition(fr[keep], fc[keep], torch.from_numpy(sp)), rec.expression).numpy()
+            cond = rlstm.condition(fr[keep], fc[keep], torch.from_numpy(sp))
+            cel = pair_cel(rlstm, slstm, cond, fc[keep], cc, rec.expression).numpy()
             s = st[rel]
             s["n"] += 1
             s["pair"] += rr[cel.argmin()] == rec.target

@@ -38,7 +38,7 @@ def tiny_models(tiny_dataset, tmp_path_factory):
     d = tmp_path_factory.mktemp("tiny_models")
     cfg = config.load("training")
     s_cfg = dict(cfg["slstm"], batch=16)
-    r_cfg = dict(cfg["rlstm"], items_per_epoch=64, batch=8)
+    r_cfg = dict(cfg["rlstm"], items_per_epoch=64, batch=8, landmark_prior=1.0)  # the prior's training path too
     s_extra = train_slstm(str(tiny_dataset), d / "s.pt", s_cfg, seed=1, progress=False, epochs=4)
     r_extra = train_rlstm(str(tiny_dataset), d / "r.pt", d / "s.pt", r_cfg, seed=1, progress=False, epochs=4)
     return d, s_extra, r_extra
@@ -97,7 +97,7 @@ def test_oracle_set_is_the_description_pool_and_pairs_stay_inside_it(tiny_models
         n += 1
         # the lowest-loss referent is one of R' whatever R' is, here a single other region
         other = next(i for i in range(len(im.boxes)) if i != rec.target)
-        assert metrics.lowest_loss_referent(r, im, rec, refs, ctxs, fr, fc, g, [other]) == other
+        assert metrics.lowest_loss_referent(s, r, im, rec, refs, ctxs, fr, fc, g, [other]) == other
     assert n > 0
     im = rs.images[0]
     rec = im.records[0]
@@ -140,3 +140,28 @@ def test_relation_balanced_sampling_weights():
     assert np.isclose(w[:3].sum(), 0.5) and np.isclose(w[3], 0.5)
     rs.images[0].notes = {}  # no notes (RefCOCO): uniform
     assert np.allclose(sampling_weights(rs, items, 1.0), 0.25)
+
+
+def test_landmark_prior_scores_the_expression_suffixes_on_each_context(tiny_models, tiny_dataset):
+    from ingress_ros1.models.landmark_prior import landmark_prior, pair_cel
+    from ingress_ros1.models.pair_features import SPATIAL_DIM
+    d, _, _ = tiny_models
+    s, _ = checkpoint.load(d / "s.pt", "slstm")
+    r, extra = checkpoint.load(d / "r.pt", "rlstm")
+    assert r.landmark_prior == extra["arch"]["landmark_prior"] == 1.0  # the weight travels with the checkpoint
+    rs = load(str(tiny_dataset), ["train"], progress=False)
+    f = encode(s.encoder, rs.crops[:4], rs.geom[:4])
+    expr = "the cup left of the red bowl"
+    pri = landmark_prior(s, f, expr)
+    # the lowest mean loss of the suffixes "cup left of the red bowl" ... "red bowl", for every context
+    suffixes = ["cup left of the red bowl", "left of the red bowl", "of the red bowl", "the red bowl", "red bowl"]
+    want = torch.stack([s.cel(f, x) for x in suffixes]).min(0).values
+    assert torch.allclose(pri, want, atol=1e-5)
+    assert torch.equal(landmark_prior(s, f, "the cup"), torch.zeros(4))  # no suffix of two words: no prior
+    ctxs = [0, 1, 1, 2, 3, 0]
+    fc = f[ctxs]
+    cond = r.condition(f[[1, 0, 2, 1, 0, 3]], fc, torch.zeros((6, SPATIAL_DIM)))
+    r.landmark_prior = 0.0
+    assert torch.equal(pair_cel(r, s, cond, fc, ctxs, expr), r.cel(cond, expr))
+    r.landmark_prior = 2.0
+    assert torch.allclose(pair_cel(r, s, cond, fc, ctxs, expr), r.cel(cond, expr) + 2.0 * pri[ctxs], atol=1e-5)

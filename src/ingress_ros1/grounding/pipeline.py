@@ -15,6 +15,7 @@ from .. import config
 from ..errors import InputError
 from ..models import checkpoint
 from ..models import region_features as RF
+from ..models.landmark_prior import pair_cel
 from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
 from . import perspective, proposals, questions, relevancy_clustering
@@ -150,15 +151,15 @@ class Grounder:
         sp = torch.from_numpy(pair_features(geo_boxes, geom, refs, ctxs, rel, W, H))
         fc = feats[np.maximum(ctxs, 0)].clone()
         fc[torch.from_numpy(np.array(ctxs) < 0)] = whole
-        return refs, ctxs, self.rlstm.condition(feats[refs], fc, sp)
+        return refs, ctxs, self.rlstm.condition(feats[refs], fc, sp), fc
 
     def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, self_cel):
         rc = self.cfg["relational_stage"]
         ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
         whole = self._whole(req.rgb, W, H)
-        refs, ctxs, cond = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
-        # log p(E | R, Rc) from the R-LSTM, plus (weighted) the S-LSTM's log p(E | R) of the referent
-        cel = self.rlstm.cel(cond, expr).numpy() + rc["self_weight"] * self_cel[np.array(refs)]
+        refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
+        # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R)
+        cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).numpy() + rc["self_weight"] * self_cel[np.array(refs)]
         caps = self.rlstm.captions(cond)
         met = np.array([meteor(c, expr) for c in caps])
         top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
@@ -179,8 +180,9 @@ class Grounder:
             others = [c for c in everyone if c != r]
             ctx = list(rng.choice(others, min(len(others), int(self.cfg["baseline"]["max_contexts"])), replace=False)) \
                 if others else []
-            refs, _, cond = self._pairs([r], [int(c) for c in ctx], boxes, geo_boxes, geom, feats, whole, everyone, W, H)
-            best[r] = float(self.rlstm.cel(cond, expr).min())
+            refs, ctxs, cond, fc = self._pairs([r], [int(c) for c in ctx], boxes, geo_boxes, geom, feats, whole, everyone,
+                                               W, H)
+            best[r] = float(pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).min())
         return sorted(allowed, key=lambda r: best[r])
 
     def _relational_caption(self, r, ranked, boxes, geo_boxes, geom, feats, rgb, W, H) -> str:
@@ -188,7 +190,7 @@ class Grounder:
         whole image, the first that names the object as the S-LSTM does (same noun); else the S-LSTM caption."""
         whole = self._whole(rgb, W, H)
         others = [c for c in ranked if c != r]
-        _, ctxs, cond = self._pairs([r], others, boxes, geo_boxes, geom, feats, whole, ranked, W, H)
+        _, ctxs, cond, _ = self._pairs([r], others, boxes, geo_boxes, geom, feats, whole, ranked, W, H)
         caps = self.rlstm.captions(cond, self.cfg["questions"]["beam"])
         own = self.slstm.captions(feats[[r]], self.cfg["questions"]["beam"])[0]
         noun = own.split()[-1] if own.split() else ""

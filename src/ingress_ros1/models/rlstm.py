@@ -13,9 +13,10 @@ from .vocab import Vocab
 
 class RLSTM(nn.Module):
     def __init__(self, vocab: Vocab, feat_dim: int = 256, cond_dim: int = 256, hidden: int = 256,
-                 spatial_hidden: int = 0):
+                 spatial_hidden: int = 0, landmark_prior: float = 0.0):
         super().__init__()
         self.vocab = vocab
+        self.landmark_prior = landmark_prior  # weight of the S-LSTM landmark prior in a pair's loss (landmark_prior.py)
         # spatial_hidden > 0: the spatial features get their own layer before they meet the region features
         self.spatial = nn.Sequential(nn.Linear(SPATIAL_DIM, spatial_hidden), nn.ReLU(inplace=True)) \
             if spatial_hidden else nn.Identity()

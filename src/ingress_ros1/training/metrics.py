@@ -8,6 +8,7 @@ import torch
 
 from ..corpus.attributes import COLOUR_WORDS, NOUNS
 from ..models.features import encode
+from ..models.landmark_prior import pair_cel
 from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
 from .regions import RegionSet, oracle_set
@@ -97,16 +98,17 @@ def rlstm_metrics(slstm, rlstm, rs: RegionSet, limit: int = 2000) -> Dict[str, f
     for im, rec, refs, ctxs, fr, fc, g in relational_pairs(slstm, rs, limit):
         n += 1
         for mode, rel in (("oracle_set", oracle_set(im, rec)), ("all_set", list(range(len(im.boxes))))):
-            ok[mode] += lowest_loss_referent(rlstm, im, rec, refs, ctxs, fr, fc, g, rel) == rec.target
+            ok[mode] += lowest_loss_referent(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, rel) == rec.target
     return {"pair_top1_oracle_set": ok["oracle_set"] / max(n, 1), "pair_top1_all_set": ok["all_set"] / max(n, 1),
             "relational_expressions": n}
 
 
 @torch.no_grad()
-def lowest_loss_referent(rlstm, im, rec, refs, ctxs, fr, fc, g, rel: List[int]) -> int:
-    """The referent of the lowest-CEL pair among the pairs whose referent is in R' = rel."""
+def lowest_loss_referent(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, rel: List[int]) -> int:
+    """The referent of the lowest-loss pair (R-LSTM CEL + landmark prior, as in grounding) among the pairs whose
+    referent is in R' = rel."""
     keep = np.flatnonzero(np.isin(refs, rel))
     r, c = [refs[i] for i in keep], [ctxs[i] for i in keep]
     sp = torch.from_numpy(pair_features(im.boxes, g, r, c, rel, im.width, im.height))
-    cel = rlstm.cel(rlstm.condition(fr[keep], fc[keep], sp), rec.expression)
+    cel = pair_cel(rlstm, slstm, rlstm.condition(fr[keep], fc[keep], sp), fc[keep], c, rec.expression)
     return r[int(torch.argmin(cel))]

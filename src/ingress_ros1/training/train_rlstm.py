@@ -2,7 +2,9 @@
 
 The context object is latent: an expression's positive bag is every (target, Rc) pair, Rc any other region
 or the whole image, scored by its best pair; each negative bag is the same expression against another
-referred region. Loss = NLL(best positive pair) + w * mean(relu(margin + NLL(pos) - NLL(best pair of neg)))."""
+referred region. Loss = NLL(best positive pair) + w * mean(relu(margin + NLL(pos) - NLL(best pair of neg))).
+With landmark_prior > 0 a pair's loss also adds that weight x the S-LSTM's landmark prior of its context
+(models/landmark_prior.py), so that the best pair of a bag has a context that fits the expression's last words."""
 from __future__ import annotations
 
 from collections import Counter
@@ -20,6 +22,7 @@ from ..models.caption_lstm import pad_batch
 from ..models.features import encode
 from ..models.pair_features import pair_features
 from ..models.rlstm import RLSTM
+from ..models.landmark_prior import landmark_prior
 from ..models.vocab import Vocab
 from . import loop
 from .regions import ImageRegions, RegionSet, load, oracle_set
@@ -33,6 +36,7 @@ class Bags:
     spatial: torch.Tensor
     item: np.ndarray  # which expression each pair belongs to
     referent: np.ndarray  # 0 = the target, k > 0 = k-th negative
+    prior: Optional[torch.Tensor] = None  # per pair: the S-LSTM's best suffix loss on its context (landmark prior)
 
 
 def referents(im: ImageRegions, rec, k: int, rng: np.random.Generator) -> List[int]:
@@ -45,8 +49,9 @@ def referents(im: ImageRegions, rec, k: int, rng: np.random.Generator) -> List[i
     return [rec.target] + (pool + other)[:k]
 
 
-def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, cfg, rng, augment: bool) -> Bags:
-    f_ref, f_ctx, sp, item_of, ref_of = [], [], [], [], []
+def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, cfg, rng, augment: bool,
+               slstm=None, prior_cache: Optional[Dict] = None) -> Bags:
+    f_ref, f_ctx, sp, item_of, ref_of, pri = [], [], [], [], [], []
     for j, (ii, rec) in enumerate(items):
         im = rs.images[ii]
         n = len(im.boxes)
@@ -69,7 +74,14 @@ def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, c
         f_ctx.append(fc)
         item_of += [j] * len(refs)
         ref_of += rid
-    return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of), np.array(ref_of))
+        if slstm is not None:
+            key = (ii, rec.id)
+            if key not in prior_cache:
+                prior_cache[key] = landmark_prior(slstm, torch.cat([feats[im.first:im.first + n], whole[ii:ii + 1]]),
+                                                  rec.expression)
+            pri.append(prior_cache[key][np.where(ctx_idx < 0, n, ctx_idx)])
+    return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of), np.array(ref_of),
+                torch.cat(pri) if pri else None)
 
 
 def mil_loss(nll: torch.Tensor, bags: Bags, n_items: int, margin: float, neg_weight: float) -> torch.Tensor:
@@ -97,7 +109,8 @@ def sampling_weights(rs: RegionSet, items, balance: float) -> np.ndarray:
     return w / w.sum()
 
 
-def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=True, desc="", weights=None) -> float:
+def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=True, desc="", weights=None,
+           slstm=None, prior_cache=None) -> float:
     """One epoch: `items_per_epoch` expressions drawn by `weights` when training, all of them when validating."""
     n_draw = min(cfg["items_per_epoch"], len(items))
     order = rng.choice(len(items), size=n_draw, replace=False, p=weights) if opt else np.arange(len(items))
@@ -106,12 +119,15 @@ def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=T
     bar = tqdm(range(0, len(order), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
     for s in bar:
         chunk = [items[i] for i in order[s:s + cfg["batch"]]]
-        bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None)
+        bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None, slstm=slstm,
+                          prior_cache=prior_cache)
         enc = [model.vocab.encode(rec.expression) for _, rec in chunk]
         inp, tgt = pad_batch(enc, model.vocab.bos)
         with torch.set_grad_enabled(opt is not None):
             cond = model.condition(bags.f_ref, bags.f_ctx, bags.spatial)
             nll = model.lm.nll(cond, inp[bags.item], tgt[bags.item])
+            if bags.prior is not None:
+                nll = nll + cfg["landmark_prior"] * bags.prior
             loss = mil_loss(nll, bags, len(chunk), cfg["margin"], cfg["neg_weight"])
         if opt:
             loop.step(model, opt, loss)
@@ -137,7 +153,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     feats, whole = region_features(slstm, train_rs)
     vfeats, vwhole = region_features(slstm, val_rs)
     vocab = Vocab.build([r.expression for _, r in items])
-    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0))
+    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0),
+                  cfg.get("landmark_prior", 0.0))
     if cfg["optimizer"] == "sgd":  # the paper's choice
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
@@ -146,19 +163,22 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     n_epochs = epochs or cfg["epochs"]
     weights = sampling_weights(train_rs, items, cfg.get("relation_balance", 0.0))
     t_start = time.time()
+    train_cache, val_cache = {}, {}
     for ep in range(start, n_epochs):
         loop.set_lr(opt, cfg["sgd_lr"] if cfg["optimizer"] == "sgd" else cfg["lr"], ep, n_epochs,
                     cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
         t_ep = time.time()
+        use = slstm if cfg.get("landmark_prior", 0) > 0 else None
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}",
-                    weights)
-        vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation") \
+                    weights, use, train_cache)
+        vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation",
+                    None, use, val_cache) \
             if val_items else float("nan")
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
-                      "spatial_hidden": cfg.get("spatial_hidden", 0)},
+                      "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(cfg.get("landmark_prior", 0.0))},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
