@@ -40,6 +40,5 @@ def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequen
     w = float(getattr(rlstm, "landmark_prior", 0.0))
     if w <= 0 or not len(cel):
         return cel
-    uniq, inv = np.unique(np.asarray(ctxs), return_inverse=True)
-    first = np.array([np.flatnonzero(inv == k)[0] for k in range(len(uniq))])
+    _, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)
     return cel + w * landmark_prior(slstm, f_ctx[torch.from_numpy(first)], expression)[torch.from_numpy(inv.ravel())]

@@ -20,9 +20,9 @@ from tqdm import tqdm
 from ..models import checkpoint
 from ..models.caption_lstm import pad_batch
 from ..models.features import encode
+from ..models.landmark_prior import landmark_prior
 from ..models.pair_features import pair_features
 from ..models.rlstm import RLSTM
-from ..models.landmark_prior import landmark_prior
 from ..models.vocab import Vocab
 from . import loop
 from .regions import ImageRegions, RegionSet, load, oracle_set
