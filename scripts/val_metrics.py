@@ -30,9 +30,8 @@ def by_relation(slstm, rlstm, rs, limit: int) -> None:
     import numpy as np
     import torch
 
-    from ingress_ros1.models.landmark_prior import pair_cel
     from ingress_ros1.models.pair_features import LAYOUT, pair_features
-    from ingress_ros1.training.metrics import relational_pairs
+    from ingress_ros1.training.metrics import pair_losses, relational_pairs
     from ingress_ros1.training.regions import oracle_set
     st = defaultdict(Counter)
     with torch.no_grad():
@@ -40,11 +39,7 @@ def by_relation(slstm, rlstm, rs, limit: int) -> None:
             note = im.notes.get(rec.id, {})
             rel, lms = note.get("relation", "?"), note.get("landmarks") or []
             S = oracle_set(im, rec)
-            keep = np.flatnonzero(np.isin(refs, S))
-            rr, cc = np.array(refs)[keep], np.array(ctxs)[keep]
-            sp = pair_features(im.boxes, g, rr, cc, S, im.width, im.height)
-            cond = rlstm.condition(fr[keep], fc[keep], torch.from_numpy(sp))
-            cel = pair_cel(rlstm, slstm, cond, fc[keep], cc, rec.expression).numpy()
+            rr, cc, cel = pair_losses(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, S)
             s = st[rel]
             s["n"] += 1
             s["pair"] += rr[cel.argmin()] == rec.target

@@ -104,11 +104,17 @@ def rlstm_metrics(slstm, rlstm, rs: RegionSet, limit: int = 2000) -> Dict[str, f
 
 
 @torch.no_grad()
-def lowest_loss_referent(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, rel: List[int]) -> int:
-    """The referent of the lowest-loss pair (R-LSTM CEL + landmark prior, as in grounding) among the pairs whose
-    referent is in R' = rel."""
+def pair_losses(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, rel: List[int]):
+    """The pairs whose referent is in R' = rel, as grounding scores them (R-LSTM CEL + landmark prior):
+    (referents, contexts, losses), numpy arrays."""
     keep = np.flatnonzero(np.isin(refs, rel))
-    r, c = [refs[i] for i in keep], [ctxs[i] for i in keep]
+    r, c = np.asarray(refs)[keep], np.asarray(ctxs)[keep]
     sp = torch.from_numpy(pair_features(im.boxes, g, r, c, rel, im.width, im.height))
     cel = pair_cel(rlstm, slstm, rlstm.condition(fr[keep], fc[keep], sp), fc[keep], c, rec.expression)
-    return r[int(torch.argmin(cel))]
+    return r, c, cel.numpy()
+
+
+def lowest_loss_referent(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, rel: List[int]) -> int:
+    """The referent of the lowest-loss pair among the pairs whose referent is in R' = rel."""
+    r, _, cel = pair_losses(slstm, rlstm, im, rec, refs, ctxs, fr, fc, g, rel)
+    return int(r[int(cel.argmin())])

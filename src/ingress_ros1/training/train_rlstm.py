@@ -127,7 +127,7 @@ def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=T
             cond = model.condition(bags.f_ref, bags.f_ctx, bags.spatial)
             nll = model.lm.nll(cond, inp[bags.item], tgt[bags.item])
             if bags.prior is not None:
-                nll = nll + cfg["landmark_prior"] * bags.prior
+                nll = nll + model.landmark_prior * bags.prior
             loss = mil_loss(nll, bags, len(chunk), cfg["margin"], cfg["neg_weight"])
         if opt:
             loop.step(model, opt, loss)
@@ -168,7 +168,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         loop.set_lr(opt, cfg["sgd_lr"] if cfg["optimizer"] == "sgd" else cfg["lr"], ep, n_epochs,
                     cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
         t_ep = time.time()
-        use = slstm if cfg.get("landmark_prior", 0) > 0 else None
+        use = slstm if model.landmark_prior > 0 else None
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}",
                     weights, use, train_cache)
         vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation",
@@ -178,7 +178,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
-                      "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(cfg.get("landmark_prior", 0.0))},
+                      "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(model.landmark_prior)},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
