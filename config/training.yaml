@@ -30,10 +30,12 @@ rlstm:
   margin: 1.0                # negative-bag margin (mean per-word nats) of the MIL loss (0.3 gave the same val figure)
   neg_weight: 2.0            # weight of the margin term against the generation term
   negatives: 3               # negative referents per expression: the rest of the description pool first, then others
-  landmark_prior: 0.0        # > 0: a pair's loss adds this x the S-LSTM's lowest loss of the expression's suffixes on its
-                             # context ("the bowl" of "... closest to the bowl"), in training and grounding. 1.0, 8 epochs:
-                             # val pair figure 78.1 -> 82.1 %, but full-pipeline val self 90.1 -> 64.4 % (relational 51.9
-                             # -> 57.0 %), so the shipped R-LSTM has 0 (docs/RLSTM_EXPERIMENTS.md)
+  landmark_prior: 0.0        # > 0: a pair's loss adds this x the S-LSTM's loss of the expression's landmark phrase on its
+                             # context ("the bowl" of "... closest to the bowl"), in training and grounding
+                             # (docs/RLSTM_EXPERIMENTS.md has what each setting measured)
+  landmark_markers: [left of, right of, front of, back of, side of, vicinity of, to, from, than, near, nearest, beside,
+                     by, behind, beyond, between, and, alongside, neighbouring]  # a landmark phrase is "the ..." after one
+  landmark_max_loss: 0.0     # a landmark phrase that no region explains below this mean loss gets no prior (0 = no bound)
   extra_set_prob: 0.0        # chance of adding a random other object to R' in training (0.5 before pools were recorded;
                              # it blurred the rank features that superlatives need)
   cond_dim: 128              # conditioning vector size

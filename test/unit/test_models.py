@@ -142,26 +142,36 @@ def test_relation_balanced_sampling_weights():
     assert np.allclose(sampling_weights(rs, items, 1.0), 0.25)
 
 
-def test_landmark_prior_scores_the_expression_suffixes_on_each_context(tiny_models, tiny_dataset):
+def test_landmark_phrases_start_after_a_relation_marker():
+    from ingress_ros1.models.landmark_prior import landmark_phrases
+    marks = ["left of", "to", "between", "and"]
+    assert landmark_phrases("the cup to the left of the red bowl", marks) == ["the left of the red bowl", "the red bowl"]
+    assert landmark_phrases("the mug between the bowl and the plate", marks) == ["the bowl and the plate", "the plate"]
+    assert landmark_phrases("the mug of the acme brand", marks) == []  # a bare "of" is no marker here
+    assert landmark_phrases("the red cup", marks) == landmark_phrases("the leftmost cup", marks) == []
+
+
+def test_landmark_prior_scores_the_landmark_phrase_on_each_context(tiny_models, tiny_dataset):
     from ingress_ros1.models.landmark_prior import landmark_prior, pair_cel
     from ingress_ros1.models.pair_features import SPATIAL_DIM
     d, _, _ = tiny_models
     s, _ = checkpoint.load(d / "s.pt", "slstm")
     r, extra = checkpoint.load(d / "r.pt", "rlstm")
-    assert r.landmark_prior == extra["arch"]["landmark_prior"] == 1.0  # the weight travels with the checkpoint
+    assert r.landmark_prior == extra["arch"]["landmark_prior"] == 1.0  # the prior's settings travel with the checkpoint
+    assert r.landmark_markers == tuple(extra["arch"]["landmark_markers"]) and "left of" in r.landmark_markers
     rs = load(str(tiny_dataset), ["train"], progress=False)
     f = encode(s.encoder, rs.crops[:4], rs.geom[:4])
-    expr = "the cup left of the red bowl"
-    pri = landmark_prior(s, f, expr)
-    # the lowest mean loss of the suffixes "cup left of the red bowl" ... "red bowl", for every context
-    suffixes = ["cup left of the red bowl", "left of the red bowl", "of the red bowl", "the red bowl", "red bowl"]
-    want = torch.stack([s.cel(f, x) for x in suffixes]).min(0).values
+    expr, marks = "the cup to the left of the red bowl", ("to", "left of")
+    pri = landmark_prior(s, f, expr, marks, 0.0)
+    want = torch.stack([s.cel(f, x) for x in ("the left of the red bowl", "the red bowl")]).min(0).values
     assert torch.allclose(pri, want, atol=1e-5)
-    assert torch.equal(landmark_prior(s, f, "the cup"), torch.zeros(4))  # no suffix of two words: no prior
+    assert torch.equal(landmark_prior(s, f, expr, marks, float(want.min()) * 0.99), torch.zeros(4))  # no region fits
+    assert torch.allclose(landmark_prior(s, f, expr, marks, float(want.min()) * 1.01), want, atol=1e-5)
+    assert torch.equal(landmark_prior(s, f, "the red cup", marks, 0.0), torch.zeros(4))  # no landmark: no prior
     ctxs = [0, 1, 1, 2, 3, 0]
     fc = f[ctxs]
     cond = r.condition(f[[1, 0, 2, 1, 0, 3]], fc, torch.zeros((6, SPATIAL_DIM)))
     r.landmark_prior = 0.0
     assert torch.equal(pair_cel(r, s, cond, fc, ctxs, expr), r.cel(cond, expr))
-    r.landmark_prior = 2.0
+    r.landmark_prior, r.landmark_markers, r.landmark_max_loss = 2.0, marks, 0.0
     assert torch.allclose(pair_cel(r, s, cond, fc, ctxs, expr), r.cel(cond, expr) + 2.0 * pri[ctxs], atol=1e-5)

@@ -1,14 +1,17 @@
-"""The landmark prior of a (referent, context) pair: how well the S-LSTM explains the end of the expression from the
-context region ("the bowl" of "the cup closest to the bowl").
+"""The landmark prior of a (referent, context) pair: how well the S-LSTM explains the expression's landmark phrase
+from the context region ("the bowl" of "the cup closest to the bowl").
 
 Without it the R-LSTM's latent context is whichever region happens to fit best, rarely the landmark, and a wrong
 referent finds a context it is "closest to" (docs/RLSTM_EXPERIMENTS.md). The S-LSTM names categories and colours
-reliably, so its loss of the expression's suffixes on each context says which regions the landmark words fit.
-An R-LSTM trained with landmark_prior > 0 (config/training.yaml) has the prior added to its pair losses in
-training, and grounding scores its pairs the same way; the shipped R-LSTM was trained without it (weight 0)."""
+reliably, so its loss of the landmark phrase on each context says which regions the landmark words fit. A landmark
+phrase is the rest of the expression from a "the" that follows a relation marker ("left of", "closest to", "behind";
+config/training.yaml rlstm.landmark_markers); expressions without one ("the red cup", "the leftmost mug") get no
+prior, nor do phrases that no region explains ("closest to the camera": rlstm.landmark_max_loss). An R-LSTM trained
+with landmark_prior > 0 has the prior added to its pair losses in training, and grounding scores its pairs the same
+way; the weight, markers and loss bound travel in its checkpoint."""
 from __future__ import annotations
 
-from typing import Sequence
+from typing import List, Sequence
 
 import numpy as np
 import torch
@@ -17,18 +20,37 @@ from .caption_lstm import pad_batch
 from .vocab import tokenize
 
 
-@torch.no_grad()
-def landmark_prior(slstm, f: torch.Tensor, expression: str) -> torch.Tensor:
-    """(M,) per context feature row: the S-LSTM's lowest mean per-word loss over the expression's suffixes of at
-    least two words (the whole expression excluded: it names the referent). Zero where there is no such suffix."""
+def landmark_phrases(expression: str, markers: Sequence[str]) -> List[str]:
+    """Each tail of the expression that starts with "the" right after a marker phrase, first to last."""
     toks = tokenize(expression)
-    seqs = [slstm.vocab.encode(" ".join(toks[k:])) for k in range(1, len(toks) - 1)]
-    if not seqs or not len(f):
+    marks = [tokenize(m) for m in markers]
+    out = []
+    for k in range(1, len(toks) - 1):
+        if toks[k] == "the" and any(m and toks[max(0, k - len(m)):k] == m for m in marks):
+            out.append(" ".join(toks[k:]))
+    return out
+
+
+@torch.no_grad()
+def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[str], max_loss: float) -> torch.Tensor:
+    """(M,) per context feature row: the S-LSTM's lowest mean per-word loss over the expression's landmark phrases.
+    Zero everywhere where there is no landmark phrase, or where even the best-fitting region's loss is above
+    max_loss (> 0): the words then name something that is not a region ("the camera", "the left edge")."""
+    phrases = landmark_phrases(expression, markers)
+    if not phrases or not len(f):
         return torch.zeros(len(f))
-    inp, tgt = pad_batch(seqs, slstm.vocab.bos)
-    S, M = len(seqs), len(f)
-    nll = slstm.lm.nll(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S)
-    return nll.min(1).values
+    inp, tgt = pad_batch([slstm.vocab.encode(p) for p in phrases], slstm.vocab.bos)
+    S, M = len(phrases), len(f)
+    prior = slstm.lm.nll(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S).min(1).values
+    if max_loss > 0 and float(prior.min()) > max_loss:
+        return torch.zeros(M)
+    return prior
+
+
+def model_prior(rlstm, slstm, f: torch.Tensor, expression: str) -> torch.Tensor:
+    """landmark_prior with the markers and loss bound that `rlstm` was trained with."""
+    return landmark_prior(slstm, f, expression, getattr(rlstm, "landmark_markers", ()),
+                          float(getattr(rlstm, "landmark_max_loss", 0.0)))
 
 
 @torch.no_grad()
@@ -41,4 +63,4 @@ def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequen
     if w <= 0 or not len(cel):
         return cel
     _, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)
-    return cel + w * landmark_prior(slstm, f_ctx[torch.from_numpy(first)], expression)[torch.from_numpy(inv.ravel())]
+    return cel + w * model_prior(rlstm, slstm, f_ctx[torch.from_numpy(first)], expression)[torch.from_numpy(inv.ravel())]

@@ -4,7 +4,7 @@ The context object is latent: an expression's positive bag is every (target, Rc)
 or the whole image, scored by its best pair; each negative bag is the same expression against another
 referred region. Loss = NLL(best positive pair) + w * mean(relu(margin + NLL(pos) - NLL(best pair of neg))).
 With landmark_prior > 0 a pair's loss also adds that weight x the S-LSTM's landmark prior of its context
-(models/landmark_prior.py), so that the best pair of a bag has a context that fits the expression's last words."""
+(models/landmark_prior.py), so that the best pair of a bag has a context that fits the expression's landmark phrase."""
 from __future__ import annotations
 
 from collections import Counter
@@ -20,7 +20,7 @@ from tqdm import tqdm
 from ..models import checkpoint
 from ..models.caption_lstm import pad_batch
 from ..models.features import encode
-from ..models.landmark_prior import landmark_prior
+from ..models.landmark_prior import model_prior
 from ..models.pair_features import pair_features
 from ..models.rlstm import RLSTM
 from ..models.vocab import Vocab
@@ -36,7 +36,7 @@ class Bags:
     spatial: torch.Tensor
     item: np.ndarray  # which expression each pair belongs to
     referent: np.ndarray  # 0 = the target, k > 0 = k-th negative
-    prior: Optional[torch.Tensor] = None  # per pair: the S-LSTM's best suffix loss on its context (landmark prior)
+    prior: Optional[torch.Tensor] = None  # per pair: the S-LSTM's landmark-phrase loss on its context (landmark prior)
 
 
 def referents(im: ImageRegions, rec, k: int, rng: np.random.Generator) -> List[int]:
@@ -50,7 +50,7 @@ def referents(im: ImageRegions, rec, k: int, rng: np.random.Generator) -> List[i
 
 
 def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, cfg, rng, augment: bool,
-               slstm=None, prior_cache: Optional[Dict] = None) -> Bags:
+               prior=None, prior_cache: Optional[Dict] = None) -> Bags:
     f_ref, f_ctx, sp, item_of, ref_of, pri = [], [], [], [], [], []
     for j, (ii, rec) in enumerate(items):
         im = rs.images[ii]
@@ -74,11 +74,10 @@ def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, c
         f_ctx.append(fc)
         item_of += [j] * len(refs)
         ref_of += rid
-        if slstm is not None:
+        if prior is not None:
             key = (ii, rec.id)
             if key not in prior_cache:
-                prior_cache[key] = landmark_prior(slstm, torch.cat([feats[im.first:im.first + n], whole[ii:ii + 1]]),
-                                                  rec.expression)
+                prior_cache[key] = prior(torch.cat([feats[im.first:im.first + n], whole[ii:ii + 1]]), rec.expression)
             pri.append(prior_cache[key][np.where(ctx_idx < 0, n, ctx_idx)])
     return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of), np.array(ref_of),
                 torch.cat(pri) if pri else None)
@@ -119,7 +118,8 @@ def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=T
     bar = tqdm(range(0, len(order), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
     for s in bar:
         chunk = [items[i] for i in order[s:s + cfg["batch"]]]
-        bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None, slstm=slstm,
+        prior = (lambda f, e: model_prior(model, slstm, f, e)) if slstm is not None else None
+        bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None, prior=prior,
                           prior_cache=prior_cache)
         enc = [model.vocab.encode(rec.expression) for _, rec in chunk]
         inp, tgt = pad_batch(enc, model.vocab.bos)
@@ -154,7 +154,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     vfeats, vwhole = region_features(slstm, val_rs)
     vocab = Vocab.build([r.expression for _, r in items])
     model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0),
-                  cfg.get("landmark_prior", 0.0))
+                  cfg.get("landmark_prior", 0.0), cfg.get("landmark_markers", ()), cfg.get("landmark_max_loss", 0.0))
     if cfg["optimizer"] == "sgd":  # the paper's choice
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
@@ -178,7 +178,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
-                      "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(model.landmark_prior)},
+                      "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(model.landmark_prior),
+                      "landmark_markers": list(model.landmark_markers), "landmark_max_loss": float(model.landmark_max_loss)},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
