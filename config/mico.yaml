@@ -73,6 +73,10 @@ goal_tolerance: 0.02                  # arm joints must end within this of the t
 segment_min_points: 20                # fewest pixels inside a box that make an object (else the goal is rejected)
 self_filter_radius: 0.075             # depth points this close to the arm's own links (at its current joints) are the robot, not the object (m)
 extent_trim_points: 3                 # object extents: this many points are dropped at each end of the footprint spread (stray pixels)
+round_completion: true                # a round object's footprint centre and width come from a circle fitted to its near outline (the camera sees only its near half)
+round_fit_min_vertices: 8             # ... only when that outline has at least this many convex-hull vertices (boxes have a few corners)
+round_fit_max_rms: 0.0006             # ... and the circle fits them within this rms (m; round objects fit within 0.5 mm, mugs with handles, teddies and ducks 1-3 mm)
+round_fit_width_tolerance: 0.15       # ... and its diameter is within this fraction of the width seen across the view
 table_band: 0.006                     # points lower than this above the table top are table, not object (m)
 segment_merge_gap: 0.012             # depth-edge components of one box closer than this in 3-D are one object (a cup's wall and its inside) (m)
 depth_edge: 0.015                     # a depth jump bigger than this between neighbouring pixels separates two objects (m)

@@ -17,6 +17,7 @@ from . import kinematics as K
 from . import trajectory as TR
 from .grasp import (Grasp, GoalError, ObjectEstimate, candidates, estimate, finger_gap, held_offset,
                     segment_with_surroundings)
+from .round_footprint import complete_round
 from .mico_sim import Trajectory
 from ..world.camera import Intrinsics
 
@@ -130,6 +131,8 @@ class Executor:
             pts, around = segment_with_surroundings(im.depth, im.K, im.box, T, self.cfg, self.robot_segments(),
                                                     int(self.cfg["neighbour_window_px"]))
             est = estimate(pts, int(self.cfg["extent_trim_points"]))
+            if self.cfg.get("round_completion", True):
+                est = complete_round(pts, est, T[:2, 3], self.cfg) or est
             est.neighbours = around
             return est
         if goal.point is None:
