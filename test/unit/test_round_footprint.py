@@ -56,3 +56,13 @@ def test_a_box_is_not_taken_for_round():
     cfg = config.load("mico")
     pts = _box(np.array([0.35, 0.1, 0.04]), np.array([0.09, 0.06, 0.08]))
     assert complete_round(pts, estimate(pts), CAM[:2], cfg) is None
+
+
+def test_a_ball_whose_lower_half_is_hidden_is_found_by_its_sphere():
+    cfg = config.load("mico")
+    centre = np.array([0.4, 0.02, 0.035])
+    pts = _ball(centre, 0.035)
+    pts = pts[pts[:, 2] > 0.035]  # a nearer jar hides everything below the equator
+    done = complete_round(pts, estimate(pts), CAM[:2], cfg)
+    assert done is not None and np.linalg.norm(done.centroid[:2] - centre[:2]) < 0.001
+    assert np.allclose(done.extents[:2], 0.07, atol=0.002)

@@ -5,7 +5,8 @@ of the far side and the footprint centre lands ~r(1 - sin(elevation))/2 towards 
 and balls in the benchmark scenes), which PutIt then carries into where it sets the object down. The outline of
 the near half is still a circular arc (the equator, or a cylinder's wall): a circle fitted to it gives the centre
 and the width that the far side would show. Boxes and books fail the test (their near outline is two straight
-edges with few hull vertices), and keep the estimate from the points' spread."""
+edges with few hull vertices), and keep the estimate from the points' spread. A ball resting on the table is first
+tried as a sphere fitted to all its points: that holds even when a nearer object hides its lower half."""
 from __future__ import annotations
 
 from dataclasses import replace
@@ -27,6 +28,28 @@ def fit_circle(xy: np.ndarray) -> Tuple[np.ndarray, float, float]:
     return c, r, float(np.sqrt(np.mean((np.linalg.norm(xy - c, axis=1) - r) ** 2)))
 
 
+def fit_sphere(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
+    """Least-squares sphere through 3-D points (algebraic fit): centre, radius, rms distance of the points to it."""
+    A = np.c_[2 * p, np.ones(len(p))]
+    (cx, cy, cz, k), *_ = np.linalg.lstsq(A, (p ** 2).sum(1), rcond=None)
+    c = np.array([cx, cy, cz])
+    r = float(np.sqrt(max(k + c @ c, 0.0)))
+    return c, r, float(np.sqrt(np.mean((np.linalg.norm(p - c, axis=1) - r) ** 2)))
+
+
+def resting_ball(points: np.ndarray, est: ObjectEstimate, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
+    """`est` with the centre and width of the sphere that fits its points, if it is a sphere resting on the table
+    (its centre as high as its radius); None otherwise."""
+    if len(points) < 20:
+        return None
+    c, r, rms = fit_sphere(points)
+    if rms > float(cfg["round_fit_max_rms"]) or abs(c[2] - r) > float(cfg["round_fit_width_tolerance"]) * r:
+        return None
+    d = 2 * r
+    return replace(est, centroid=np.array([c[0], c[1], est.centroid[2]]),
+                   extents=np.array([max(d, est.extents[0]), max(d, est.extents[1]), est.extents[2]]))
+
+
 def near_outline(xy: np.ndarray, centre: np.ndarray, to_camera: np.ndarray) -> np.ndarray:
     """The convex hull's vertices on the camera's side of `centre` (the part of the outline the camera saw)."""
     hull = cv2.convexHull(xy.astype(np.float32)).reshape(-1, 2).astype(float)
@@ -37,6 +60,9 @@ def complete_round(points: np.ndarray, est: ObjectEstimate, camera_xy: np.ndarra
                    cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
     """`est` with the centre and width of the circle that fits the near outline, or None when the outline is not
     round (too few hull vertices, a poor fit, or a radius that disagrees with the width across the view)."""
+    ball = resting_ball(points, est, cfg)
+    if ball is not None:
+        return ball
     xy = points[:, :2]
     to_cam = camera_xy - est.centroid[:2]
     if len(xy) < 3 or np.linalg.norm(to_cam) < 1e-6:
