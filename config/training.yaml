@@ -36,6 +36,7 @@ rlstm:
   landmark_markers: [left of, right of, front of, back of, side of, vicinity of, to, from, than, near, nearest, beside,
                      by, behind, beyond, between, and, alongside, neighbouring]  # a landmark phrase is "the ..." after one
   landmark_max_loss: 0.0     # a landmark phrase that no region explains below this mean loss gets no prior (0 = no bound)
+  landmark_none_penalty: 0.0 # without a landmark phrase ("the leftmost cup") a region context costs this; the image none
   extra_set_prob: 0.0        # chance of adding a random other object to R' in training (0.5 before pools were recorded;
                              # it blurred the rank features that superlatives need)
   cond_dim: 128              # conditioning vector size

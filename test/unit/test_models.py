@@ -168,6 +168,9 @@ def test_landmark_prior_scores_the_landmark_phrase_on_each_context(tiny_models, 
     assert torch.equal(landmark_prior(s, f, expr, marks, float(want.min()) * 0.99), torch.zeros(4))  # no region fits
     assert torch.allclose(landmark_prior(s, f, expr, marks, float(want.min()) * 1.01), want, atol=1e-5)
     assert torch.equal(landmark_prior(s, f, "the red cup", marks, 0.0), torch.zeros(4))  # no landmark: no prior
+    image = torch.tensor([False, False, False, True])  # ... or, with a penalty, the whole image as the context
+    assert torch.equal(landmark_prior(s, f, "the leftmost cup", marks, 0.0, image, 5.0), torch.tensor([5.0, 5, 5, 0]))
+    assert torch.equal(landmark_prior(s, f, expr, marks, float(want.min()) * 0.99, image, 5.0), torch.tensor([5.0, 5, 5, 0]))
     ctxs = [0, 1, 1, 2, 3, 0]
     fc = f[ctxs]
     cond = r.condition(f[[1, 0, 2, 1, 0, 3]], fc, torch.zeros((6, SPATIAL_DIM)))

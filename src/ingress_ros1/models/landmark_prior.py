@@ -6,12 +6,13 @@ referent finds a context it is "closest to" (docs/RLSTM_EXPERIMENTS.md). The S-L
 reliably, so its loss of the landmark phrase on each context says which regions the landmark words fit. A landmark
 phrase is the rest of the expression from a "the" that follows a relation marker ("left of", "closest to", "behind";
 config/training.yaml rlstm.landmark_markers); expressions without one ("the red cup", "the leftmost mug") get no
-prior, nor do phrases that no region explains ("closest to the camera": rlstm.landmark_max_loss). An R-LSTM trained
-with landmark_prior > 0 has the prior added to its pair losses in training, and grounding scores its pairs the same
-way; the weight, markers and loss bound travel in its checkpoint."""
+landmark, nor do phrases that no region explains ("closest to the camera": rlstm.landmark_max_loss); their context
+is the whole image, and a region as their context costs rlstm.landmark_none_penalty. An R-LSTM trained with
+landmark_prior > 0 has the prior added to its pair losses in training, and grounding scores its pairs the same way;
+the weight, markers, loss bound and penalty travel in its checkpoint."""
 from __future__ import annotations
 
-from typing import List, Sequence
+from typing import List, Optional, Sequence
 
 import numpy as np
 import torch
@@ -32,25 +33,28 @@ def landmark_phrases(expression: str, markers: Sequence[str]) -> List[str]:
 
 
 @torch.no_grad()
-def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[str], max_loss: float) -> torch.Tensor:
+def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[str], max_loss: float,
+                   image_rows: Optional[torch.Tensor] = None, none_penalty: float = 0.0) -> torch.Tensor:
     """(M,) per context feature row: the S-LSTM's lowest mean per-word loss over the expression's landmark phrases.
-    Zero everywhere where there is no landmark phrase, or where even the best-fitting region's loss is above
-    max_loss (> 0): the words then name something that is not a region ("the camera", "the left edge")."""
+    Without a landmark (no phrase, or even the best-fitting region's loss above max_loss > 0: the words name
+    something that is not a region, "the camera", "the left edge"), `none_penalty` for every row that is a region
+    and 0 for the whole image (`image_rows`, a bool mask)."""
     phrases = landmark_phrases(expression, markers)
-    if not phrases or not len(f):
-        return torch.zeros(len(f))
-    inp, tgt = pad_batch([slstm.vocab.encode(p) for p in phrases], slstm.vocab.bos)
-    S, M = len(phrases), len(f)
-    prior = slstm.lm.nll(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S).min(1).values
-    if max_loss > 0 and float(prior.min()) > max_loss:
-        return torch.zeros(M)
-    return prior
+    if phrases and len(f):
+        inp, tgt = pad_batch([slstm.vocab.encode(p) for p in phrases], slstm.vocab.bos)
+        S, M = len(phrases), len(f)
+        prior = slstm.lm.nll(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S).min(1).values
+        if max_loss <= 0 or float(prior.min()) <= max_loss:
+            return prior
+    none = torch.full((len(f),), float(none_penalty))
+    return none.masked_fill(image_rows, 0.0) if image_rows is not None else none
 
 
-def model_prior(rlstm, slstm, f: torch.Tensor, expression: str) -> torch.Tensor:
-    """landmark_prior with the markers and loss bound that `rlstm` was trained with."""
+def model_prior(rlstm, slstm, f: torch.Tensor, expression: str, image_rows: torch.Tensor) -> torch.Tensor:
+    """landmark_prior with the markers, loss bound and no-landmark penalty that `rlstm` was trained with."""
     return landmark_prior(slstm, f, expression, getattr(rlstm, "landmark_markers", ()),
-                          float(getattr(rlstm, "landmark_max_loss", 0.0)))
+                          float(getattr(rlstm, "landmark_max_loss", 0.0)), image_rows,
+                          float(getattr(rlstm, "landmark_none_penalty", 0.0)))
 
 
 @torch.no_grad()
@@ -62,5 +66,6 @@ def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequen
     w = float(getattr(rlstm, "landmark_prior", 0.0))
     if w <= 0 or not len(cel):
         return cel
-    _, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)
-    return cel + w * model_prior(rlstm, slstm, f_ctx[torch.from_numpy(first)], expression)[torch.from_numpy(inv.ravel())]
+    uniq, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)
+    prior = model_prior(rlstm, slstm, f_ctx[torch.from_numpy(first)], expression, torch.from_numpy(uniq < 0))
+    return cel + w * prior[torch.from_numpy(inv.ravel())]

@@ -14,12 +14,13 @@ from .vocab import Vocab
 class RLSTM(nn.Module):
     def __init__(self, vocab: Vocab, feat_dim: int = 256, cond_dim: int = 256, hidden: int = 256,
                  spatial_hidden: int = 0, landmark_prior: float = 0.0, landmark_markers: Sequence[str] = (),
-                 landmark_max_loss: float = 0.0):
+                 landmark_max_loss: float = 0.0, landmark_none_penalty: float = 0.0):
         super().__init__()
         self.vocab = vocab
         self.landmark_prior = landmark_prior  # weight of the S-LSTM landmark prior in a pair's loss (landmark_prior.py)
         self.landmark_markers = tuple(landmark_markers)  # relation words before a landmark phrase
         self.landmark_max_loss = landmark_max_loss  # a landmark phrase no region explains below this gets no prior
+        self.landmark_none_penalty = landmark_none_penalty  # without a landmark, a region context costs this
         # spatial_hidden > 0: the spatial features get their own layer before they meet the region features
         self.spatial = nn.Sequential(nn.Linear(SPATIAL_DIM, spatial_hidden), nn.ReLU(inplace=True)) \
             if spatial_hidden else nn.Identity()

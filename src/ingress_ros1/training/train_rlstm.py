@@ -77,7 +77,8 @@ def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, c
         if prior is not None:
             key = (ii, rec.id)
             if key not in prior_cache:
-                prior_cache[key] = prior(torch.cat([feats[im.first:im.first + n], whole[ii:ii + 1]]), rec.expression)
+                prior_cache[key] = prior(torch.cat([feats[im.first:im.first + n], whole[ii:ii + 1]]), rec.expression,
+                                         torch.arange(n + 1) == n)
             pri.append(prior_cache[key][np.where(ctx_idx < 0, n, ctx_idx)])
     return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of), np.array(ref_of),
                 torch.cat(pri) if pri else None)
@@ -118,7 +119,7 @@ def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=T
     bar = tqdm(range(0, len(order), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
     for s in bar:
         chunk = [items[i] for i in order[s:s + cfg["batch"]]]
-        prior = (lambda f, e: model_prior(model, slstm, f, e)) if slstm is not None else None
+        prior = (lambda f, e, im: model_prior(model, slstm, f, e, im)) if slstm is not None else None
         bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None, prior=prior,
                           prior_cache=prior_cache)
         enc = [model.vocab.encode(rec.expression) for _, rec in chunk]
@@ -154,7 +155,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     vfeats, vwhole = region_features(slstm, val_rs)
     vocab = Vocab.build([r.expression for _, r in items])
     model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0),
-                  cfg.get("landmark_prior", 0.0), cfg.get("landmark_markers", ()), cfg.get("landmark_max_loss", 0.0))
+                  cfg.get("landmark_prior", 0.0), cfg.get("landmark_markers", ()), cfg.get("landmark_max_loss", 0.0),
+                  cfg.get("landmark_none_penalty", 0.0))
     if cfg["optimizer"] == "sgd":  # the paper's choice
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
@@ -179,7 +181,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
                       "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(model.landmark_prior),
-                      "landmark_markers": list(model.landmark_markers), "landmark_max_loss": float(model.landmark_max_loss)},
+                      "landmark_markers": list(model.landmark_markers), "landmark_max_loss": float(model.landmark_max_loss),
+                      "landmark_none_penalty": float(model.landmark_none_penalty)},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
