@@ -117,3 +117,17 @@ def test_put_left_of_an_object_seen_in_the_image(scene):
 def test_unknown_relation_rejected(scene):
     res = scene.executor.put_it(PutGoal(image=scene.image_target(scene.truth[0].box), relation="under"))
     assert not res.success and "unknown relation" in res.message
+
+
+def test_a_far_marker_keeps_its_top_grasp_where_the_straight_lines_would_flip_the_wrist(sc):
+    """Bench scene 100: a marker 0.54 m out. Walking IK down from the leaning pre-grasp lands on the other wrist
+    branch, and lifting back towards the robot flips it too; solving at the grasp first and lifting straight up keep
+    the top grasp across the marker (before, the pads closed along its length and missed)."""
+    sc.load_seed(100)
+    o = sc.truth[100 % len(sc.truth)]
+    est = sc.executor.perceive(PickGoal(image=sc.image_target(o.box)))
+    g, approach, lift = sc.executor.plan_pick(est)
+    assert g.kind == "top"
+    assert np.allclose(g.lift[:2], g.position[:2])  # the straight-up lift
+    q = np.concatenate([t.q for _, t in approach.steps + lift.steps])
+    assert np.max(np.abs(np.diff(q, axis=0))) < 0.6  # no jump anywhere on the timed path

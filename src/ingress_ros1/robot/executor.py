@@ -244,17 +244,41 @@ class Executor:
                     if pre2.q is None:
                         raise TR.PlanningError(f"pre-grasp: {pre.reason}")
                     pre, g.pregrasp = pre2, short
+                line = self._approach_line(pre.q, q0, g, R)
                 approach = _Plan()
-                self._transit(approach, "moving to pre-grasp", q0, pre.q, g.tcp_floor)
-                line = self._line(pre.q, g.pregrasp, g.position, R, "approach")
+                self._transit(approach, "moving to pre-grasp", q0, line[0], g.tcp_floor)
                 self._timed(approach, "approaching", line, g.tcp_floor)
                 lift = _Plan()
-                self._timed(lift, "lifting", self._line(line[-1], g.position, g.lift, R, "lift"), g.tcp_floor)
-                self.held_qs = [line[-1], pre.q]
+                self._timed(lift, "lifting", self._lift_line(line[-1], g, R), g.tcp_floor)
+                self.held_qs = [line[-1], line[0]]
                 return g, approach, lift
             except TR.PlanningError as e:
                 reasons.append(f"{g.kind} grasp: {e}")
         raise TR.PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
+
+    def _approach_line(self, q_pre: np.ndarray, q0: np.ndarray, g: Grasp, R: np.ndarray) -> List[np.ndarray]:
+        """Joints from the pre-grasp down to the grasp. IK walked down from the pre-grasp can land on the other wrist
+        branch near the grasp; then the grasp is solved first and the line walked back up from it."""
+        try:
+            return self._line(q_pre, g.pregrasp, g.position, R, "approach")
+        except TR.PlanningError as e:
+            if "wrist flip" not in str(e):
+                raise
+            at = self._ik(g.position, R, [q_pre, q0])
+            if at.q is None:
+                raise
+            return self._line(at.q, g.position, g.pregrasp, R, "approach")[::-1]
+
+    def _lift_line(self, q: np.ndarray, g: Grasp, R: np.ndarray) -> List[np.ndarray]:
+        """Joints of the lift: up and back towards the robot, or straight up as high where that line flips the wrist
+        (far objects, hand leaning out)."""
+        try:
+            return self._line(q, g.position, g.lift, R, "lift")
+        except TR.PlanningError as e:
+            if "wrist flip" not in str(e):
+                raise
+            g.lift = g.position + [0.0, 0.0, float(g.lift[2] - g.position[2])]
+            return self._line(q, g.position, g.lift, R, "lift")
 
     def pick_up(self, goal: PickGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
         """Perceive, plan pre-grasp -> approach -> close -> lift, execute; success if the fingers hold something."""
