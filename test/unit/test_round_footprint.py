@@ -66,3 +66,12 @@ def test_a_ball_whose_lower_half_is_hidden_is_found_by_its_sphere():
     done = complete_round(pts, estimate(pts), CAM[:2], cfg)
     assert done is not None and np.linalg.norm(done.centroid[:2] - centre[:2]) < 0.001
     assert np.allclose(done.extents[:2], 0.07, atol=0.002)
+
+
+def test_a_block_seen_only_from_above_is_not_a_huge_sphere():
+    cfg = config.load("mico")
+    rng = np.random.default_rng(1)
+    # bench scene 187: only the top face of a block in view (a flat patch fits a 7 m sphere "resting" on the table)
+    xy = np.c_[rng.uniform(0.243, 0.266, 200), rng.uniform(-0.022, 0.024, 200)]
+    top = np.c_[xy, 0.047 + ((xy - [0.254, 0.001]) ** 2).sum(1) / (2 * 7.0)]  # depth quantisation bows it slightly
+    assert complete_round(top, estimate(top), CAM[:2], cfg) is None

@@ -37,13 +37,15 @@ def fit_sphere(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
     return c, r, float(np.sqrt(np.mean((np.linalg.norm(p - c, axis=1) - r) ** 2)))
 
 
-def resting_ball(points: np.ndarray, est: ObjectEstimate, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
+def resting_ball(points: np.ndarray, est: ObjectEstimate, width: float, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
     """`est` with the centre and width of the sphere that fits its points, if it is a sphere resting on the table
-    (its centre as high as its radius); None otherwise."""
+    (its centre as high as its radius) as wide as the object looks across the view (`width`); None otherwise
+    (a flat face fits a huge sphere)."""
     if len(points) < 20:
         return None
     c, r, rms = fit_sphere(points)
-    if rms > float(cfg["round_fit_max_rms"]) or abs(c[2] - r) > float(cfg["round_fit_width_tolerance"]) * r:
+    tol = float(cfg["round_fit_width_tolerance"])
+    if rms > float(cfg["round_fit_max_rms"]) or abs(c[2] - r) > tol * r or abs(2 * r - width) > tol * width:
         return None
     d = 2 * r
     return replace(est, centroid=np.array([c[0], c[1], est.centroid[2]]),
@@ -60,21 +62,20 @@ def complete_round(points: np.ndarray, est: ObjectEstimate, camera_xy: np.ndarra
                    cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
     """`est` with the centre and width of the circle that fits the near outline, or None when the outline is not
     round (too few hull vertices, a poor fit, or a radius that disagrees with the width across the view)."""
-    ball = resting_ball(points, est, cfg)
-    if ball is not None:
-        return ball
     xy = points[:, :2]
     to_cam = camera_xy - est.centroid[:2]
     if len(xy) < 3 or np.linalg.norm(to_cam) < 1e-6:
         return None
     to_cam = to_cam / np.linalg.norm(to_cam)
+    a = xy @ np.array([-to_cam[1], to_cam[0]])
+    width = float(a.max() - a.min())  # the width across the view is seen whole
+    ball = resting_ball(points, est, width, cfg)
+    if ball is not None:
+        return ball
     arc = near_outline(xy, est.centroid[:2], to_cam)
     if len(arc) < int(cfg["round_fit_min_vertices"]):
         return None
     c, r, rms = fit_circle(arc)
-    across = np.array([-to_cam[1], to_cam[0]])
-    a = xy @ across
-    width = float(a.max() - a.min())  # the width across the view is seen whole
     if rms > float(cfg["round_fit_max_rms"]) or abs(2 * r - width) > float(cfg["round_fit_width_tolerance"]) * width:
         return None
     if (c - est.centroid[:2]) @ to_cam > 0:  # the hidden half can only move the centre away from the camera
