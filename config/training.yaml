@@ -30,13 +30,15 @@ rlstm:
   margin: 1.0                # negative-bag margin (mean per-word nats) of the MIL loss (0.3 gave the same val figure)
   neg_weight: 2.0            # weight of the margin term against the generation term
   negatives: 3               # negative referents per expression: the rest of the description pool first, then others
-  landmark_prior: 0.0        # > 0: a pair's loss adds this x the S-LSTM's loss of the expression's landmark phrase on its
-                             # context ("the bowl" of "... closest to the bowl"), in training and grounding
-                             # (docs/RLSTM_EXPERIMENTS.md has what each setting measured)
+  landmark_prior: 1.0        # > 0: a pair's loss adds this x the S-LSTM's loss of the expression's landmark phrase on its
+                             # context ("the bowl" of "... closest to the bowl"), in training and grounding. With the two
+                             # below, val pair figure 78.1 -> 83.0 % (docs/RLSTM_EXPERIMENTS.md); 0 = off
   landmark_markers: [left of, right of, front of, back of, side of, vicinity of, to, from, than, near, nearest, beside,
                      by, behind, beyond, between, and, alongside, neighbouring]  # a landmark phrase is "the ..." after one
-  landmark_max_loss: 0.0     # a landmark phrase that no region explains below this mean loss gets no prior (0 = no bound)
-  landmark_none_penalty: 0.0 # without a landmark phrase ("the leftmost cup") a region context costs this; the image none
+  landmark_max_loss: 2.9     # a landmark phrase that no region explains below this mean loss gets no prior (0 = no bound);
+                             # val: object landmarks 0.3-2.4 nats on their best region, "the table" 3.0, "the camera" 3.8
+  landmark_none_penalty: 5.0 # without a landmark phrase ("the leftmost cup") a region context costs this, the image none
+                             # (val frontmost/backmost 44/50 -> 88/96 %)
   extra_set_prob: 0.0        # chance of adding a random other object to R' in training (0.5 before pools were recorded;
                              # it blurred the rank features that superlatives need)
   cond_dim: 128              # conditioning vector size

@@ -57,7 +57,8 @@ def run(args: argparse.Namespace) -> int:
         f"{info.get('expressions', '?')} expressions, vocabulary {info.get('vocabulary_size', '?')} words).",
         f"Settings: config/training.yaml (S-LSTM: Adam lr {tcfg['slstm']['lr']}, batch {tcfg['slstm']['batch']} regions; "
         f"R-LSTM: {tcfg['rlstm']['optimizer']} lr {tcfg['rlstm']['lr']}, batch {tcfg['rlstm']['batch']}, "
-        f"margin {tcfg['rlstm']['margin']}, landmark prior weight {r.landmark_prior}). Seed {s_extra['seed']}.",
+        f"margin {tcfg['rlstm']['margin']}, landmark prior weight {r.landmark_prior}, landmark phrases scored up to "
+        f"{r.landmark_max_loss} nats, a region context without one costs {r.landmark_none_penalty}). Seed {s_extra['seed']}.",
         "",
         "## Held-out figures (test splits, never used for training or tuning)",
         "",
@@ -73,7 +74,9 @@ def run(args: argparse.Namespace) -> int:
     n = rows["testA+testB"]
     lines += ["", "R-LSTM pairs are formed as the grounding pipeline forms them: referent R in R', context any other "
               "region or the whole image, and a pair's loss is the R-LSTM's CEL plus the checkpoint's landmark prior "
-              "weight x the S-LSTM's loss of the expression's end on the context (models/landmark_prior.py). "
+              "weight x the landmark prior of the context: the S-LSTM's loss of the expression's landmark phrase on it, or, "
+              "for an expression without one, a penalty on every region context, so that its context is the image "
+              "(models/landmark_prior.py). "
               "R' = description pool is a perfect first stage: the regions that the "
               "referent's own words match (\"the blue item on the far left\" -> the blue objects; the corpus records "
               "it in expressions.json); R' = all regions is no first stage."]
