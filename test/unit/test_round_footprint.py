@@ -3,7 +3,7 @@ import numpy as np
 
 from ingress_ros1 import config
 from ingress_ros1.robot.grasp import estimate
-from ingress_ros1.robot.round_footprint import complete_round, fit_circle
+from ingress_ros1.robot.round_footprint import complete_round, fit_round
 
 CAM = np.array([-0.4, 0.3, 0.6])  # camera above and to one side, as in the scenes
 
@@ -36,7 +36,7 @@ def _box(centre, size, n=3000, seed=0):
 
 def test_fit_circle_recovers_an_arc():
     t = np.linspace(-1.2, 1.2, 30)
-    c, r, rms = fit_circle(np.c_[0.3 + 0.04 * np.cos(t), -0.1 + 0.04 * np.sin(t)])
+    c, r, rms = fit_round(np.c_[0.3 + 0.04 * np.cos(t), -0.1 + 0.04 * np.sin(t)])
     assert np.allclose(c, [0.3, -0.1], atol=1e-9) and abs(r - 0.04) < 1e-9 and rms < 1e-9
 
 

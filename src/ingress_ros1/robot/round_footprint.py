@@ -18,23 +18,21 @@ import numpy as np
 from .grasp import ObjectEstimate
 
 
-def fit_circle(xy: np.ndarray) -> Tuple[np.ndarray, float, float]:
-    """Least-squares circle through 2-D points (algebraic fit): centre, radius, rms distance of the points to it."""
-    A = np.c_[2 * xy, np.ones(len(xy))]
-    b = (xy ** 2).sum(1)
-    (cx, cy, k), *_ = np.linalg.lstsq(A, b, rcond=None)
-    c = np.array([cx, cy])
-    r = float(np.sqrt(max(k + c @ c, 0.0)))
-    return c, r, float(np.sqrt(np.mean((np.linalg.norm(xy - c, axis=1) - r) ** 2)))
-
-
-def fit_sphere(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
-    """Least-squares sphere through 3-D points (algebraic fit): centre, radius, rms distance of the points to it."""
+def fit_round(p: np.ndarray) -> Tuple[np.ndarray, float, float]:
+    """Least-squares circle (2-D points) or sphere (3-D points), algebraic fit: centre, radius, rms distance of the
+    points to it."""
     A = np.c_[2 * p, np.ones(len(p))]
-    (cx, cy, cz, k), *_ = np.linalg.lstsq(A, (p ** 2).sum(1), rcond=None)
-    c = np.array([cx, cy, cz])
+    sol, *_ = np.linalg.lstsq(A, (p ** 2).sum(1), rcond=None)
+    c, k = sol[:-1], sol[-1]
     r = float(np.sqrt(max(k + c @ c, 0.0)))
     return c, r, float(np.sqrt(np.mean((np.linalg.norm(p - c, axis=1) - r) ** 2)))
+
+
+def _as_round(est: ObjectEstimate, centre_xy: np.ndarray, r: float) -> ObjectEstimate:
+    """`est` centred on `centre_xy` and at least 2r wide both ways."""
+    d = 2 * r
+    return replace(est, centroid=np.array([centre_xy[0], centre_xy[1], est.centroid[2]]),
+                   extents=np.array([max(d, est.extents[0]), max(d, est.extents[1]), est.extents[2]]))
 
 
 def resting_ball(points: np.ndarray, est: ObjectEstimate, width: float, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
@@ -43,13 +41,11 @@ def resting_ball(points: np.ndarray, est: ObjectEstimate, width: float, cfg: Dic
     (a flat face fits a huge sphere)."""
     if len(points) < 20:
         return None
-    c, r, rms = fit_sphere(points)
+    c, r, rms = fit_round(points)
     tol = float(cfg["round_fit_width_tolerance"])
     if rms > float(cfg["round_fit_max_rms"]) or abs(c[2] - r) > tol * r or abs(2 * r - width) > tol * width:
         return None
-    d = 2 * r
-    return replace(est, centroid=np.array([c[0], c[1], est.centroid[2]]),
-                   extents=np.array([max(d, est.extents[0]), max(d, est.extents[1]), est.extents[2]]))
+    return _as_round(est, c[:2], r)
 
 
 def near_outline(xy: np.ndarray, centre: np.ndarray, to_camera: np.ndarray) -> np.ndarray:
@@ -60,8 +56,9 @@ def near_outline(xy: np.ndarray, centre: np.ndarray, to_camera: np.ndarray) -> n
 
 def complete_round(points: np.ndarray, est: ObjectEstimate, camera_xy: np.ndarray,
                    cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
-    """`est` with the centre and width of the circle that fits the near outline, or None when the outline is not
-    round (too few hull vertices, a poor fit, or a radius that disagrees with the width across the view)."""
+    """`est` with the centre and width of the sphere that fits a resting ball, else of the circle that fits the near
+    outline; None when neither is round (too few hull vertices, a poor fit, or a radius that disagrees with the
+    width across the view)."""
     xy = points[:, :2]
     to_cam = camera_xy - est.centroid[:2]
     if len(xy) < 3 or np.linalg.norm(to_cam) < 1e-6:
@@ -75,11 +72,9 @@ def complete_round(points: np.ndarray, est: ObjectEstimate, camera_xy: np.ndarra
     arc = near_outline(xy, est.centroid[:2], to_cam)
     if len(arc) < int(cfg["round_fit_min_vertices"]):
         return None
-    c, r, rms = fit_circle(arc)
+    c, r, rms = fit_round(arc)
     if rms > float(cfg["round_fit_max_rms"]) or abs(2 * r - width) > float(cfg["round_fit_width_tolerance"]) * width:
         return None
     if (c - est.centroid[:2]) @ to_cam > 0:  # the hidden half can only move the centre away from the camera
         return None
-    d = 2 * r
-    return replace(est, centroid=np.array([c[0], c[1], est.centroid[2]]),
-                   extents=np.array([max(d, est.extents[0]), max(d, est.extents[1]), est.extents[2]]))
+    return _as_round(est, c, r)

@@ -117,9 +117,9 @@ def _epoch(model: RLSTM, rs, feats, whole, items, cfg, rng, opt=None, progress=T
     model.train(opt is not None)
     total, n = 0.0, 0
     bar = tqdm(range(0, len(order), cfg["batch"]), desc=desc, disable=not progress, unit="batch", leave=False)
+    prior = (lambda f, e, im: model_prior(model, slstm, f, e, im)) if slstm is not None else None
     for s in bar:
         chunk = [items[i] for i in order[s:s + cfg["batch"]]]
-        prior = (lambda f, e, im: model_prior(model, slstm, f, e, im)) if slstm is not None else None
         bags = build_bags(rs, feats, whole, chunk, cfg, rng, augment=opt is not None, prior=prior,
                           prior_cache=prior_cache)
         enc = [model.vocab.encode(rec.expression) for _, rec in chunk]
