@@ -52,9 +52,8 @@ def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[st
 
 def model_prior(rlstm, slstm, f: torch.Tensor, expression: str, image_rows: torch.Tensor) -> torch.Tensor:
     """landmark_prior with the markers, loss bound and no-landmark penalty that `rlstm` was trained with."""
-    return landmark_prior(slstm, f, expression, getattr(rlstm, "landmark_markers", ()),
-                          float(getattr(rlstm, "landmark_max_loss", 0.0)), image_rows,
-                          float(getattr(rlstm, "landmark_none_penalty", 0.0)))
+    return landmark_prior(slstm, f, expression, rlstm.landmark_markers, float(rlstm.landmark_max_loss), image_rows,
+                          float(rlstm.landmark_none_penalty))
 
 
 @torch.no_grad()
@@ -63,7 +62,7 @@ def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequen
     pair's context (computed once per distinct context; ctxs are region ids, -1 the whole image). A weight of 0
     (the shipped R-LSTM) leaves the R-LSTM's CEL as it is."""
     cel = rlstm.cel(cond, expression)
-    w = float(getattr(rlstm, "landmark_prior", 0.0))
+    w = float(rlstm.landmark_prior)
     if w <= 0 or not len(cel):
         return cel
     uniq, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)

@@ -167,7 +167,7 @@ class Executor:
             if r.q is None:
                 raise TR.PlanningError(f"{what}: {r.reason}")
             if np.max(np.abs(r.q - q)) > 0.6:
-                raise TR.PlanningError(f"{what}: the straight line passes a wrist flip")
+                raise TR.WristFlip(f"{what}: the straight line passes a wrist flip")
             qs.append(r.q)
             q = r.q
         return qs
@@ -261,9 +261,7 @@ class Executor:
         branch near the grasp; then the grasp is solved first and the line walked back up from it."""
         try:
             return self._line(q_pre, g.pregrasp, g.position, R, "approach")
-        except TR.PlanningError as e:
-            if "wrist flip" not in str(e):
-                raise
+        except TR.WristFlip:
             at = self._ik(g.position, R, [q_pre, q0])
             if at.q is None:
                 raise
@@ -274,9 +272,7 @@ class Executor:
         (far objects, hand leaning out)."""
         try:
             return self._line(q, g.position, g.lift, R, "lift")
-        except TR.PlanningError as e:
-            if "wrist flip" not in str(e):
-                raise
+        except TR.WristFlip:
             g.lift = g.position + [0.0, 0.0, float(g.lift[2] - g.position[2])]
             return self._line(q, g.position, g.lift, R, "lift")
 

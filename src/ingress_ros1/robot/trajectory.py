@@ -35,6 +35,10 @@ class PlanningError(RuntimeError):
     """A path that cannot be timed or that breaks a limit; the message says which and where."""
 
 
+class WristFlip(PlanningError):
+    """A Cartesian line whose IK jumps to the other wrist branch between two waypoints."""
+
+
 @dataclass
 class Limits:
     vel: np.ndarray  # (6,) rad/s
