@@ -27,7 +27,8 @@ self_stage:
 relational_stage:
   context_regions: all                # contexts Rc: "relevant" (R' only, the paper) or "all" regions, plus the whole image; all since
                                       # R-LSTM R' is the description pool, so landmarks lie outside it (val 600: 63.2 vs 62.5 %)
-  self_weight: 1.0                    # the referent's S-LSTM CEL is added to each pair's R-LSTM CEL with this weight (2 gains on val, 68.7 -> 70.3 % all, but costs 2.2 points of relational accuracy on the benchmark set: docs/RLSTM_EXPERIMENTS.md)
+  self_weight: 1.0                    # the referent's S-LSTM CEL is added to each pair's R-LSTM CEL with this weight (expressions with a landmark phrase)
+  self_weight_no_landmark: 2.0        # ... without a landmark phrase ("the red jar", "the leftmost cup"; landmark_prior.py). Full val: all / relational / self 67.4 / 53.0 / 85.6 % at 1, 70.0 / 53.7 / 90.6 at 2 (both weights 2: 69.6 / 53.0 / 90.6)
   cel_scale: 1.0                      # as self_stage
   meteor_weight: 1.0                  # as self_stage
   min_cluster_gap: 0.35               # as self_stage

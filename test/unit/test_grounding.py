@@ -159,3 +159,24 @@ def test_questions_prefer_informative_captions():
     assert kind == "self" and q in ("Do you mean the red cup?", "Do you mean the blue bottle?") and idx in (3, 5)
     q, idx, kind = questions.ask([3, 5], ["the red cup", "the red cup"], lambda r: f"the cup left of {r}", cfg)
     assert (q, idx, kind) == ("Do you mean the cup left of 3?", 3, "relational")
+
+
+def test_s_lstm_weight_without_a_landmark(grounder, scene):
+    """relational_stage.self_weight_no_landmark weighs the S-LSTM only for expressions without a landmark phrase:
+    made huge, it orders a self-referential expression's R' by S-LSTM CEL (in this scene the R-LSTM alone prefers
+    another object) and leaves a landmark expression alone."""
+    rc = grounder.cfg["relational_stage"]
+    keep = rc["self_weight_no_landmark"]
+    _, _, truth, _ = scene
+    plain, landmark = "the thing", f"the object left of the {truth[0].category}"
+    try:
+        before = grounder.ground(request(scene, landmark)).candidate_idxs
+        rc["self_weight_no_landmark"] = 0.0
+        r_lstm_only = grounder.ground(request(scene, plain)).referred_idx
+        rc["self_weight_no_landmark"] = 1000.0
+        r = grounder.ground(request(scene, plain))
+        best_s_lstm = min(r.relevant_idxs, key=lambda i: r.cel[i])
+        assert r.referred_idx == best_s_lstm != r_lstm_only
+        assert grounder.ground(request(scene, landmark)).candidate_idxs == before
+    finally:
+        rc["self_weight_no_landmark"] = keep

@@ -15,7 +15,7 @@ from .. import config
 from ..errors import InputError
 from ..models import checkpoint
 from ..models import region_features as RF
-from ..models.landmark_prior import pair_cel
+from ..models.landmark_prior import landmark_phrases, pair_cel
 from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
 from . import perspective, proposals, questions, relevancy_clustering
@@ -159,7 +159,8 @@ class Grounder:
         whole = self._whole(req.rgb, W, H)
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R)
-        cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).numpy() + rc["self_weight"] * self_cel[np.array(refs)]
+        w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
+        cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).numpy() + w * self_cel[np.array(refs)]
         caps = self.rlstm.captions(cond)
         met = np.array([meteor(c, expr) for c in caps])
         top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
