@@ -158,7 +158,8 @@ class Grounder:
         ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
         whole = self._whole(req.rgb, W, H)
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
-        # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R)
+        # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R),
+        # weighted more where the expression has no landmark phrase: then only the referent's own words are there
         w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
         cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).numpy() + w * self_cel[np.array(refs)]
         caps = self.rlstm.captions(cond)

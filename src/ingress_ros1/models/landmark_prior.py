@@ -60,7 +60,7 @@ def model_prior(rlstm, slstm, f: torch.Tensor, expression: str, image_rows: torc
 def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequence[int], expression: str) -> torch.Tensor:
     """(P,) the loss of each pair: the R-LSTM's CEL plus its checkpoint's landmark_prior weight x the prior of the
     pair's context (computed once per distinct context; ctxs are region ids, -1 the whole image). A weight of 0
-    (the shipped R-LSTM) leaves the R-LSTM's CEL as it is."""
+    (R-LSTMs trained without the prior) leaves the R-LSTM's CEL as it is."""
     cel = rlstm.cel(cond, expression)
     w = float(rlstm.landmark_prior)
     if w <= 0 or not len(cel):
