@@ -44,3 +44,5 @@ rlstm:
   cond_dim: 128              # conditioning vector size
   hidden: 192                # LSTM hidden size
   spatial_hidden: 64         # the pair spatial features get their own layer of this size first (0 = fed raw)
+  cond_skip: true            # the conditioning is also added to the word logits (caption_lstm.py): val pair figure 83.0 -> 91.8 %,
+                             # leftmost/rightmost 54/58 -> 100 %: the side word no longer has to pass through the LSTM state

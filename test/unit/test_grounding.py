@@ -163,20 +163,25 @@ def test_questions_prefer_informative_captions():
 
 def test_s_lstm_weight_without_a_landmark(grounder, scene):
     """relational_stage.self_weight_no_landmark weighs the S-LSTM only for expressions without a landmark phrase:
-    made huge, it orders a self-referential expression's R' by S-LSTM CEL (in this scene the R-LSTM alone prefers
-    another object) and leaves a landmark expression alone."""
+    made huge, it orders a self-referential expression's R' by S-LSTM CEL (for some of these expressions the R-LSTM
+    alone prefers another object) and leaves a landmark expression alone."""
     rc = grounder.cfg["relational_stage"]
     keep = rc["self_weight_no_landmark"]
     _, _, truth, _ = scene
-    plain, landmark = "the thing", f"the object left of the {truth[0].category}"
+    plains = ("the thing", "the object", "the item", "the one on the table", "the small thing", "the big object")
+    landmark = f"the object left of the {truth[0].category}"
     try:
         before = grounder.ground(request(scene, landmark)).candidate_idxs
         rc["self_weight_no_landmark"] = 0.0
-        r_lstm_only = grounder.ground(request(scene, plain)).referred_idx
+        r_lstm_only = [grounder.ground(request(scene, p)).referred_idx for p in plains]
         rc["self_weight_no_landmark"] = 1000.0
-        r = grounder.ground(request(scene, plain))
-        best_s_lstm = min(r.relevant_idxs, key=lambda i: r.cel[i])
-        assert r.referred_idx == best_s_lstm != r_lstm_only
+        changed = 0
+        for p, alone in zip(plains, r_lstm_only):
+            r = grounder.ground(request(scene, p))
+            best_s_lstm = min(r.relevant_idxs, key=lambda i: r.cel[i])
+            assert r.referred_idx == best_s_lstm, p
+            changed += best_s_lstm != alone
+        assert changed >= 1  # the weight decided at least one of them
         assert grounder.ground(request(scene, landmark)).candidate_idxs == before
     finally:
         rc["self_weight_no_landmark"] = keep

@@ -7,6 +7,7 @@ from ingress_ros1 import config
 from ingress_ros1.corpus.dataset import Job, build
 from ingress_ros1.models import checkpoint
 from ingress_ros1.models.features import encode
+from ingress_ros1.models.rlstm import RLSTM
 from ingress_ros1.models.vocab import MAX_LEN, Vocab, tokenize
 from ingress_ros1.training import metrics
 from ingress_ros1.training.regions import load, oracle_set
@@ -178,3 +179,21 @@ def test_landmark_prior_scores_the_landmark_phrase_on_each_context(tiny_models, 
     assert torch.equal(pair_cel(r, s, cond, fc, ctxs, expr), r.cel(cond, expr))
     r.landmark_prior, r.landmark_markers, r.landmark_max_loss = 2.0, marks, 0.0
     assert torch.allclose(pair_cel(r, s, cond, fc, ctxs, expr), r.cel(cond, expr) + 2.0 * pri[ctxs], atol=1e-5)
+
+
+def test_rlstm_cond_skip_adds_the_conditioning_to_the_word_logits_and_survives_a_round_trip(tiny_models, tmp_path):
+    d, _, r_extra = tiny_models
+    r, extra = checkpoint.load(d / "r.pt", "rlstm")
+    assert r_extra["arch"]["cond_skip"] is True and r.lm.skip is not None  # config/training.yaml turns it on
+    cond = torch.randn(4, r.lm.init_h.in_features)
+    before = r.cel(cond, "the cup left of the bowl")
+    checkpoint.save(tmp_path / "again.pt", r, "rlstm", extra)
+    r2, _ = checkpoint.load(tmp_path / "again.pt", "rlstm")
+    assert torch.equal(before, r2.cel(cond, "the cup left of the bowl"))
+    assert r2.captions(cond) == r.captions(cond)
+    with torch.no_grad():
+        r2.lm.skip.weight.zero_()
+        r2.lm.skip.bias.zero_()
+    assert not torch.allclose(before, r2.cel(cond, "the cup left of the bowl"))  # the skip path is really used
+    old = dict(extra, arch={k: v for k, v in extra["arch"].items() if k != "cond_skip"})  # a checkpoint from before it
+    assert RLSTM(r.vocab, **old["arch"]).lm.skip is None

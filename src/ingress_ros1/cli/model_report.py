@@ -58,7 +58,8 @@ def run(args: argparse.Namespace) -> int:
         f"Settings: config/training.yaml (S-LSTM: Adam lr {tcfg['slstm']['lr']}, batch {tcfg['slstm']['batch']} regions; "
         f"R-LSTM: {tcfg['rlstm']['optimizer']} lr {tcfg['rlstm']['lr']}, batch {tcfg['rlstm']['batch']}, "
         f"margin {tcfg['rlstm']['margin']}, landmark prior weight {r.landmark_prior}, landmark phrases scored up to "
-        f"{r.landmark_max_loss} nats, a region context without one costs {r.landmark_none_penalty}). Seed {s_extra['seed']}.",
+        f"{r.landmark_max_loss} nats, a region context without one costs {r.landmark_none_penalty}"
+        f"{', conditioning also added to the word logits (cond_skip)' if r.lm.skip is not None else ''}). Seed {s_extra['seed']}.",
         "",
         "## Held-out figures (test splits, never used for training or tuning)",
         "",

@@ -14,8 +14,11 @@ from .vocab import MAX_LEN
 
 
 class CaptionLSTM(nn.Module):
-    def __init__(self, vocab_size: int, cond_dim: int, emb: int = 128, hidden: int = 256):
+    def __init__(self, vocab_size: int, cond_dim: int, emb: int = 128, hidden: int = 256, cond_skip: bool = False):
         super().__init__()
+        # cond_skip: the conditioning also adds to the word logits directly, so a word that one input decides
+        # ("left" vs "right" from the referent's rank) need not be carried through the LSTM state
+        self.skip = nn.Linear(cond_dim, vocab_size) if cond_skip else None
         self.embed = nn.Embedding(vocab_size, emb, padding_idx=0)
         self.init_h = nn.Linear(cond_dim, hidden)
         self.init_c = nn.Linear(cond_dim, hidden)
@@ -30,7 +33,11 @@ class CaptionLSTM(nn.Module):
         """cond (B, C), tokens (B, T) starting with <bos> -> logits (B, T, V) predicting tokens[:, 1:] and <eos>."""
         x = torch.cat([self.embed(tokens), cond[:, None].expand(-1, tokens.shape[1], -1)], 2)
         h, _ = self.lstm(self.drop(x), self._state(cond))
-        return self.out(self.drop(h))
+        return self._words(self.drop(h), cond[:, None])
+
+    def _words(self, h: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+        """Word logits from LSTM outputs h (B, T, H) and the conditioning (B, 1, C)."""
+        return self.out(h) if self.skip is None else self.out(h) + self.skip(cond)
 
     def nll(self, cond: torch.Tensor, inputs: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
         """Mean cross-entropy per sample over its non-pad target words: (B,). This is the paper's CEL."""
@@ -65,7 +72,7 @@ class CaptionLSTM(nn.Module):
         for t in range(max_len + 1):
             x = torch.cat([self.embed(tok), cond[:, None]], 2)
             h, state = self.lstm(x, state)
-            tok = self.out(h[:, -1]).argmax(-1, keepdim=True)
+            tok = self._words(h, cond[:, None])[:, -1].argmax(-1, keepdim=True)
             out[:, t] = tok[:, 0].masked_fill(done, 0)
             done |= tok[:, 0] == eos
             if done.all():
@@ -85,7 +92,7 @@ class CaptionLSTM(nn.Module):
                 for score, seq, state in beams:
                     x = torch.cat([self.embed(torch.tensor([[seq[-1]]])), c[:, None]], 2)
                     h, st = self.lstm(x, state)
-                    lp = F.log_softmax(self.out(h[:, -1]), -1)[0]
+                    lp = F.log_softmax(self._words(h, c[:, None])[:, -1], -1)[0]
                     top = lp.topk(width)
                     for v, i in zip(top.values.tolist(), top.indices.tolist()):
                         cand.append((score + v, seq + [i], st))

@@ -14,7 +14,7 @@ from .vocab import Vocab
 class RLSTM(nn.Module):
     def __init__(self, vocab: Vocab, feat_dim: int = 256, cond_dim: int = 256, hidden: int = 256,
                  spatial_hidden: int = 0, landmark_prior: float = 0.0, landmark_markers: Sequence[str] = (),
-                 landmark_max_loss: float = 0.0, landmark_none_penalty: float = 0.0):
+                 landmark_max_loss: float = 0.0, landmark_none_penalty: float = 0.0, cond_skip: bool = False):
         super().__init__()
         self.vocab = vocab
         self.landmark_prior = landmark_prior  # weight of the S-LSTM landmark prior in a pair's loss (landmark_prior.py)
@@ -27,7 +27,7 @@ class RLSTM(nn.Module):
         sp_out = spatial_hidden or SPATIAL_DIM
         self.cond = nn.Sequential(nn.Linear(2 * feat_dim + sp_out, cond_dim), nn.ReLU(inplace=True),
                                   nn.Linear(cond_dim, cond_dim), nn.ReLU(inplace=True))
-        self.lm = CaptionLSTM(len(vocab), cond_dim, hidden=hidden)
+        self.lm = CaptionLSTM(len(vocab), cond_dim, hidden=hidden, cond_skip=cond_skip)
 
     def condition(self, f_ref: torch.Tensor, f_ctx: torch.Tensor, spatial: torch.Tensor) -> torch.Tensor:
         """Region features of R and Rc (S-LSTM's encoder) + pair spatial features -> the LSTM's conditioning."""

@@ -156,7 +156,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     vocab = Vocab.build([r.expression for _, r in items])
     model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0),
                   cfg.get("landmark_prior", 0.0), cfg.get("landmark_markers", ()), cfg.get("landmark_max_loss", 0.0),
-                  cfg.get("landmark_none_penalty", 0.0))
+                  cfg.get("landmark_none_penalty", 0.0), bool(cfg.get("cond_skip", False)))
     if cfg["optimizer"] == "sgd":  # the paper's choice
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
@@ -182,7 +182,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
                       "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(model.landmark_prior),
                       "landmark_markers": list(model.landmark_markers), "landmark_max_loss": float(model.landmark_max_loss),
-                      "landmark_none_penalty": float(model.landmark_none_penalty)},
+                      "landmark_none_penalty": float(model.landmark_none_penalty),
+                      "cond_skip": model.lm.skip is not None},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start),
              "slstm_hash": checkpoint.file_hash(slstm_path)}
