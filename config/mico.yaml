@@ -53,6 +53,8 @@ tip_pinch_margin: 0.012               # tip pinch: the opened tips pass this far
 tip_pinch_depth: 0.02                 # tip pinch: the tip ends go this far below the object's top (lower than 1.2 cm, medium bowls swung out) (m)
 tip_pinch_squeeze: 0.5                # tip pinch: the tips are commanded this far past the contact angle (they stall on the object) (rad)
 preshape_margin: 0.015                # before a top grasp the hand opens only enough to pass this far outside the object (m)
+pick_retry: true                      # PickUp: when the fingers closed on nothing, look again (clear of the view) and try once more
+pick_retry_preshape_margin: 0.025     # ... with the hand opened this far outside the object before a top grasp (m; wider shifts objects in the hand, so only for the retry)
 round_ratio: 1.35                     # objects whose footprint is at most this elongated may be gripped from any side
 neighbour_window_px: 60               # points this many pixels round the box are checked for where the fingers land
 hold_min_gap: 0.002                   # something is held when the fingers' inner faces stopped at least this far apart (m)
@@ -62,6 +64,23 @@ lifted_min: 0.05                      # an object counts as lifted when it rose 
 place_in_hand_offset: true            # PutIt also corrects for an object held off-centre between the fingers (from the finger angles); the grasp point's offset from the object's centre is always corrected
 rim_hangs: true                       # PutIt: an object held by its rim hangs from the fingers with its centre of mass under them (a pinch of a thin rim holds no torque): that point goes over the target, lowered from high enough to hang clear (else as if held rigidly)
 rim_hang_clearance: 0.03              # PutIt: a rim-held object is lowered from this far plus its width above its release point (it hangs below the fingers) (m)
+place_check_grasps: [rim]             # PutIt: objects held with these grasps are looked at again after letting go and pushed onto the target if off (a plate hanging from its rim lands 2-17 cm short); [] = never
+view_depth_topic: /kinect2/qhd/image_depth_rect  # mico_executor node: the live depth stream the placement check looks at
+view_info_topic: /kinect2/qhd/camera_info   # mico_executor node: its intrinsics
+view_timeout: 3.0                     # mico_executor node: wait this long for a depth frame newer than the request (s)
+place_tolerance: 0.005                # placement check: an object seen this close to the target is left (m)
+place_pushes: 3                       # placement check: at most this many pushes, each followed by another look
+place_check_radius: 0.25              # placement check: the object is looked for this far round the target, beyond its own radius (m)
+place_check_height: 0.06              # placement check: ... and up to this height above the table (m)
+place_check_size_tolerance: 0.35      # placement check: a blob whose width is off the held object's by more than this share is not it
+place_check_blobs: 4                  # placement check: at most this many depth blobs near the target are tried
+push_tip_height: 0.014                # pushing: the closed fingertips move this high above the table, where a plate's raised rim wall is steep (m)
+push_tip_length: 0.016                # pushing: the closed fingertips' ends lie this far from the TCP along the approach axis (m)
+push_standoff: 0.04                   # pushing: the hand comes down this far outside the object's wall (m)
+push_contact: 0.012                   # pushing: from the TCP to the closed fingers' front face (m)
+push_inside_wall_ratio: 0.75          # pushing from inside (the object landed beyond the target): its inner wall meets the fingertips this share of its radius from its centre (plates ~0.75)
+push_speed_scale: 0.3                 # pushing: joint velocity and acceleration limits times this, so that the object does not slide on
+push_descent_heights: [0.10, 0.05, 0.025]  # pushing: the hand comes straight down from this high above the push start, the first that is in reach (m)
 place_clearance: 0.01                 # PutIt releases the object with its bottom this far above the target surface (m)
 place_side_gap: 0.05                  # "left of the box": gap between the box side and the placed object (m)
 point_height: 0.25                    # PointAt: hand height above the target (m)

@@ -131,3 +131,42 @@ def test_a_far_marker_keeps_its_top_grasp_where_the_straight_lines_would_flip_th
     assert np.allclose(g.lift[:2], g.position[:2])  # the straight-up lift
     q = np.concatenate([t.q for _, t in approach.steps + lift.steps])
     assert np.max(np.abs(np.diff(q, axis=0))) < 0.6  # no jump anywhere on the timed path
+
+
+def test_a_plate_hanging_from_its_rim_is_seen_off_target_and_pushed_onto_it(sc):
+    """Bench scene 11: a plate picked by its rim hangs from the fingers and lands ~10 cm short of where it is put.
+    PutIt's placement check finds it in a fresh depth frame and pushes it along the table onto the target."""
+    sc.load_seed(11)
+    i = 11 % len(sc.truth)
+    body = sc.truth[i].body_id
+    start = sc.T_base_world @ np.r_[sc.position(body), 1]
+    out = sc.pick(i)
+    assert out.held and out.result.grasp.kind == "rim", out.result.message
+    res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
+    assert res.success, res.message
+    sc.arm.step(1.0)
+    end = sc.T_base_world @ np.r_[sc.position(body), 1]
+    assert res.place_errors[0] > 0.05 and res.pushes >= 1  # it did land well off the target, and was pushed
+    assert res.place_errors[-1] <= sc.cfg["place_tolerance"]
+    assert np.hypot(*(end[:2] - start[:2])) < 0.01  # the simulator's own pose agrees with what the camera saw
+    assert not sc.sim.touching(body)
+
+
+def test_a_missed_grasp_is_tried_again_after_a_fresh_look(scene, monkeypatch):
+    """When the fingers close on nothing (here: the first hold check is made to say so), PickUp opens, moves clear
+    of the view, segments the same box in a new depth frame and picks again with the wider pre-shape."""
+    ex = scene.executor
+    real, checks, looks = ex.holding, [], []
+    monkeypatch.setattr(ex, "holding", lambda g: (checks.append(g) or len(checks) > 1) and real(g))
+    monkeypatch.setattr(ex, "view", lambda: looks.append(1) or scene.view())
+    out = scene.pick(CAN)
+    assert out.held and out.result.message.endswith("at the second try"), out.result.message
+    assert len(checks) == 2 and len(looks) == 1
+
+
+def test_a_missed_grasp_without_a_view_is_reported(scene, monkeypatch):
+    ex = scene.executor
+    monkeypatch.setattr(ex, "holding", lambda g: False)
+    monkeypatch.setattr(ex, "view", None)
+    res = scene.pick(CAN).result
+    assert not res.success and res.message.startswith("the fingers closed on nothing")

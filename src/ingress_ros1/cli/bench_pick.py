@@ -68,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
                 sc.arm.step(1.0)
                 end = sc.T_base_world @ np.r_[sc.position(o.body_id), 1]
                 row.update(placed=pr.success, place_message=pr.message,
-                           place_error=round(float(np.hypot(*(end[:2] - target[:2]))), 4) if pr.success else None)
+                           place_error=round(float(np.hypot(*(end[:2] - target[:2]))), 4) if pr.success else None,
+                           place_seen=[round(e, 4) for e in pr.place_errors], pushes=pr.pushes)
             rows.append(row)
             print(f"seed {seed}: {row['what']}: {'picked' if row['picked'] else 'FAILED: ' + r.message[:90]}"
                   + (f", placed {row['place_error'] * 100:.1f} cm off" if row.get("place_error") is not None else ""),
@@ -111,5 +112,7 @@ def summarise(rows) -> dict:
         "planning_ms_p95": round(float(np.percentile(plan, 95)), 1) if plan else None,
         "duration_vs_baseline_mean": round(float(np.mean(ratio)), 3) if ratio else None,
         "grasps": dict(collections.Counter(r["grasp"] for r in picked)),
+        "checked": sum(bool(r.get("place_seen")) for r in picked), "pushed": sum(r.get("pushes", 0) > 0 for r in picked),
+        "pushes": sum(r.get("pushes", 0) for r in picked),
         "failures": dict(fails.most_common()),
     }

@@ -38,7 +38,11 @@ def section(figs: Dict, rows: List[Dict], command: str) -> str:
          f"p95 {figs['planning_ms_p95']} ms | {ok(p50 is not None and p50 <= 100)} |",
          f"| timed trajectory / untimed constant-speed baseline | shorter | {ratio} | {ok(ratio is not None and ratio < 1)} |",
          "", "Grasps used: " + ", ".join(f"{k} {v}" for k, v in sorted(figs["grasps"].items(), key=lambda kv: -kv[1])) + ".",
-         "", "| failure | scenes |", "|---|---|"]
+         ""]
+    if "checked" in figs:
+        L += [f"Placement check (PutIt looks again after putting down a rim-held object): {figs['checked']} placements "
+              f"checked, {figs['pushed']} pushed onto the target ({figs['pushes']} pushes).", ""]
+    L += ["| failure | scenes |", "|---|---|"]
     L += [f"| {k} | {v} |" for k, v in figs["failures"].items()] or ["| (none) | 0 |"]
     per = collections.defaultdict(lambda: [0, 0])
     for r in rows:

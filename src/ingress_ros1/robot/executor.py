@@ -5,6 +5,7 @@ action client in ingress_ros1.ros). Every plan is complete and checked before th
 """
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from dataclasses import dataclass, field
@@ -15,15 +16,18 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
-from .grasp import (Grasp, GoalError, ObjectEstimate, candidates, estimate, finger_gap, held_offset,
+from .grasp import (Grasp, GoalError, ObjectEstimate, _tilted, candidates, estimate, finger_gap, held_offset,
                     segment_with_surroundings)
+from .place_check import find_placed
 from .round_footprint import complete_round
 from .mico_sim import Trajectory
 from ..world.camera import Intrinsics
 
 Feedback = Callable[[str], None]
+View = Callable[[], Optional["ImageTarget"]]  # a fresh depth frame (box unused), or None if none came
 Cancelled = Callable[[], bool]
 RELATIONS = ("on", "left", "right", "front", "behind")
+MISSED = "the fingers closed on nothing: the grasp missed or the object slipped"
 
 
 class ArmInterface:
@@ -86,6 +90,8 @@ class Result:
     trajectory_time: float = 0.0   # total timed duration of the arm trajectories (s)
     baseline_time: float = 0.0     # the same paths at the untimed constant baseline speed (s)
     target: Optional[np.ndarray] = None  # PutIt / PointAt: the resolved target (base frame)
+    place_errors: List[float] = field(default_factory=list)  # PutIt's placement check: seen distance to the target per look (m)
+    pushes: int = 0  # PutIt's placement check: pushes made to bring the object onto the target
 
 
 @dataclass
@@ -108,10 +114,12 @@ def _finite(v: Optional[Sequence[float]], n: int, what: str) -> np.ndarray:
 
 
 class Executor:
-    """Plans and runs the three arm actions on `arm`; `kin` is the planning model (created if not given)."""
+    """Plans and runs the three arm actions on `arm`; `kin` is the planning model (created if not given); `view`
+    gives a fresh depth frame for PutIt's placement check (None: no check)."""
 
-    def __init__(self, arm: ArmInterface, cfg: Dict[str, Any], kin: Optional[K.Kinematics] = None):
-        self.arm, self.cfg = arm, cfg
+    def __init__(self, arm: ArmInterface, cfg: Dict[str, Any], kin: Optional[K.Kinematics] = None,
+                 view: Optional[View] = None):
+        self.arm, self.cfg, self.view = arm, cfg, view
         self.kin = kin or K.Kinematics(int(cfg["ik_iterations"]), float(cfg["ik_tolerance"]), int(cfg["ik_restarts"]))
         self.lim = TR.Limits.from_cfg(cfg)
         self.held: Optional[Grasp] = None
@@ -230,11 +238,12 @@ class Executor:
         return self.arm.execute(self._gripper(close, open_angle, tip), cancelled)
 
     # ---- actions ----------------------------------------------------------------------
-    def plan_pick(self, est: ObjectEstimate) -> Tuple[Grasp, _Plan, _Plan]:
-        """The first grasp candidate whose whole motion plans: (grasp, approach plan, lift plan)."""
+    def plan_pick(self, est: ObjectEstimate, cfg: Optional[Dict[str, Any]] = None) -> Tuple[Grasp, _Plan, _Plan]:
+        """The first grasp candidate (under `cfg`, default self.cfg) whose whole motion plans: (grasp, approach plan,
+        lift plan)."""
         q0 = np.asarray(self.arm.arm_positions(), float)
         reasons = []
-        for g in candidates(est, self.cfg):
+        for g in candidates(est, cfg or self.cfg):
             try:
                 R = g.rotation()
                 pre = self._ik(g.pregrasp, R, [q0])
@@ -277,7 +286,9 @@ class Executor:
             return self._line(q, g.position, g.lift, R, "lift")
 
     def pick_up(self, goal: PickGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
-        """Perceive, plan pre-grasp -> approach -> close -> lift, execute; success if the fingers hold something."""
+        """Perceive, plan pre-grasp -> approach -> close -> lift, execute; success if the fingers hold something.
+        If they closed on nothing and a fresh view is available, the object is looked at again from clear of the view
+        and the pick tried once more with the hand opened wider (pick_retry_preshape_margin)."""
         t0 = time.perf_counter()
         feedback("planning")
         try:
@@ -287,6 +298,15 @@ class Executor:
             g, approach, lift = self.plan_pick(est)
         except (GoalError, TR.PlanningError) as e:
             return Result(False, str(e), planning_time=time.perf_counter() - t0)
+        res = self._attempt(est, g, approach, lift, t0, feedback, cancelled)
+        if res.success or not res.message.startswith(MISSED) or goal.image is None or self.view is None \
+                or not self.cfg["pick_retry"]:
+            return res
+        again = self._retry(goal.image, feedback, cancelled)
+        return again if again is not None else res
+
+    def _attempt(self, est: ObjectEstimate, g: Grasp, approach: _Plan, lift: _Plan, t0: float, feedback: Feedback,
+                 cancelled: Cancelled) -> Result:
         res = Result(False, "", g, est, time.perf_counter() - t0, approach.duration + lift.duration,
                      approach.baseline + lift.baseline)
         err = self._run_gripper(False, feedback, cancelled, g.open_angle, g.tip_angle) or self._run(approach, feedback, cancelled) \
@@ -295,7 +315,7 @@ class Executor:
             res.message = err
             return res
         if not self.holding(g):
-            res.message = "the fingers closed on nothing: the grasp missed or the object slipped"
+            res.message = MISSED
             return res
         self.held = g
         # where the object's centre is in the hand frame: the grasp point's offset from the estimated centre (a rim
@@ -307,6 +327,31 @@ class Executor:
         self._update_held_offset(g)
         res.success, res.message = True, f"picked with a {g.kind} grasp"
         feedback("done")
+        return res
+
+    def _retry(self, image: ImageTarget, feedback: Feedback, cancelled: Cancelled) -> Optional[Result]:
+        """The second try after a missed grasp: open, move clear of the view, segment the same box in a fresh depth
+        frame, plan with the wider pre-shape and run. None if it cannot be tried (then the first result stands)."""
+        t0 = time.perf_counter()
+        clear = _Plan()
+        try:
+            self._transit(clear, "clearing the view", np.asarray(self.arm.arm_positions(), float), self.home)
+        except TR.PlanningError:
+            return None
+        if self._run_gripper(False, feedback, cancelled) or self._run(clear, feedback, cancelled):
+            return None
+        v = self.view()
+        if v is None:
+            return None
+        try:
+            est = self.perceive(PickGoal(image=ImageTarget(image.box, v.depth, v.K, v.T_base_cam)))
+            g, approach, lift = self.plan_pick(est, dict(self.cfg, preshape_margin=self.cfg["pick_retry_preshape_margin"]))
+        except (GoalError, TR.PlanningError):
+            return None
+        feedback("trying again")
+        res = self._attempt(est, g, approach, lift, t0, feedback, cancelled)
+        if res.success:
+            res.message += " at the second try"
         return res
 
     def _update_held_offset(self, g: Grasp) -> None:
@@ -346,7 +391,8 @@ class Executor:
         return _finite(goal.point, 3, "the point")
 
     def put_it(self, goal: PutGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
-        """Move above the target, lower until the held object is just above the surface, open, retreat up."""
+        """Move above the target, lower until the held object is just above the surface, open, retreat up; an object
+        held by its rim is then looked at again and pushed onto the target if it landed off it (check_placement)."""
         t0 = time.perf_counter()
         feedback("planning")
         try:
@@ -403,12 +449,104 @@ class Executor:
         if not err:
             self.held = None
             err = self._run(retreat, feedback, cancelled)
+        if not err and g.kind in self.cfg["place_check_grasps"] and self.view is not None:
+            err = self.check_placement(res, target, self.held_size, feedback, cancelled)
         if err:
             res.message = err
             return res
-        res.success, res.message = True, "placed"
+        res.success = True
+        res.message = "placed" + (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
+                                  f"push{'es' if res.pushes != 1 else ''})" if res.place_errors else "") + res.message
         feedback("done")
         return res
+
+    # ---- placement check ----------------------------------------------------------------
+    def check_placement(self, res: Result, target: np.ndarray, size: float, feedback: Feedback,
+                        cancelled: Cancelled) -> str:
+        """Moves the arm out of the view and finds the object just put down (width `size`) in a fresh depth frame;
+        while it is more than place_tolerance off (at most place_pushes times), pushes it straight onto the target
+        with the closed hand. A plate hanging from its rim lands 2-17 cm short; pushing it along the table is
+        accurate to a few millimetres. Returns an arm error; what it could not do is noted in res.message."""
+        c = self.cfg
+        stopped = False
+        for k in range(int(c["place_pushes"]) + 1):
+            q = np.asarray(self.arm.arm_positions(), float)
+            if np.max(np.abs(q - self.home)) > 1e-3:
+                clear = _Plan()
+                try:
+                    self._transit(clear, "clearing the view", q, self.home)
+                except TR.PlanningError as e:
+                    res.message = f"; not checked: cannot move out of the view: {e}"
+                    return ""
+                err = self._run(clear, feedback, cancelled)
+                if err:
+                    return err
+            feedback("checking the placement")
+            v = self.view()
+            est = find_placed(v.depth, v.K, np.asarray(v.T_base_cam, float), target, size, c,
+                              self.robot_segments()) if v is not None else None
+            if est is None:
+                res.message = "; not checked: " + ("no depth frame came" if v is None else "the object was not seen near the target")
+                return ""
+            res.place_errors.append(float(np.hypot(*(np.asarray(target[:2], float) - est.centroid[:2]))))
+            if res.place_errors[-1] <= float(c["place_tolerance"]) or k == int(c["place_pushes"]) or stopped:
+                return ""
+            try:
+                push = self.plan_push(est, target)
+            except TR.PlanningError as e:
+                res.message = f"; cannot push it onto the target: {e}"
+                return ""
+            err = self._run_gripper(True, feedback, cancelled) or self._run(push, feedback, cancelled)
+            if err in ("cancelled", "shutting down"):
+                return err
+            if err:  # blocked (another object in the way): the placement stands; look once more and stop
+                res.message = f"; a push was stopped: {err}"
+                stopped = True
+            else:
+                res.pushes += 1
+        return ""
+
+    def plan_push(self, est: ObjectEstimate, target: np.ndarray) -> _Plan:
+        """Closed hand, pointing down, lowered beside the object's wall on the side away from the target, then moved
+        straight along the table until the object's centre is at the target, slowly (push_speed_scale), then up.
+        Where that start is out of reach (the object landed beyond the target), the hand comes down inside the
+        object (a plate's flat middle) and moves its far wall instead."""
+        c = self.cfg
+        ctr, goal = np.asarray(est.centroid[:2], float), np.asarray(target[:2], float)
+        u = (goal - ctr) / max(float(np.hypot(*(goal - ctr))), 1e-9)
+        r = float(max(est.extents[:2])) / 2
+        tip, reach = float(c["push_tip_height"]), float(c["push_tip_length"])
+        wall = float(c["push_inside_wall_ratio"]) * r  # the inner wall where the fingertips meet it
+        lines = [(ctr - u * (r + float(c["push_standoff"])), goal - u * (r + float(c["push_contact"]))),
+                 (ctr, goal + u * (wall - float(c["push_contact"])))]
+        down, radial = np.array([0.0, 0.0, -1.0]), np.r_[ctr / max(float(np.hypot(*ctr)), 1e-9), 0.0]
+        slow = TR.Limits(self.lim.vel * float(c["push_speed_scale"]), self.lim.acc * float(c["push_speed_scale"]))
+        q0 = np.asarray(self.arm.arm_positions(), float)
+        reasons = []
+        across = np.array([-u[1], u[0], 0.0])  # the fingers lie across the push, so that both touch the wall
+        for (a, b), tilt, height, y in itertools.product(lines, c["top_tilts"], c["push_descent_heights"], (across, -across)):
+            approach = _tilted(down, y, radial, float(tilt))  # far objects: the hand leans away from the robot
+            R = np.stack([np.cross(y, approach), y, approach], axis=1)
+            start, end = np.r_[a, tip] - approach * reach, np.r_[b, tip] - approach * reach
+            z = float(start[2]) - 1e-3  # the TCP floor of these segments
+            try:
+                plan = _Plan()
+                above = start + [0.0, 0.0, float(height)]
+                r1 = self._ik(above, R, [q0])
+                if r1.q is None:
+                    raise TR.PlanningError(f"above the push start: {r1.reason}")
+                self._transit(plan, "moving to push", q0, r1.q)
+                lower = self._line(r1.q, above, start, R, "lowering to push")
+                self._timed(plan, "lowering to push", lower, z)
+                line = self._line(lower[-1], start, end, R, "pushing")
+                plan.steps.append(("pushing", TR.plan(np.asarray(line), slow, c, self.kin, z)))
+                plan.baseline += TR.constant_speed_duration(np.asarray(line), float(c["baseline_speed"]))
+                up = self._line(line[-1], end, end + [0.0, 0.0, float(height)], R, "retreat")
+                self._timed(plan, "retreating", up, z)
+                return plan
+            except TR.PlanningError as e:
+                reasons.append(str(e))
+        raise TR.PlanningError("; ".join(dict.fromkeys(reasons)))
 
     def _place_rotations(self, g: Grasp, target: np.ndarray) -> List[np.ndarray]:
         if g.kind == "side":

@@ -45,7 +45,7 @@ class Scenario:
         self.world = SimWorld(self.wcfg)
         self.sim = MicoSim(self.world, self.cfg, self.wcfg)
         self.arm = SimArm(self.sim, self.world, self.cfg)
-        self.executor = Executor(self.arm, self.cfg, kin)
+        self.executor = Executor(self.arm, self.cfg, kin, view=self.view)
         self.T_base_world = base_from_world(self.wcfg)
         self.frame: Optional[Frame] = None
         self.truth: List[ObjectTruth] = []
@@ -71,8 +71,12 @@ class Scenario:
         self.load(spec)
         return spec
 
-    def image_target(self, box) -> ImageTarget:
-        f = self.frame
+    def view(self) -> ImageTarget:
+        """A fresh camera frame with the arm where it is now (PutIt's placement check); self.frame is kept."""
+        return self.image_target([0, 0, 1, 1], self.world.render())
+
+    def image_target(self, box, frame: Optional[Frame] = None) -> ImageTarget:
+        f = frame or self.frame
         T_wc = np.eye(4)
         T_wc[:3, :3], T_wc[:3, 3] = f.R, f.t
         return ImageTarget(list(box), f.depth, f.K, self.T_base_world @ T_wc)

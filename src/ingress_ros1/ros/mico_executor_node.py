@@ -1,7 +1,8 @@
 """mico_executor node: actionlib servers /mico/pick_up, /mico/put_it, /mico/point_at over the core Executor.
 
 The arm is reached only through /mico/follow_joint_trajectory and /joint_states (hardware-agnostic); camera poses
-come from tf2 (frame mico_base <- the depth image's frame).
+come from tf2 (frame mico_base <- the depth image's frame). PutIt's placement check looks at the live depth stream
+(view_depth_topic, view_info_topic in config/mico.yaml).
 """
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ import numpy as np
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PointStamped, PoseStamped
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import CameraInfo, Image, JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from .. import config
@@ -100,7 +101,11 @@ class MicoExecutorNode:
         self.arm = RosArm()
         if not self.arm.wait(float(rospy.get_param("~wait_for_driver", 30.0))):
             raise InputError("no /mico/follow_joint_trajectory server or /joint_states: is the simulated world running?")
-        self.executor = Executor(self.arm, self.cfg)
+        self._frame_lock = threading.Lock()
+        self._frames = {"depth": None, "info": None}
+        rospy.Subscriber(self.cfg["view_depth_topic"], Image, self._keep("depth"), queue_size=1, buff_size=2 ** 24)
+        rospy.Subscriber(self.cfg["view_info_topic"], CameraInfo, self._keep("info"), queue_size=1)
+        self.executor = Executor(self.arm, self.cfg, view=self.view)
         self.busy = threading.Lock()
         self.servers = [
             actionlib.SimpleActionServer("/mico/pick_up", PickUpAction, execute_cb=self.on_pick, auto_start=False),
@@ -109,6 +114,31 @@ class MicoExecutorNode:
         for s in self.servers:
             s.start()
         rospy.loginfo("mico_executor: /mico/pick_up, /mico/put_it, /mico/point_at ready")
+
+    def _keep(self, key: str):
+        def cb(msg) -> None:
+            with self._frame_lock:
+                self._frames[key] = msg
+        return cb
+
+    def view(self) -> Optional[ImageTarget]:
+        """The first depth frame stamped after this call (the arm has stopped), for PutIt's placement check; None
+        if none comes within view_timeout or it cannot be used (logged)."""
+        asked, end = rospy.Time.now(), time.monotonic() + float(self.cfg["view_timeout"])
+        while time.monotonic() < end and not rospy.is_shutdown():
+            with self._frame_lock:
+                d, info = self._frames["depth"], self._frames["info"]
+            if d is not None and info is not None and d.header.stamp > asked:
+                try:
+                    return ImageTarget([0, 0, 1, 1], depth_from_msg(d), intrinsics_from_msg(info),
+                                       self._transform(d.header.frame_id, d.header.stamp))
+                except (InputError, GoalError) as e:
+                    rospy.logwarn("mico_executor: placement check: unusable depth frame: %s", e)
+                    return None
+            time.sleep(0.05)
+        rospy.logwarn("mico_executor: placement check: no depth frame on %s within %.1f s", self.cfg["view_depth_topic"],
+                      float(self.cfg["view_timeout"]))
+        return None
 
     # ---- goal conversion --------------------------------------------------------------
     def _transform(self, frame: str, stamp) -> np.ndarray:
