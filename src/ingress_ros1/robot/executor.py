@@ -16,7 +16,7 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
-from .grasp import (Grasp, GoalError, ObjectEstimate, _tilted, candidates, estimate, finger_gap, held_offset,
+from .grasp import (Grasp, GoalError, ObjectEstimate, tilted, candidates, estimate, finger_gap, held_offset,
                     segment_with_surroundings)
 from .place_check import find_placed
 from .round_footprint import complete_round
@@ -180,9 +180,10 @@ class Executor:
             q = r.q
         return qs
 
-    def _timed(self, plan: _Plan, phase: str, waypoints: List[np.ndarray], floor: Optional[float] = None) -> np.ndarray:
+    def _timed(self, plan: _Plan, phase: str, waypoints: List[np.ndarray], floor: Optional[float] = None,
+               lim: Optional[TR.Limits] = None) -> np.ndarray:
         wp = np.asarray(waypoints)
-        traj = TR.plan(wp, self.lim, self.cfg, self.kin, floor)
+        traj = TR.plan(wp, lim or self.lim, self.cfg, self.kin, floor)
         plan.steps.append((phase, traj))
         plan.baseline += TR.constant_speed_duration(wp, float(self.cfg["baseline_speed"]))
         return wp[-1]
@@ -333,12 +334,10 @@ class Executor:
         """The second try after a missed grasp: open, move clear of the view, segment the same box in a fresh depth
         frame, plan with the wider pre-shape and run. None if it cannot be tried (then the first result stands)."""
         t0 = time.perf_counter()
-        clear = _Plan()
         try:
-            self._transit(clear, "clearing the view", np.asarray(self.arm.arm_positions(), float), self.home)
+            if self._run_gripper(False, feedback, cancelled) or self._clear_view(feedback, cancelled):
+                return None
         except TR.PlanningError:
-            return None
-        if self._run_gripper(False, feedback, cancelled) or self._run(clear, feedback, cancelled):
             return None
         v = self.view()
         if v is None:
@@ -460,6 +459,16 @@ class Executor:
         feedback("done")
         return res
 
+    def _clear_view(self, feedback: Feedback, cancelled: Cancelled) -> str:
+        """Moves the arm to its home pose, out of the camera's view (nothing to do if it is there); returns the arm's
+        error. Raises PlanningError if that move cannot be planned."""
+        q = np.asarray(self.arm.arm_positions(), float)
+        if np.max(np.abs(q - self.home)) <= 1e-3:
+            return ""
+        clear = _Plan()
+        self._transit(clear, "clearing the view", q, self.home)
+        return self._run(clear, feedback, cancelled)
+
     # ---- placement check ----------------------------------------------------------------
     def check_placement(self, res: Result, target: np.ndarray, size: float, feedback: Feedback,
                         cancelled: Cancelled) -> str:
@@ -470,17 +479,13 @@ class Executor:
         c = self.cfg
         stopped = False
         for k in range(int(c["place_pushes"]) + 1):
-            q = np.asarray(self.arm.arm_positions(), float)
-            if np.max(np.abs(q - self.home)) > 1e-3:
-                clear = _Plan()
-                try:
-                    self._transit(clear, "clearing the view", q, self.home)
-                except TR.PlanningError as e:
-                    res.message = f"; not checked: cannot move out of the view: {e}"
-                    return ""
-                err = self._run(clear, feedback, cancelled)
-                if err:
-                    return err
+            try:
+                err = self._clear_view(feedback, cancelled)
+            except TR.PlanningError as e:
+                res.message = f"; not checked: cannot move out of the view: {e}"
+                return ""
+            if err:
+                return err
             feedback("checking the placement")
             v = self.view()
             est = find_placed(v.depth, v.K, np.asarray(v.T_base_cam, float), target, size, c,
@@ -525,7 +530,7 @@ class Executor:
         reasons = []
         across = np.array([-u[1], u[0], 0.0])  # the fingers lie across the push, so that both touch the wall
         for (a, b), tilt, height, y in itertools.product(lines, c["top_tilts"], c["push_descent_heights"], (across, -across)):
-            approach = _tilted(down, y, radial, float(tilt))  # far objects: the hand leans away from the robot
+            approach = tilted(down, y, radial, float(tilt))  # far objects: the hand leans away from the robot
             R = np.stack([np.cross(y, approach), y, approach], axis=1)
             start, end = np.r_[a, tip] - approach * reach, np.r_[b, tip] - approach * reach
             z = float(start[2]) - 1e-3  # the TCP floor of these segments
@@ -539,8 +544,7 @@ class Executor:
                 lower = self._line(r1.q, above, start, R, "lowering to push")
                 self._timed(plan, "lowering to push", lower, z)
                 line = self._line(lower[-1], start, end, R, "pushing")
-                plan.steps.append(("pushing", TR.plan(np.asarray(line), slow, c, self.kin, z)))
-                plan.baseline += TR.constant_speed_duration(np.asarray(line), float(c["baseline_speed"]))
+                self._timed(plan, "pushing", line, z, slow)
                 up = self._line(line[-1], end, end + [0.0, 0.0, float(height)], R, "retreat")
                 self._timed(plan, "retreating", up, z)
                 return plan

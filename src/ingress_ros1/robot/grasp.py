@@ -278,7 +278,7 @@ def _tip_drop(half_width: float) -> float:
     return reach * math.sqrt(1 - sin_t ** 2) - (U.TCP_Z - U.FINGER_PIVOT[2])
 
 
-def _tilted(down: np.ndarray, closing: np.ndarray, radial: np.ndarray, tilt: float) -> np.ndarray:
+def tilted(down: np.ndarray, closing: np.ndarray, radial: np.ndarray, tilt: float) -> np.ndarray:
     """The approach `down` leaned by `tilt` about the closing axis, away from the robot (for far objects)."""
     side = np.cross(closing, down)
     if side @ radial < 0:
@@ -345,7 +345,7 @@ def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.nd
     for tilt in cfg["top_tilts"]:
         for yaw in yaws:
             closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-            a = _tilted(down, closing, radial, float(tilt))
+            a = tilted(down, closing, radial, float(tilt))
             p = pc - a * below
             out.append(Grasp("pad", p, a, closing, p - a * pre, p + lift, width, q_open, tip, floor))
     return out
@@ -388,7 +388,7 @@ def _tip_pinch_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down:
     for tilt in cfg["top_tilts"]:
         for yaw in yaws:
             closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-            a = _tilted(down, closing, radial, float(tilt))
+            a = tilted(down, closing, radial, float(tilt))
             p = pc.copy()
             out.append(Grasp("tip pinch", p, a, closing, p - a * pre, p + lift, width, q, tip_open, floor,
                              close_proximal=q, close_tip=min(tip_c + float(cfg["tip_pinch_squeeze"]), 2.0)))
@@ -467,8 +467,8 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
         for tilt in cfg["top_tilts"]:
             for yaw in yaws:
                 closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-                out.append(Grasp("top", p, _tilted(down, closing, radial, float(tilt)), closing,
-                                 p - _tilted(down, closing, radial, float(tilt)) * pre, p + lift, width, opening))
+                out.append(Grasp("top", p, tilted(down, closing, radial, float(tilt)), closing,
+                                 p - tilted(down, closing, radial, float(tilt)) * pre, p + lift, width, opening))
     if out and out[-1].kind == "top":
         return out
     r = float(max(est.extents[:2])) / 2
