@@ -170,3 +170,20 @@ def test_a_missed_grasp_without_a_view_is_reported(scene, monkeypatch):
     monkeypatch.setattr(ex, "view", None)
     res = scene.pick(CAN).result
     assert not res.success and res.message.startswith("the fingers closed on nothing")
+
+
+def test_a_blocked_move_out_of_the_view_leaves_the_placement_standing(sc, monkeypatch):
+    """The object is down when the placement check starts: an arm stopped on its way out of the view ends the check
+    (noted in the message), it does not turn the PutIt into a failure; a cancel still does."""
+    sc.load_seed(11)
+    i = 11 % len(sc.truth)
+    start = sc.T_base_world @ np.r_[sc.position(sc.truth[i].body_id), 1]
+    assert sc.pick(i).held
+    monkeypatch.setattr(sc.executor, "_clear_view", lambda f, c: "mico_joint_2 stopped 0.1 rad short of the goal: the arm is blocked")
+    res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
+    assert res.success and "moving out of the view was stopped" in res.message and not res.place_errors
+    sc.load_seed(11)
+    assert sc.pick(i).held
+    monkeypatch.setattr(sc.executor, "_clear_view", lambda f, c: "cancelled")
+    res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
+    assert not res.success and res.message == "cancelled"

@@ -475,7 +475,8 @@ class Executor:
         """Moves the arm out of the view and finds the object just put down (width `size`) in a fresh depth frame;
         while it is more than place_tolerance off (at most place_pushes times), pushes it straight onto the target
         with the closed hand. A plate hanging from its rim lands 2-17 cm short; pushing it along the table is
-        accurate to a few millimetres. Returns an arm error; what it could not do is noted in res.message."""
+        accurate to a few millimetres. Returns an error only if it was cancelled; what it could not do (plan or
+        finish a move, see the object) is noted in res.message and the placement stands."""
         c = self.cfg
         stopped = False
         for k in range(int(c["place_pushes"]) + 1):
@@ -484,8 +485,11 @@ class Executor:
             except TR.PlanningError as e:
                 res.message = f"; not checked: cannot move out of the view: {e}"
                 return ""
-            if err:
+            if err in ("cancelled", "shutting down"):
                 return err
+            if err:  # the object is down already: a blocked move away only ends the check
+                res.message = f"; not checked: moving out of the view was stopped: {err}"
+                return ""
             feedback("checking the placement")
             v = self.view()
             est = find_placed(v.depth, v.K, np.asarray(v.T_base_cam, float), target, size, c,
