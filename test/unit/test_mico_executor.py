@@ -187,3 +187,13 @@ def test_a_blocked_move_out_of_the_view_leaves_the_placement_standing(sc, monkey
     monkeypatch.setattr(sc.executor, "_clear_view", lambda f, c: "cancelled")
     res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
     assert not res.success and res.message == "cancelled"
+
+
+def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, monkeypatch):
+    """PutIt checks the hold before opening: an object lost during the move over the target fails the action with
+    a message (instead of "placed"), and the hand counts as empty."""
+    assert scene.pick(CAN).held
+    monkeypatch.setattr(scene.executor, "holding", lambda g: False)
+    res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]))
+    assert not res.success and "slipped out of the hand" in res.message
+    assert scene.executor.held is None

@@ -28,6 +28,7 @@ View = Callable[[], Optional["ImageTarget"]]  # a fresh depth frame (box unused)
 Cancelled = Callable[[], bool]
 RELATIONS = ("on", "left", "right", "front", "behind")
 MISSED = "the fingers closed on nothing: the grasp missed or the object slipped"
+DROPPED = "the object slipped out of the hand on the way to the target: nothing was put down there"
 
 
 class ArmInterface:
@@ -444,7 +445,11 @@ class Executor:
             return Result(False, str(e), planning_time=time.perf_counter() - t0)
         res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
                      plan.baseline + retreat.baseline, target)
-        err = self._run(plan, feedback, cancelled) or self._run_gripper(False, feedback, cancelled, None, g.tip_angle)
+        err = self._run(plan, feedback, cancelled)
+        if not err and not self.holding(g):  # it slipped out on the way: opening the hand would place nothing
+            self.held = None
+            err = DROPPED
+        err = err or self._run_gripper(False, feedback, cancelled, None, g.tip_angle)
         if not err:
             self.held = None
             err = self._run(retreat, feedback, cancelled)
