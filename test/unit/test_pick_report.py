@@ -29,3 +29,14 @@ def test_only_the_marked_section_is_replaced(tmp_path):
     pick_report.write(p, _figs(0.5, 0.5, 50.0), ROWS, "cmd")  # a second run replaces, never appends
     s = p.read_text()
     assert s.count(pick_report.BEGIN) == 1 and "kept above" in s and "50.0 % (2/4)" in s
+
+
+def test_put_failures_are_listed_by_reason():
+    rows = ROWS + [{"what": "small marker", "picked": True, "placed": False,
+                    "place_message": "the object slipped out of the hand on the way to the target: nothing was put down there"},
+                   {"what": "small plate", "picked": True, "placed": False,
+                    "place_message": "mico_joint_2 stopped 0.070 rad short of the goal: the arm is blocked"}]
+    text = pick_report.section(_figs(0.75, 0.8, 50.0), rows, "cmd")
+    line = [l for l in text.splitlines() if l.startswith("PutIt failures")][0]
+    assert "mico_joint_# stopped # rad short of the goal: the arm is blocked: 1" in line and "slipped out" in line
+    assert "PutIt failures" not in pick_report.section(_figs(0.75, 0.8, 50.0), ROWS, "cmd")  # rows without 'placed'

@@ -9,12 +9,12 @@ import argparse
 import collections
 import json
 from pathlib import Path
-import re
 import time
 
 import numpy as np
 
 from ..errors import InputError
+from ..evaluation.pick_report import failure_reason
 
 
 def add_parser(subs) -> str:
@@ -25,12 +25,6 @@ def add_parser(subs) -> str:
     p.add_argument("--report", default=None, help="rewrite the MICO section of this BENCHMARKS.md with the figures")
     p.add_argument("--from-json", default=None, help="no picking: write --report from a JSON an earlier run wrote")
     return "bench-pick"
-
-
-def _reason(msg: str) -> str:
-    if msg.startswith("picked with"):  # the executor's pick succeeded, the hold check after it did not
-        return "lifted, then dropped (or not lifted 5 cm) within the hold check"
-    return re.sub(r"\(.*", "", re.sub(r"\[.*?\]|\d+(\.\d+)?", "#", msg)).strip()[:70]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -102,7 +96,7 @@ def summarise(rows) -> dict:
     errs = [r["place_error"] for r in picked if r.get("place_error") is not None]
     plan = [r["planning_ms"] for r in rows if r["grasp"]]
     ratio = [r["duration"] / r["baseline"] for r in rows if r["grasp"] and r["baseline"] > 0]
-    fails = collections.Counter(_reason(r["message"]) for r in rows if not r["picked"])
+    fails = collections.Counter(failure_reason(r["message"]) for r in rows if not r["picked"])
     return {
         "scenes": n, "picked": len(picked), "success_rate": round(len(picked) / n, 3),
         "visible": len(vis), "success_rate_visible": round(sum(r["picked"] for r in vis) / max(len(vis), 1), 3),

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import collections
+import re
 import subprocess
 from pathlib import Path
 from typing import Dict, List
@@ -9,6 +10,13 @@ from typing import Dict, List
 from .report import machine, replace_section
 
 BEGIN, END = "<!-- mico-benchmarks:begin -->", "<!-- mico-benchmarks:end -->"
+
+
+def failure_reason(msg: str) -> str:
+    """An action's failure message with its numbers and details taken out, so that like failures count together."""
+    if msg.startswith("picked with"):  # the executor's pick succeeded, the hold check after it did not
+        return "lifted, then dropped (or not lifted 5 cm) within the hold check"
+    return re.sub(r"\(.*", "", re.sub(r"\[.*?\]|\d+(\.\d+)?", "#", msg)).strip()[:70]
 
 
 def commit() -> str:
@@ -44,6 +52,9 @@ def section(figs: Dict, rows: List[Dict], command: str) -> str:
               f"checked, {figs['pushed']} pushed onto the target ({figs['pushes']} pushes).", ""]
     L += ["| failure | scenes |", "|---|---|"]
     L += [f"| {k} | {v} |" for k, v in figs["failures"].items()] or ["| (none) | 0 |"]
+    put = collections.Counter(failure_reason(r.get("place_message") or "") for r in rows if r["picked"] and r.get("placed") is False)
+    if put:
+        L += ["", "PutIt failures (picked, not put back): " + "; ".join(f"{k}: {v}" for k, v in put.most_common()) + "."]
     per = collections.defaultdict(lambda: [0, 0])
     for r in rows:
         cat = r["what"].split(" ", 1)[1]
