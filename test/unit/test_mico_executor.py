@@ -197,3 +197,19 @@ def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, mon
     res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]))
     assert not res.success and "slipped out of the hand" in res.message
     assert scene.executor.held is None
+
+
+def test_a_plate_that_slipped_out_on_the_way_is_found_and_pushed_onto_the_target(sc):
+    """Bench scene 74: the large plate slips out of the rim pinch while the arm carries it and lands ~16 cm short.
+    PutIt does not open over nothing: it says so, and the placement check finds the plate and pushes it there."""
+    sc.load_seed(74)
+    i = 74 % len(sc.truth)
+    body = sc.truth[i].body_id
+    start = sc.T_base_world @ np.r_[sc.position(body), 1]
+    assert sc.pick(i).held
+    res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
+    assert res.success and res.message.startswith("placed after it slipped out of the hand"), res.message
+    assert res.place_errors[0] > 0.10 and res.pushes >= 1
+    sc.arm.step(1.0)
+    end = sc.T_base_world @ np.r_[sc.position(body), 1]
+    assert np.hypot(*(end[:2] - start[:2])) < 0.01

@@ -446,20 +446,24 @@ class Executor:
         res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
                      plan.baseline + retreat.baseline, target)
         err = self._run(plan, feedback, cancelled)
-        if not err and not self.holding(g):  # it slipped out on the way: opening the hand would place nothing
+        dropped = not err and not self.holding(g)  # it slipped out on the way: opening the hand would place nothing
+        if dropped:
             self.held = None
-            err = DROPPED
-        err = err or self._run_gripper(False, feedback, cancelled, None, g.tip_angle)
-        if not err:
-            self.held = None
-            err = self._run(retreat, feedback, cancelled)
+        elif not err:
+            err = self._run_gripper(False, feedback, cancelled, None, g.tip_angle)
+            if not err:
+                self.held = None
+                err = self._run(retreat, feedback, cancelled)
         if not err and g.kind in self.cfg["place_check_grasps"] and self.view is not None:
+            # a dropped plate lies on the table somewhere near: the check may still find it and push it there
             err = self.check_placement(res, target, self.held_size, feedback, cancelled)
+        if not err and dropped and not (res.place_errors and res.place_errors[-1] <= float(self.cfg["place_tolerance"])):
+            err = DROPPED + res.message
         if err:
             res.message = err
             return res
         res.success = True
-        res.message = "placed" + (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
+        res.message = ("placed after it slipped out of the hand on the way" if dropped else "placed") + (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
                                   f"push{'es' if res.pushes != 1 else ''})" if res.place_errors else "") + res.message
         feedback("done")
         return res
