@@ -16,7 +16,8 @@ def failure_reason(msg: str) -> str:
     """An action's failure message with its numbers and details taken out, so that like failures count together."""
     if msg.startswith("picked with"):  # the executor's pick succeeded, the hold check after it did not
         return "lifted, then dropped (or not lifted 5 cm) within the hold check"
-    return re.sub(r"\(.*", "", re.sub(r"\[.*?\]|\d+(\.\d+)?", "#", msg)).strip()[:70]
+    text = re.sub(r"\(.*", "", re.sub(r"\[.*?\]|\d+(\.\d+)?", "#", msg)).strip()
+    return text if len(text) <= 70 else text[:70].rsplit(" ", 1)[0] + " ..."
 
 
 def commit() -> str:
