@@ -73,6 +73,9 @@ place_pushes: 3                       # placement check: at most this many pushe
 place_check_radius: 0.25              # placement check: the object is looked for this far round the target, beyond its own radius (m)
 place_check_height: 0.06              # placement check: ... and up to this height above the table (m)
 place_check_size_tolerance: 0.35      # placement check: a blob whose width is off the held object's by more than this share is not it
+place_check_cell: 0.005                # placement check: top-view cell size for finding a round object inside a blob it shares with a neighbour (m)
+place_check_disc_fill: 0.9            # ... the object's disc must have at least this share of its cells filled with points
+place_check_disc_free: 0.5            # ... and at least this share of a ring just outside the disc empty (its own edge, not a disc inside a larger flat object)
 place_check_blobs: 4                  # placement check: at most this many depth blobs near the target are tried
 push_tip_height: 0.014                # pushing: the closed fingertips move this high above the table, where a plate's raised rim wall is steep (m)
 push_tip_length: 0.016                # pushing: the closed fingertips' ends lie this far from the TCP along the approach axis (m)

@@ -213,3 +213,20 @@ def test_a_plate_that_slipped_out_on_the_way_is_found_and_pushed_onto_the_target
     sc.arm.step(1.0)
     end = sc.T_base_world @ np.r_[sc.position(body), 1]
     assert np.hypot(*(end[:2] - start[:2])) < 0.01
+
+
+def test_a_plate_sharing_a_depth_blob_with_a_box_is_found_by_its_disc():
+    """Placement check: a plate lying against a box makes one wider blob; the plate is the filled disc of its own
+    width with an empty edge round most of it. A flat object larger than the plate is not taken for it."""
+    from ingress_ros1 import config
+    from ingress_ros1.robot.place_check import _disc_in
+    cfg = config.load("mico")
+    g = np.mgrid[-0.15:0.15:0.002, -0.15:0.15:0.002].reshape(2, -1).T + [0.3, 0.0]
+    plate = g[np.hypot(*(g - [0.36, -0.01]).T) <= 0.097]
+    box = g[(np.abs(g[:, 0] - 0.25) < 0.05) & (np.abs(g[:, 1] + 0.09) < 0.05)]
+    box = np.repeat(box, 3, axis=0)  # nearer the camera: denser points
+    pts = np.c_[np.r_[plate, box], np.full(len(plate) + len(box), 0.02)]
+    est = _disc_in(pts, 0.195, cfg)
+    assert est is not None and np.hypot(*(est.centroid[:2] - [0.36, -0.01])) < 0.006
+    big = g[(np.abs(g[:, 0] - 0.3) < 0.14) & (np.abs(g[:, 1]) < 0.14)]
+    assert _disc_in(np.c_[big, np.full(len(big), 0.02)], 0.195, cfg) is None

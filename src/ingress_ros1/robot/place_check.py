@@ -52,11 +52,49 @@ def find_placed(depth: np.ndarray, K: Intrinsics, T_base_cam: np.ndarray, target
         mask |= _pixels(pts, K, T_base_cam, depth.shape)
         est = estimate(pts, int(cfg["extent_trim_points"]))
         est = complete_round(pts, est, T_base_cam[:2, 3], cfg) or est
+        if float(max(est.extents[:2])) > size * (1 + tol):  # one blob with a neighbour it touches: find its disc
+            est = _disc_in(pts, size, cfg) or est
         err = abs(float(max(est.extents[:2])) - size) / max(size, 1e-6)
         near = np.hypot(*(est.centroid[:2] - target[:2])) <= radius
         if near and err < best_err:
             best, best_err = est, err
     return best
+
+
+def _disc_in(pts: np.ndarray, size: float, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
+    """A round object of diameter `size` inside a wider blob (a plate lying against a box): the disc of that size
+    whose top-view cells are most filled with the blob's points, if at least place_check_disc_fill of them are and
+    at least place_check_disc_free of a ring just outside it is empty.
+    Filled cells, not point counts, because a nearer or taller neighbour has denser points."""
+    cell = float(cfg["place_check_cell"])
+    lo = pts[:, :2].min(axis=0) - size
+    ij = np.floor((pts[:, :2] - lo) / cell).astype(int)
+    grid = np.zeros(tuple(ij.max(axis=0) + int(size / cell) + 2), np.float32)
+    grid[ij[:, 0], ij[:, 1]] = 1.0
+    k = int(round(size / 2 / cell))
+    yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
+    disc = ((xx ** 2 + yy ** 2) <= k * k).astype(np.float32)
+    fill = cv2.filter2D(grid, -1, disc / disc.sum(), borderType=cv2.BORDER_CONSTANT)
+    best = float(fill.max())
+    if best < float(cfg["place_check_disc_fill"]):
+        return None
+    at = np.argwhere(fill >= best - 1e-3).mean(axis=0)  # ties: the middle of the best spots
+    # the object's own edge: most of a ring just outside the disc must be empty (a disc inside a larger flat object
+    # is filled all round)
+    r2 = k + 2
+    yy2, xx2 = np.mgrid[-r2:r2 + 1, -r2:r2 + 1]
+    ring = (((xx2 ** 2 + yy2 ** 2) <= r2 * r2) & ((xx2 ** 2 + yy2 ** 2) > (k + 0.5) ** 2)).astype(np.float32)
+    i, j = int(round(at[0])), int(round(at[1]))
+    pad = np.pad(grid, r2)
+    around = float((pad[i:i + 2 * r2 + 1, j:j + 2 * r2 + 1] * ring).sum() / ring.sum())
+    if 1.0 - around < float(cfg["place_check_disc_free"]):
+        return None
+    centre = lo + (at + 0.5) * cell
+    inside = np.hypot(*(pts[:, :2] - centre).T) <= size / 2
+    est = estimate(pts[inside], int(cfg["extent_trim_points"]))
+    est.centroid[:2] = centre
+    est.extents[:2] = size
+    return est
 
 
 def _pixels(pts: np.ndarray, K: Intrinsics, T_base_cam: np.ndarray, shape) -> np.ndarray:
