@@ -463,8 +463,9 @@ class Executor:
             res.message = err
             return res
         res.success = True
-        res.message = ("placed after it slipped out of the hand on the way" if dropped else "placed") + (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
-                                  f"push{'es' if res.pushes != 1 else ''})" if res.place_errors else "") + res.message
+        seen = (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
+                f"push{'es' if res.pushes != 1 else ''})") if res.place_errors else ""
+        res.message = ("placed after it slipped out of the hand on the way" if dropped else "placed") + seen + res.message
         feedback("done")
         return res
 
