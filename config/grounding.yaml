@@ -48,6 +48,8 @@ ros:                                  # grounding_server node
   depth_topic: /kinect2/qhd/image_depth_rect   # registered depth stream
   info_topic: /kinect2/qhd/camera_info         # intrinsics
   max_image_age_s: 10.0               # a latest frame older than this is "no recent image", never used (the simulated Kinect renders ~1 frame/s, stamped before its ~1 s render; on a loaded CPU frames get 5 s old)
+  depth_frames_kept: 4                # the last this many depth frames are kept, to pair the latest colour frame with its own depth
+  depth_wait_s: 1.5                   # wait this long for the depth frame of the latest colour frame (it can arrive after it) (s)
   tf_timeout_s: 0.3                   # wait this long for the user_view / robot_view transforms
   user_frame: user_view               # tf frame of the user's viewpoint
   robot_frame: robot_view             # tf frame of the robot's viewpoint

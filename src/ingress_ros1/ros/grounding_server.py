@@ -2,10 +2,11 @@
 and marker output. Models load once at start-up; bad requests get success=false and a message."""
 from __future__ import annotations
 
+import collections
 import json
 import threading
 import time
-from typing import Dict, Optional
+from typing import Deque, Dict, Optional
 
 import numpy as np
 import rospy
@@ -34,12 +35,14 @@ class GroundingServer:
         self.grounder = Grounder(self.cfg)
         rospy.loginfo("grounding_server: models loaded in %.1f s", time.time() - t0)
         self.lock = threading.Lock()
-        self.latest: Dict[str, Optional[object]] = {"image": None, "depth": None, "info": None}
+        self.latest: Dict[str, Optional[object]] = {"image": None, "info": None}
+        # the last few depth frames: the colour frame of a moment can arrive before its depth frame
+        self.depths: Deque[Image] = collections.deque(maxlen=int(self.ros["depth_frames_kept"]))
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self._warned_self_filter = False
         rospy.Subscriber(self.ros["image_topic"], Image, self._keep("image"), queue_size=1, buff_size=2 ** 24)
-        rospy.Subscriber(self.ros["depth_topic"], Image, self._keep("depth"), queue_size=1, buff_size=2 ** 24)
+        rospy.Subscriber(self.ros["depth_topic"], Image, self._keep_depth, queue_size=1, buff_size=2 ** 24)
         rospy.Subscriber(self.ros["info_topic"], CameraInfo, self._keep("info"), queue_size=1)
         self.pub_img = rospy.Publisher("/ingress/grounding_image", Image, queue_size=1, latch=True)
         self.pub_markers = rospy.Publisher("/ingress/grounding_markers", MarkerArray, queue_size=1, latch=True)
@@ -57,18 +60,34 @@ class GroundingServer:
                 self.latest[key] = msg
         return cb
 
+    def _keep_depth(self, msg: Image) -> None:
+        with self.lock:
+            self.depths.append(msg)
+
+    def _depth_for(self, img: Image) -> Optional[Image]:
+        """The depth frame of the same moment as `img` (stamps within 0.5 s), waiting up to depth_wait_s for it to
+        arrive; None if none comes (then grounding runs without depth)."""
+        end = time.monotonic() + float(self.ros["depth_wait_s"])
+        while True:
+            with self.lock:
+                near = [d for d in self.depths if abs((d.header.stamp - img.header.stamp).to_sec()) <= 0.5]
+            if near:
+                return min(near, key=lambda d: abs((d.header.stamp - img.header.stamp).to_sec()))
+            if time.monotonic() > end or rospy.is_shutdown():
+                return None
+            time.sleep(0.02)
+
     def _request(self, req) -> GroundingRequest:
         if req.image.width == 0:
             with self.lock:
-                img, depth, info = self.latest["image"], self.latest["depth"], self.latest["info"]
+                img, info = self.latest["image"], self.latest["info"]
             if img is None:
                 raise InputError(f"no image was given and none has arrived on {self.ros['image_topic']}")
             age = (rospy.Time.now() - img.header.stamp).to_sec()
             if age > float(self.ros["max_image_age_s"]):
                 raise InputError(f"no recent image: the latest camera frame is {age:.1f} s old "
                                  f"(max_image_age_s is {self.ros['max_image_age_s']})")
-            if depth is not None and abs((depth.header.stamp - img.header.stamp).to_sec()) > 0.5:
-                depth = None  # depth from another moment than the colour frame is not used
+            depth = self._depth_for(img)  # depth from another moment than the colour frame is not used
         else:
             img, depth, info = req.image, (req.depth if req.depth.width else None), req.camera_info
         rgb = rgb_from_msg(img)
