@@ -7,6 +7,7 @@ from ingress_ros1 import config
 from ingress_ros1.corpus.dataset import Job, build
 from ingress_ros1.models import checkpoint
 from ingress_ros1.models.features import encode
+from ingress_ros1.models.caption_lstm import CaptionLSTM
 from ingress_ros1.models.rlstm import RLSTM
 from ingress_ros1.models.vocab import MAX_LEN, Vocab, tokenize
 from ingress_ros1.training import metrics
@@ -197,3 +198,23 @@ def test_rlstm_cond_skip_adds_the_conditioning_to_the_word_logits_and_survives_a
     assert not torch.allclose(before, r2.cel(cond, "the cup left of the bowl"))  # the skip path is really used
     old = dict(extra, arch={k: v for k, v in extra["arch"].items() if k != "cond_skip"})  # a checkpoint from before it
     assert RLSTM(r.vocab, **old["arch"]).lm.skip is None
+
+
+@pytest.mark.parametrize("skip", [False, True])
+def test_greedy_decoding_is_the_nn_lstm_argmax_after_each_prefix(skip):
+    torch.manual_seed(0)
+    lm = CaptionLSTM(40, 24, emb=16, hidden=32, cond_skip=skip).eval()
+    cond = torch.randn(7, 24)
+    bos, eos = 1, 2
+    with torch.no_grad():
+        lm.out.bias[eos] += 1.0 if skip else 0.5  # untrained weights rarely say <eos>: rows should end at various lengths
+    got = lm.greedy(cond, bos, eos, max_len=8)
+    for b, words in enumerate(got):  # greedy = nn.LSTM's argmax after each prefix, until <eos> or max_len + 1 steps
+        seq = [bos]
+        for _ in range(9):
+            nxt = int(lm.logits(cond[b:b + 1], torch.tensor([seq]))[0, -1].argmax())
+            if nxt == eos:
+                break
+            seq.append(nxt)
+        assert words == [t for t in seq[1:] if t != 0]
+    assert len({len(w) for w in got}) > 1  # rows finish at different steps, so leaving the batch is exercised

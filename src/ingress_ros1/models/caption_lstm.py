@@ -61,22 +61,36 @@ class CaptionLSTM(nn.Module):
         ids = self.greedy(cond, vocab.bos, vocab.eos) if beam <= 1 else self.beam(cond, vocab.bos, vocab.eos, beam)
         return [vocab.decode(s) for s in ids]
 
+    def _constant_parts(self, cond: torch.Tensor):
+        """What a step's gates and word logits take from `cond`, which is the same at every step, computed once;
+        and the embedding table already multiplied into the gates, so a decoding step is a lookup plus h @ W_hh."""
+        E = self.embed.embedding_dim
+        w_ih = self.lstm.weight_ih_l0
+        gates = cond @ w_ih[:, E:].T + self.lstm.bias_ih_l0 + self.lstm.bias_hh_l0
+        words = self.out.bias + self.skip(cond) if self.skip is not None else self.out.bias.expand(len(cond), -1)
+        return gates, self.embed.weight @ w_ih[:, :E].T, words
+
     @torch.no_grad()
     def greedy(self, cond: torch.Tensor, bos: int, eos: int, max_len: int = MAX_LEN) -> List[List[int]]:
-        """Most likely word sequence per sample, decoded for the whole batch at once."""
+        """Most likely word sequence per sample, decoded for the whole batch at once. The same LSTM step as
+        nn.LSTM (gates i, f, g, o) written out, so that the conditioning's share is computed once, not per step,
+        and a row leaves the batch when it has said <eos>."""
         B = cond.shape[0]
-        state = self._state(cond)
-        tok = torch.full((B, 1), bos, dtype=torch.long)
+        gates, emb_gates, words = self._constant_parts(cond)
+        h, c = (s[0] for s in self._state(cond))
+        w_hh, w_out = self.lstm.weight_hh_l0.T, self.out.weight.T
+        tok = torch.full((B,), bos, dtype=torch.long)
         out = torch.zeros((B, max_len + 1), dtype=torch.long)
-        done = torch.zeros(B, dtype=torch.bool)
+        rows = torch.arange(B)
         for t in range(max_len + 1):
-            x = torch.cat([self.embed(tok), cond[:, None]], 2)
-            h, state = self.lstm(x, state)
-            tok = self._words(h, cond[:, None])[:, -1].argmax(-1, keepdim=True)
-            out[:, t] = tok[:, 0].masked_fill(done, 0)
-            done |= tok[:, 0] == eos
-            if done.all():
-                break
+            h, c = _cell(gates + emb_gates[tok] + h @ w_hh, c)
+            tok = (h @ w_out + words).argmax(1)
+            out[rows, t] = tok
+            going = tok != eos
+            if not going.all():
+                rows, tok, h, c, gates, words = (x[going] for x in (rows, tok, h, c, gates, words))
+                if not len(rows):
+                    break
         return [[int(i) for i in row if i != 0 and i != eos] for row in out]
 
     @torch.no_grad()
@@ -105,6 +119,13 @@ class CaptionLSTM(nn.Module):
             best = max(finished or [(s / len(q), q) for s, q, _ in beams])[1]
             results.append([i for i in best[1:] if i != eos])
         return results
+
+
+def _cell(gates: torch.Tensor, c: torch.Tensor) -> Tuple[torch.Tensor, torch.Tensor]:
+    """One nn.LSTM cell update from its summed gate inputs (order i, f, g, o): the new (h, c)."""
+    i, f, g, o = gates.chunk(4, 1)
+    c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+    return torch.sigmoid(o) * torch.tanh(c), c
 
 
 def pad_batch(seqs: Sequence[Sequence[int]], bos: int) -> Tuple[torch.Tensor, torch.Tensor]:
