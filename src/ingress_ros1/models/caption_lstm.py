@@ -91,7 +91,7 @@ class CaptionLSTM(nn.Module):
                 rows, tok, h, c, gates, words = (x[going] for x in (rows, tok, h, c, gates, words))
                 if not len(rows):
                     break
-        return [[int(i) for i in row if i != 0 and i != eos] for row in out]
+        return [[i for i in row if i != 0 and i != eos] for row in out.tolist()]
 
     @torch.no_grad()
     def beam(self, cond: torch.Tensor, bos: int, eos: int, width: int = 3, max_len: int = MAX_LEN) -> List[List[int]]:
