@@ -25,6 +25,7 @@ self_stage:
   min_cluster_gap: 0.35               # K-means clusters closer than this (normalised units) are merged: all relevant
   beam: 1                             # decoding width of the captions compared by METEOR (1 = greedy)
 relational_stage:
+  landmark_margin: 1.0                # contexts whose landmark prior is more than this behind the best region's are not paired (0 = keep all; val 1200: 76.0 -> 76.2 %, 20 objects 48 -> 37 ms)
   context_regions: all                # contexts Rc: "relevant" (R' only, the paper) or "all" regions, plus the whole image; all since
                                       # R-LSTM R' is the description pool, so landmarks lie outside it (val 600: 63.2 vs 62.5 %)
   self_weight: 1.0                    # the referent's S-LSTM CEL is added to each pair's R-LSTM CEL with this weight (expressions with a landmark phrase)

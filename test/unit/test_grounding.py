@@ -3,6 +3,7 @@ import json
 
 import numpy as np
 import pytest
+import torch
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -11,6 +12,8 @@ from ingress_ros1.errors import InputError
 from ingress_ros1.grounding import perspective, proposals, questions, relevancy_clustering
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
+from ingress_ros1.models import region_features as RF
+from ingress_ros1.models.landmark_prior import model_prior
 from ingress_ros1.world.scene import sample_scene
 from ingress_ros1.world.sim_world import SimWorld
 
@@ -185,3 +188,25 @@ def test_s_lstm_weight_without_a_landmark(grounder, scene):
         assert grounder.ground(request(scene, landmark)).candidate_idxs == before
     finally:
         rc["self_weight_no_landmark"] = keep
+
+
+def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scene):
+    """relational_stage.landmark_margin: of the context regions, those whose S-LSTM loss of the landmark phrase is
+    more than the margin behind the best region's are dropped; the named landmark stays; without a landmark phrase
+    every region stays."""
+    f, boxes, truth, _ = scene
+    H, W = f.rgb.shape[:2]
+    feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(RF.crops(f.rgb, boxes))),
+                                    torch.from_numpy(RF.geometry(boxes, W, H, f.depth, f.K.fx, f.K.fy)))
+    everyone = list(range(len(boxes)))
+    cats = [o.category for o in truth]
+    landmark = next(i for i, c in enumerate(cats) if cats.count(c) == 1)
+    expr = f"the object left of the {cats[landmark]}"
+    prior = model_prior(grounder.rlstm, grounder.slstm, feats, expr, torch.zeros(len(boxes), dtype=torch.bool))
+    for margin in (0.3, 1.0, 3.0):
+        kept = grounder._likely_landmarks(everyone, feats, expr, margin)
+        assert kept == [i for i in everyone if prior[i] <= prior.min() + margin]
+        assert landmark in kept
+    assert len(grounder._likely_landmarks(everyone, feats, expr, 0.3)) < len(everyone)
+    assert grounder._likely_landmarks(everyone, feats, expr, 0.0) == everyone
+    assert grounder._likely_landmarks(everyone, feats, "the leftmost object", 0.3) == everyone

@@ -1,7 +1,8 @@
 """Grounder: the INGRESS pipeline end to end. Loads both networks once; `ground()` answers one request.
 
 Stages: proposals -> region features (one batched CNN pass) -> S-LSTM CEL + captions + METEOR -> relevancy
-clustering (R') -> R-LSTM on all pairs (R in R', Rc in contexts + whole image) -> unique or question."""
+clustering (R') -> R-LSTM on all pairs (R in R', Rc in the contexts that could be the landmark + whole image)
+-> unique or question."""
 from __future__ import annotations
 
 import time
@@ -15,7 +16,7 @@ from .. import config
 from ..errors import InputError
 from ..models import checkpoint
 from ..models import region_features as RF
-from ..models.landmark_prior import landmark_phrases, pair_cel
+from ..models.landmark_prior import landmark_phrases, model_prior, pair_cel
 from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
 from . import perspective, proposals, questions, relevancy_clustering
@@ -156,6 +157,7 @@ class Grounder:
     def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, self_cel):
         rc = self.cfg["relational_stage"]
         ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
+        ctx_set = self._likely_landmarks(ctx_set, feats, expr, float(rc["landmark_margin"]))
         whole = self._whole(req.rgb, W, H)
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R),
@@ -170,6 +172,14 @@ class Grounder:
             if refs[p] not in ranked:
                 ranked.append(refs[p])
         return ranked, len(ranked) > 1
+
+    def _likely_landmarks(self, ctx_set: List[int], feats, expr: str, margin: float) -> List[int]:
+        """The contexts whose landmark prior is within `margin` of the best region's (0 = all). A pair's loss carries
+        its context's prior times the R-LSTM's weight, so a context far behind on it cannot make a pair win."""
+        if margin <= 0 or self.rlstm.landmark_prior <= 0 or len(ctx_set) <= 1:
+            return ctx_set
+        prior = model_prior(self.rlstm, self.slstm, feats[ctx_set], expr, torch.zeros(len(ctx_set), dtype=torch.bool))
+        return [c for c, p in zip(ctx_set, prior.tolist()) if p <= float(prior.min()) + margin]
 
     def _single_stage(self, req, boxes, geo_boxes, geom, feats, expr, allowed, W, H) -> List[int]:
         """UMD-Refexp-style baseline: every region is a referent, scored by its best of at most 9 randomly
