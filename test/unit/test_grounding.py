@@ -13,7 +13,7 @@ from ingress_ros1.grounding import perspective, proposals, questions, relevancy_
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
 from ingress_ros1.models import region_features as RF
-from ingress_ros1.models.landmark_prior import model_prior
+from ingress_ros1.models.landmark_prior import landmark_phrases
 from ingress_ros1.world.scene import sample_scene
 from ingress_ros1.world.sim_world import SimWorld
 
@@ -193,20 +193,22 @@ def test_s_lstm_weight_without_a_landmark(grounder, scene):
 def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scene):
     """relational_stage.landmark_margin: of the context regions, those whose S-LSTM loss of the landmark phrase is
     more than the margin behind the best region's are dropped; the named landmark stays; without a landmark phrase
-    every region stays."""
+    every region stays. The prior of a region is the S-LSTM's loss of the landmark phrase on it."""
     f, boxes, truth, _ = scene
     H, W = f.rgb.shape[:2]
     feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(RF.crops(f.rgb, boxes))),
                                     torch.from_numpy(RF.geometry(boxes, W, H, f.depth, f.K.fx, f.K.fy)))
+    whole = grounder._whole(f.rgb, W, H)
     everyone = list(range(len(boxes)))
     cats = [o.category for o in truth]
     landmark = next(i for i, c in enumerate(cats) if cats.count(c) == 1)
     expr = f"the object left of the {cats[landmark]}"
-    prior = model_prior(grounder.rlstm, grounder.slstm, feats, expr, torch.zeros(len(boxes), dtype=torch.bool))
+    prior = grounder._context_prior(feats, whole, expr)
+    phrase = landmark_phrases(expr, grounder.rlstm.landmark_markers)[0]
+    assert torch.allclose(prior[:-1], grounder.slstm.cel(feats, phrase), atol=1e-5)
     for margin in (0.3, 1.0, 3.0):
-        kept = grounder._likely_landmarks(everyone, feats, expr, margin)
-        assert kept == [i for i in everyone if prior[i] <= prior.min() + margin]
-        assert landmark in kept
-    assert len(grounder._likely_landmarks(everyone, feats, expr, 0.3)) < len(everyone)
-    assert grounder._likely_landmarks(everyone, feats, expr, 0.0) == everyone
-    assert grounder._likely_landmarks(everyone, feats, "the leftmost object", 0.3) == everyone
+        assert landmark in grounder._likely_landmarks(everyone, prior, margin)
+    assert len(grounder._likely_landmarks(everyone, prior, 0.3)) < len(everyone)
+    assert grounder._likely_landmarks(everyone, prior, 0.0) == everyone
+    plain = grounder._context_prior(feats, whole, "the leftmost object")
+    assert grounder._likely_landmarks(everyone, plain, 0.3) == everyone and float(plain[-1]) == 0.0

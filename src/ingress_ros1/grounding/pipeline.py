@@ -157,13 +157,15 @@ class Grounder:
     def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, self_cel):
         rc = self.cfg["relational_stage"]
         ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
-        ctx_set = self._likely_landmarks(ctx_set, feats, expr, float(rc["landmark_margin"]))
         whole = self._whole(req.rgb, W, H)
+        prior = self._context_prior(feats, whole, expr)
+        ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R),
         # weighted more where the expression has no landmark phrase: then only the referent's own words are there
         w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
-        cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).numpy() + w * self_cel[np.array(refs)]
+        pair_prior = None if prior is None else prior[torch.from_numpy(np.array(ctxs))]  # -1 (the image) is the last
+        cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr, pair_prior).numpy() + w * self_cel[np.array(refs)]
         caps = self.rlstm.captions(cond)
         met = np.array([meteor(c, expr) for c in caps])
         top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
@@ -173,13 +175,23 @@ class Grounder:
                 ranked.append(refs[p])
         return ranked, len(ranked) > 1
 
-    def _likely_landmarks(self, ctx_set: List[int], feats, expr: str, margin: float) -> List[int]:
-        """The contexts whose landmark prior is within `margin` of the best region's (0 = all). A pair's loss carries
+    def _context_prior(self, feats: torch.Tensor, whole: torch.Tensor, expr: str) -> Optional[torch.Tensor]:
+        """The landmark prior of every region as a context, then of the whole image: (N + 1,); None when the R-LSTM
+        was trained without one."""
+        if self.rlstm.landmark_prior <= 0:
+            return None
+        image = torch.zeros(len(feats) + 1, dtype=torch.bool)
+        image[-1] = True
+        return model_prior(self.rlstm, self.slstm, torch.cat([feats, whole[None]]), expr, image)
+
+    @staticmethod
+    def _likely_landmarks(ctx_set: List[int], prior: Optional[torch.Tensor], margin: float) -> List[int]:
+        """The contexts whose landmark prior is within `margin` of the best one's (0 = all). A pair's loss carries
         its context's prior times the R-LSTM's weight, so a context far behind on it cannot make a pair win."""
-        if margin <= 0 or self.rlstm.landmark_prior <= 0 or len(ctx_set) <= 1:
+        if prior is None or margin <= 0 or len(ctx_set) <= 1:
             return ctx_set
-        prior = model_prior(self.rlstm, self.slstm, feats[ctx_set], expr, torch.zeros(len(ctx_set), dtype=torch.bool))
-        return [c for c, p in zip(ctx_set, prior.tolist()) if p <= float(prior.min()) + margin]
+        best = float(prior[ctx_set].min())
+        return [c for c in ctx_set if float(prior[c]) <= best + margin]
 
     def _single_stage(self, req, boxes, geo_boxes, geom, feats, expr, allowed, W, H) -> List[int]:
         """UMD-Refexp-style baseline: every region is a referent, scored by its best of at most 9 randomly

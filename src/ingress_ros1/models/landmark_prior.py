@@ -57,14 +57,18 @@ def model_prior(rlstm, slstm, f: torch.Tensor, expression: str, image_rows: torc
 
 
 @torch.no_grad()
-def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequence[int], expression: str) -> torch.Tensor:
+def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequence[int], expression: str,
+             prior: Optional[torch.Tensor] = None) -> torch.Tensor:
     """(P,) the loss of each pair: the R-LSTM's CEL plus its checkpoint's landmark_prior weight x the prior of the
-    pair's context (computed once per distinct context; ctxs are region ids, -1 the whole image). A weight of 0
-    (R-LSTMs trained without the prior) leaves the R-LSTM's CEL as it is."""
+    pair's context (`prior`, (P,), where the caller has it already; else computed once per distinct context; ctxs
+    are region ids, -1 the whole image). A weight of 0 (R-LSTMs trained without the prior) leaves the R-LSTM's CEL
+    as it is."""
     cel = rlstm.cel(cond, expression)
     w = float(rlstm.landmark_prior)
     if w <= 0 or not len(cel):
         return cel
-    uniq, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)
-    prior = model_prior(rlstm, slstm, f_ctx[torch.from_numpy(first)], expression, torch.from_numpy(uniq < 0))
-    return cel + w * prior[torch.from_numpy(inv.ravel())]
+    if prior is None:
+        uniq, first, inv = np.unique(np.asarray(ctxs), return_index=True, return_inverse=True)
+        prior = model_prior(rlstm, slstm, f_ctx[torch.from_numpy(first)], expression, torch.from_numpy(uniq < 0))
+        prior = prior[torch.from_numpy(inv.ravel())]
+    return cel + w * prior
