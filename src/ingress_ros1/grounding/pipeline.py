@@ -115,7 +115,9 @@ class Grounder:
         question, q_idx = "", -1
         if ambiguous:
             t5 = time.perf_counter()
-            caps = self.slstm.captions(feats[ranked], self.cfg["questions"]["beam"])
+            qb = self.cfg["questions"]["beam"]
+            caps = [captions[i] for i in ranked] if qb == self.cfg["self_stage"]["beam"] else \
+                self.slstm.captions(feats[ranked], qb)  # the self stage's captions, where decoded alike
             question, q_idx, _ = questions.ask(
                 ranked, caps, lambda r: self._relational_caption(r, ranked, boxes, geo_boxes, geom, feats, req.rgb, W, H),
                 self.cfg["questions"])
