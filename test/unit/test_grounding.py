@@ -156,6 +156,22 @@ def test_relevancy_clustering():
     assert sorted(close) == [0, 1, 2]  # too close to separate: all stay relevant
 
 
+def test_two_means_is_never_worse_than_kmeans_with_restarts():
+    """The hand-written 2-means against sklearn's KMeans (4 k-means++ restarts) on random 2-D sets like
+    (CEL, METEOR): its within-cluster sum of squares is never higher, and two clear groups come out as they are."""
+    from sklearn.cluster import KMeans
+    rng = np.random.default_rng(1)
+    sse = lambda X, lab: sum(((X[lab == j] - X[lab == j].mean(0)) ** 2).sum() for j in (0, 1) if (lab == j).any())
+    for t in range(150):
+        n = int(rng.integers(3, 60))
+        X = np.c_[rng.normal(3, 1, n), rng.uniform(0, 1, n)] if t % 2 else np.c_[rng.exponential(2, n), rng.beta(.5, .5, n)]
+        km = KMeans(n_clusters=2, n_init=4, random_state=0).fit(X)
+        assert sse(X, relevancy_clustering.two_means(X)) <= sse(X, km.labels_) + 1e-9
+    X = np.r_[rng.normal([1, .8], .1, (7, 2)), rng.normal([4, .1], .3, (20, 2))]
+    lab = relevancy_clustering.two_means(X)
+    assert len(set(lab[:7])) == len(set(lab[7:])) == 1 and lab[0] != lab[7]
+
+
 def test_questions_prefer_informative_captions():
     cfg = config.load("grounding")["questions"]
     q, idx, kind = questions.ask([3, 5], ["the red cup", "the blue bottle"], lambda r: "unused", cfg)

@@ -36,7 +36,7 @@ class Grounder:
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
         self._whole_memo: Optional[tuple] = None  # (image, its whole-image feature), see _whole
         warm_up()
-        # one throw-away query so that the first real request pays for nothing (lazy torch/sklearn set-up)
+        # one throw-away query so that the first real request pays for nothing (lazy torch set-up)
         self.ground(GroundingRequest(np.full((64, 64, 3), 128, np.uint8), "the red cup",
                                      boxes=np.array([[4, 4, 30, 30], [32, 32, 60, 60]], np.float32)))
 
