@@ -30,9 +30,9 @@ def centroids(depth: np.ndarray, K: Intrinsics, boxes: np.ndarray, inner: float)
     out = np.full((len(boxes), 3), np.nan, np.float32)
     for i, (x1, y1, x2, y2) in enumerate(boxes):
         mx, my = (x2 - x1) * (1 - inner) / 2, (y2 - y1) * (1 - inner) / 2
-        mask = np.zeros(depth.shape, bool)
-        mask[int(y1 + my):int(np.ceil(y2 - my)), int(x1 + mx):int(np.ceil(x2 - mx))] = True
-        pts = backproject(depth, K, mask)
+        r0, c0 = int(y1 + my), int(x1 + mx)
+        window = depth[r0:int(np.ceil(y2 - my)), c0:int(np.ceil(x2 - mx))]
+        pts = backproject(window, K, True, (r0, c0))  # only the window: a whole-image mask per box was slow
         if len(pts):
             out[i] = np.median(pts, 0)
     return out

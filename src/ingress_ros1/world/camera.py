@@ -44,10 +44,12 @@ def world_to_cam(points: np.ndarray, R: np.ndarray, t: np.ndarray) -> np.ndarray
     return (np.asarray(points, float) - t) @ R
 
 
-def backproject(depth: np.ndarray, K: Intrinsics, mask: np.ndarray) -> np.ndarray:
-    """Optical-frame 3-D points of the pixels in `mask` with valid depth."""
+def backproject(depth: np.ndarray, K: Intrinsics, mask, origin: Tuple[int, int] = (0, 0)) -> np.ndarray:
+    """Optical-frame 3-D points of the pixels in `mask` with valid depth. `depth` (and `mask`) may be a window of
+    the image whose first pixel is at (row, column) = origin."""
     v, u = np.nonzero(mask & np.isfinite(depth) & (depth > 0))
     z = depth[v, u]
+    v, u = v + origin[0], u + origin[1]
     return np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=1)
 
 
