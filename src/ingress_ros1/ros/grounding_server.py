@@ -3,6 +3,7 @@ and marker output. Models load once at start-up; bad requests get success=false 
 from __future__ import annotations
 
 import collections
+import concurrent.futures
 import json
 import threading
 import time
@@ -32,7 +33,10 @@ class GroundingServer:
         self.cfg = config.load("grounding", overrides=rospy.get_param("~", {}))
         self.ros = self.cfg["ros"]
         t0 = time.time()
-        self.grounder = Grounder(self.cfg)
+        # every torch call of the node runs on this one thread: torch's OpenMP pool belongs to the thread that made
+        # it, and queries from rospy's callback threads beside it ran 2x slower (24 -> 50 ms at 20 objects)
+        self.torch_thread = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="grounding_torch")
+        self.grounder = self.torch_thread.submit(Grounder, self.cfg).result()
         rospy.loginfo("grounding_server: models loaded in %.1f s", time.time() - t0)
         self.lock = threading.Lock()
         self.latest: Dict[str, Optional[object]] = {"image": None, "info": None}
@@ -137,7 +141,7 @@ class GroundingServer:
         try:
             g = self._request(req)
             t0 = time.perf_counter()
-            res = self.grounder.ground(g, req.method or "ingress")
+            res = self.torch_thread.submit(self.grounder.ground, g, req.method or "ingress").result()
             seconds = time.perf_counter() - t0
         except InputError as e:
             rospy.logwarn("ground(%r): %s", req.expression[:80], e)
