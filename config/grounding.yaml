@@ -19,6 +19,10 @@ proposals:                            # automatic proposals (when no boxes are g
   max_depth_m: 2.5                    # ignore depth readings beyond this (m)
   rgb_colour_distance: 38.0           # RGB-only: Lab distance from the table/background colour that counts as object
   rgb_border_px: 8                    # RGB-only: image border used to estimate the background colour
+referent_phrase:                      # the referent's own words of an expression with a landmark phrase (grounding/referent_phrase.py)
+  use: landmark                       # landmark: the S-LSTM CEL and METEOR of both stages score only them ("the red cup" of "the red cup left of the bowl"); none: the whole expression (the paper). Val 1200: all 76.2 -> 85.0 %, relational 65.1 -> 81.0, self 90.1 either way
+  stop_words: [to, on, in, at, of, from, near, nearest, nearer, closest, closer, farthest, furthest, farther, further, most, left, right, next, adjacent, beside, behind, between, by, that, which, who, positioned, set, placed, standing, stands, sitting, lying, counting, neighbouring, alongside, beyond, than, first, second, third, fourth, last, central, middle]  # a word that ends the referent's phrase
+  min_words: 2                        # shorter heads ("the" of "the closest of the two cups") leave the whole expression
 self_stage:
   cel_scale: 1.0                      # CEL is divided by this before clustering (nats per word)
   meteor_weight: 1.0                  # METEOR's weight against CEL in clustering and ranking
@@ -28,7 +32,7 @@ relational_stage:
   landmark_margin: 1.0                # contexts whose landmark prior is more than this behind the best region's are not paired (0 = keep all; val 1200: 76.0 -> 76.2 %, 20 objects 48 -> 37 ms)
   context_regions: all                # contexts Rc: "relevant" (R' only, the paper) or "all" regions, plus the whole image; all since
                                       # R-LSTM R' is the description pool, so landmarks lie outside it (val 600: 63.2 vs 62.5 %)
-  self_weight: 1.0                    # the referent's S-LSTM CEL is added to each pair's R-LSTM CEL with this weight (expressions with a landmark phrase)
+  self_weight: 2.0                    # the referent's S-LSTM CEL (of its own phrase, referent_phrase) is added to each pair's R-LSTM CEL with this weight (expressions with a landmark phrase). Val 1200 with the head phrase: 1 / 2 / 3 / 5 -> 79.2 / 79.8 / 79.8 / 79.2 % (first stage on the whole expression)
   self_weight_no_landmark: 2.0        # ... without a landmark phrase ("the red jar", "the leftmost cup"; landmark_prior.py). Full val: all / relational / self 67.4 / 53.0 / 85.6 % at 1, 70.0 / 53.7 / 90.6 at 2 (both weights 2: 69.6 / 53.0 / 90.6)
   cel_scale: 1.0                      # as self_stage
   meteor_weight: 1.0                  # as self_stage

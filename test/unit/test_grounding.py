@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from ingress_ros1 import config
 from ingress_ros1.errors import InputError
-from ingress_ros1.grounding import perspective, proposals, questions, relevancy_clustering
+from ingress_ros1.grounding import perspective, proposals, questions, referent_phrase, relevancy_clustering
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
 from ingress_ros1.models import region_features as RF
@@ -228,3 +228,35 @@ def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scen
     assert grounder._likely_landmarks(everyone, prior, 0.0) == everyone
     plain = grounder._context_prior(feats, whole, "the leftmost object")
     assert grounder._likely_landmarks(everyone, plain, 0.3) == everyone and float(plain[-1]) == 0.0
+
+
+def test_referent_phrase_is_the_words_before_the_relation():
+    stops = config.load("grounding")["referent_phrase"]["stop_words"]
+    assert referent_phrase.head("the red cup left of the bowl", stops) == "the red cup"
+    assert referent_phrase.head("the toy bear that is to the right of the tumbler", stops) == "the toy bear"
+    assert referent_phrase.head("the water bottle with the polar label next to the bowl", stops) == \
+        "the water bottle with the polar label"
+    for whole in ("the closest of the two cups", "counting from the right, the third ball", "the red cup"):
+        assert referent_phrase.head(whole, stops) == whole  # no head of "the" + a word: the whole expression
+
+
+def test_both_stages_score_the_referent_phrase_of_a_landmark_expression(grounder, scene):
+    """With a landmark phrase the S-LSTM scores only the referent's words, so the first stage's R' holds the objects
+    those words fit; without one (or with referent_phrase.use: none) the whole expression."""
+    f, boxes, truth, _ = scene
+    H, W = f.rgb.shape[:2]
+    feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(RF.crops(f.rgb, boxes))),
+                                    torch.from_numpy(RF.geometry(boxes, W, H, f.depth, f.K.fx, f.K.fy)))
+    s_cel = lambda text: grounder.slstm.cel(feats, text).detach().numpy()
+    expr = f"the {truth[0].colour} {truth[0].category} left of the {truth[1].category}"
+    head = expr.split(" left of ")[0]
+    r = grounder.ground(request(scene, expr))
+    assert np.allclose(r.cel, s_cel(head), atol=1e-5)
+    plain = f"the {truth[0].colour} {truth[0].category} on the left"  # no landmark phrase
+    assert np.allclose(grounder.ground(request(scene, plain)).cel, s_cel(plain), atol=1e-5)
+    rp = grounder.cfg["referent_phrase"]
+    try:
+        rp["use"] = "none"
+        assert np.allclose(grounder.ground(request(scene, expr)).cel, s_cel(expr), atol=1e-5)
+    finally:
+        rp["use"] = "landmark"

@@ -19,7 +19,7 @@ from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_prior, pair_cel
 from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
-from . import perspective, proposals, questions, relevancy_clustering
+from . import perspective, proposals, questions, referent_phrase, relevancy_clustering
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
@@ -83,11 +83,12 @@ class Grounder:
         crops = RF.normalise_crops(RF.crops(req.rgb, boxes))
         geom = RF.geometry(geo_boxes, W, H, req.depth, fx, fy)
         feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(geom))
-        cel = self.slstm.cel(feats, expr).numpy()
+        own = self._own_phrase(expr)
+        cel = self.slstm.cel(feats, own).numpy()
         captions = self.slstm.captions(feats, self.cfg["self_stage"]["beam"])
         t["self_stage"] = time.perf_counter() - t1
         t2 = time.perf_counter()
-        met = np.array([meteor(c, expr) for c in captions])
+        met = np.array([meteor(c, own) for c in captions])
         t["meteor"] = time.perf_counter() - t2
 
         t3 = time.perf_counter()
@@ -131,6 +132,14 @@ class Grounder:
         return GroundingResult(int(referred), bool(ambiguous), [int(i) for i in ranked], question, int(q_idx),
                                boxes.tolist(), captions, cel.tolist(), met.tolist(), [int(i) for i in relevant], view,
                                expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t)
+
+    def _own_phrase(self, expr: str) -> str:
+        """What the S-LSTM scores in both stages: for an expression with a landmark phrase the referent's own words
+        ("the red cup" of "the red cup left of the bowl"; config referent_phrase), else the whole expression."""
+        rp = self.cfg["referent_phrase"]
+        if rp["use"] != "landmark" or not landmark_phrases(expr, self.rlstm.landmark_markers):
+            return expr
+        return referent_phrase.head(expr, rp["stop_words"], int(rp["min_words"]))
 
     def _whole(self, rgb: np.ndarray, W: int, H: int) -> torch.Tensor:
         """The whole image's region feature (the R-LSTM's context "image"); the relational stage and every question

@@ -30,8 +30,8 @@ class GroundingResult:
     question_idx: int                               # which candidate the question is about (-1 if none)
     boxes: List[List[float]]                        # the boxes used (given or proposed)
     captions: List[str]                             # S-LSTM caption per box
-    cel: List[float]                                # S-LSTM CEL of the expression per box
-    meteor: List[float]                             # METEOR(caption, expression) per box
+    cel: List[float]                                # S-LSTM CEL per box of the expression (of its referent phrase, "the red cup", when it has a landmark)
+    meteor: List[float]                             # METEOR(caption, that same phrase) per box
     relevant_idxs: List[int]                        # the relevant cluster R'
     viewpoint: str                                  # "camera", "user_view" or "robot_view"
     expression_used: str                            # the expression after perspective words were stripped
