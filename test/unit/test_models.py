@@ -151,6 +151,9 @@ def test_landmark_phrases_start_after_a_relation_marker():
     assert landmark_phrases("the mug between the bowl and the plate", marks) == ["the bowl and the plate", "the plate"]
     assert landmark_phrases("the mug of the acme brand", marks) == []  # a bare "of" is no marker here
     assert landmark_phrases("the red cup", marks) == landmark_phrases("the leftmost cup", marks) == []
+    assert landmark_phrases("the marker nearest to where the little duck is", marks) == ["the little duck"]
+    assert landmark_phrases("the coffee mug on the red mug's right", marks) == ["the red mug"]
+    assert landmark_phrases("the cup on the right", marks) == []  # a side of the table, not a landmark
 
 
 def test_landmark_prior_scores_the_landmark_phrase_on_each_context(tiny_models, tiny_dataset):

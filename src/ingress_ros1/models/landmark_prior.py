@@ -22,13 +22,20 @@ from .vocab import tokenize
 
 
 def landmark_phrases(expression: str, markers: Sequence[str]) -> List[str]:
-    """Each tail of the expression that starts with "the" right after a marker phrase, first to last."""
+    """Each tail of the expression that starts with "the" right after a marker phrase, first to last. Also "the ball"
+    of "nearest to where the ball is", and "the red mug" of "on the red mug's right"."""
     toks = tokenize(expression)
     marks = [tokenize(m) for m in markers]
     out = []
     for k in range(1, len(toks) - 1):
-        if toks[k] == "the" and any(m and toks[max(0, k - len(m)):k] == m for m in marks):
-            out.append(" ".join(toks[k:]))
+        if toks[k] != "the":
+            continue
+        where = toks[k - 1] == "where"
+        j = k - 1 if where else k  # the marker ends before "where"
+        if any(m and toks[max(0, j - len(m)):j] == m for m in marks):
+            out.append(" ".join(toks[k:-1] if where and toks[-1] == "is" else toks[k:]))
+        elif toks[k - 1] == "on" and k < len(toks) - 2 and toks[-1] in ("left", "right") and toks[-2].endswith("'s"):
+            out.append(" ".join(toks[k:-2] + [toks[-2][:-2]]))
     return out
 
 
