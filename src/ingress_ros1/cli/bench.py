@@ -31,11 +31,13 @@ def run(args: argparse.Namespace) -> int:
     res = {"offline": offline(Grounder(), sizes, args.repeats)}
     if not args.no_ros:
         res["ros"] = over_ros(sizes, args.repeats)
-    print(f"{'objects':>7} {'2-stage p50':>12} {'p95':>8} {'exhaustive p50':>15} {'speed-up':>9} {'ROS p50':>8} {'ROS adds':>9}")
+    print(f"{'objects':>7} {'2-stage p50':>12} {'p95':>8} {'exhaustive p50':>15} {'speed-up':>9} {'ROS p50':>8} {'ROS adds':>9}"
+          f" {'frame p50':>10} {'adds':>6}")
     for n in sizes:
         o = res["offline"][str(n)]
         ros = res.get("ros", {}).get(str(n))
-        extra = f"{ros['p50']:8.1f} {ros['p50'] - ros['server_p50']:+9.1f}" if ros else ""
+        extra = f"{ros['p50']:8.1f} {ros['p50'] - ros['server_p50']:+9.1f} {ros['frame_p50']:10.1f} " \
+                f"{ros['frame_p50'] - ros['frame_server_p50']:+6.1f}" if ros else ""
         print(f"{n:7d} {o['ingress']['p50']:10.1f}ms {o['ingress']['p95']:6.1f}ms {o['exhaustive']['p50']:13.1f}ms "
               f"{o['speedup_p50']:8.1f}x {extra}")
     print("cost split (ms, two-stage, mean): " + "; ".join(

@@ -61,33 +61,63 @@ def offline(grounder, sizes: List[int], repeats: int) -> Dict:
 
 
 def over_ros(sizes: List[int], repeats: int) -> Dict:
-    """p50/p95 of /ingress/ground called with the image, depth and boxes in the request (grounding.launch), and
-    `server_p50`, the pipeline's own time inside the node for the same calls: the difference is what ROS adds
-    (serialisation, transport, message conversion), measured in one run."""
+    """p50/p95 of /ingress/ground (grounding.launch) with the boxes in the request, two ways: the image, depth and
+    intrinsics in the request too, and (`frame_*`) the node's latest frame from the camera topics, as the stack calls
+    it. `server_p50` / `frame_server_p50` are the pipeline's own time inside the node for the same calls: the
+    difference is what ROS adds (serialisation, transport, message conversion), measured in one run."""
     import rospy
+    from sensor_msgs.msg import CameraInfo, Image
     from std_msgs.msg import Header
 
+    from .. import config
     from ..ros.image_msgs import camera_info_msg, to_image_msg
     from ..ros.launcher import Launch
+    topics = config.load("grounding")["ros"]
     out = {}
     with Launch("grounding.launch", ["respawn:=false"]):
         rospy.init_node("ingress_bench", anonymous=True, disable_signals=True)
         from ingress_ros1.srv import Ground
+        pubs = [rospy.Publisher(topics[k], m, queue_size=1, latch=True)
+                for k, m in (("image_topic", Image), ("depth_topic", Image), ("info_topic", CameraInfo))]
         rospy.wait_for_service("/ingress/ground", 120)
         srv = rospy.ServiceProxy("/ingress/ground", Ground, persistent=True)
         for n in sizes:
             req = scene_request(n)
-            h = Header(frame_id="kinect2_rgb_optical_frame")
+            h = Header(frame_id="kinect2_rgb_optical_frame", stamp=rospy.Time.now())
             img, dep = to_image_msg(req.rgb, "rgb8", h), to_image_msg(req.depth, "32FC1", h)
             info = camera_info_msg(req.camera, h)
             flat = req.boxes.reshape(-1).tolist()
-            ms, server = [], []
-            srv(image=img, depth=dep, camera_info=info, expression=req.expression, boxes=flat)  # warm-up
-            for _ in range(repeats):
-                t0 = time.perf_counter()
-                r = srv(image=img, depth=dep, camera_info=info, expression=req.expression, boxes=flat)
-                ms.append(1000 * (time.perf_counter() - t0))
-                server.append(1000 * r.seconds)
-            out[str(n)] = {**_stats(ms), "server_p50": float(np.percentile(server, 50))}
+            row = _timed(lambda: srv(image=img, depth=dep, camera_info=info, expression=req.expression, boxes=flat),
+                         repeats)
+
+            def publish_frame() -> None:
+                h.stamp = rospy.Time.now()
+                for pub, msg in zip(pubs, (img, dep, info)):
+                    pub.publish(msg)
+                time.sleep(0.2)  # let it arrive before a timed call
+            publish_frame()
+            deadline = time.monotonic() + 10  # the node's subscriptions connect asynchronously
+            while not srv(expression=req.expression, boxes=flat).success and time.monotonic() < deadline:
+                time.sleep(0.1)
+            # a frame is refused when older than the node's max_image_age_s; a 100-object run takes longer than that
+            frame = _timed(lambda: srv(expression=req.expression, boxes=flat), repeats,
+                           lambda: (rospy.Time.now() - h.stamp).to_sec() > 5.0 and publish_frame())
+            out[str(n)] = {**row, **{f"frame_{k}": v for k, v in frame.items()}}
         rospy.signal_shutdown("bench done")
     return out
+
+
+def _timed(call, repeats: int, before=lambda: None) -> Dict[str, float]:
+    """Round-trip p50/p95 of `call` (a Ground service call) and the p50 of the pipeline time it reports, after one
+    warm-up call; `before` runs ahead of each timed call, outside the timing."""
+    call()
+    ms, server = [], []
+    for _ in range(repeats):
+        before()
+        t0 = time.perf_counter()
+        r = call()
+        ms.append(1000 * (time.perf_counter() - t0))
+        if not r.success:
+            raise RuntimeError(f"/ingress/ground failed during the benchmark: {r.message}")
+        server.append(1000 * r.seconds)
+    return {**_stats(ms), "server_p50": float(np.percentile(server, 50))}

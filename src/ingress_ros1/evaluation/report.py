@@ -100,8 +100,12 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     if p20 is not None:
         row("offline p50 at 20 objects", "<= 20 ms", f"{p20:.1f} ms", p20 <= 20)
     if "ros" in lat and "20" in lat["ros"]:
-        add = lat["ros"]["20"]["p50"] - lat["ros"]["20"].get("server_p50", p20)
-        row("ROS round trip adds", "<= 5 ms", f"{add:+.1f} ms", add <= 5)
+        r20 = lat["ros"]["20"]
+        if "frame_p50" in r20:
+            add = r20["frame_p50"] - r20["frame_server_p50"]
+            row("ROS round trip adds (latest camera frame, as the stack calls it)", "<= 5 ms", f"{add:+.1f} ms", add <= 5)
+        add = r20["p50"] - r20.get("server_p50", p20)
+        row("ROS round trip adds (image and depth in the request)", "<= 5 ms", f"{add:+.1f} ms", add <= 5)
     L += ["", "### Disambiguation (simulated user)", "",
           f"{dis['trials']} trials on scenes with 2-7 look-alikes (mean {dis['mean_lookalikes']:.1f}); the command names "
           f"only the category. Corrections in {100 * dis['correction_share']:.0f} % of the user's 'no' answers.", "",
@@ -112,22 +116,34 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
           "![questions](figures/questions.png)", ""]
     for ex in dis["examples"][:3]:
         L.append(f"- pick up {ex['command']}: " + " / ".join(ex["transcript"]))
-    L += ["", "### Latency", "", "| objects | two-stage p50 | p95 | exhaustive p50 | filter speed-up | ROS p50 | ROS adds |",
-          "|---|---|---|---|---|---|---|"]
-    for n in sorted(int(k) for k in lat["offline"]):
-        o = lat["offline"][str(n)]
-        ros = lat.get("ros", {}).get(str(n))
-        L.append(f"| {n} | {o['ingress']['p50']:.1f} ms | {o['ingress']['p95']:.1f} ms | {o['exhaustive']['p50']:.1f} ms | "
-                 f"{o['speedup_p50']:.1f}x | " + (f"{ros['p50']:.1f} ms | {ros['p50'] - ros.get('server_p50', o['ingress']['p50']):+.1f} ms |"
-                                                  if ros else "- | - |"))
+    L += ["", "### Latency", ""] + latency_table(lat)
     L += ["", "ROS adds = the service round trip minus the pipeline's own time inside the node for the same calls "
-          "(serialisation, transport, message conversion; one run, one process each).", "",
+          "(serialisation, transport, message conversion; one run, one process each). Camera frame: the request carries "
+          "only the expression and boxes, and the node grounds its latest frame from the Kinect topics, as the dialogue "
+          "manager calls it; image in request: the 3.6 MB of colour and depth travel in the request.", "",
           "Cost split of the two-stage pipeline (mean ms per query; - = the stage did not run for that query):", ""]
     L += cost_split_table(lat["offline"])
     L += ["", "![latency](figures/latency.png)", "", "### Commands", ""]
     L += [f"- {k}: `{v}`" for k, v in commands.items()]
     L += ["", END]
     return "\n".join(L)
+
+
+def latency_table(lat: Dict) -> list:
+    """Markdown rows: offline p50/p95 per scene size, the exhaustive pairs' p50, and the ROS round trips (latest camera
+    frame; image in the request) with what ROS adds to the pipeline's own time in the node."""
+    rows = ["| objects | two-stage p50 | p95 | exhaustive p50 | filter speed-up | ROS p50, camera frame | adds | "
+            "ROS p50, image in request | adds |", "|---|---|---|---|---|---|---|---|---|"]
+    for n in sorted(int(k) for k in lat["offline"]):
+        o, ros = lat["offline"][str(n)], lat.get("ros", {}).get(str(n))
+        cells = ["- | -", "- | -"]
+        if ros:
+            if "frame_p50" in ros:
+                cells[0] = f"{ros['frame_p50']:.1f} ms | {ros['frame_p50'] - ros['frame_server_p50']:+.1f} ms"
+            cells[1] = f"{ros['p50']:.1f} ms | {ros['p50'] - ros.get('server_p50', o['ingress']['p50']):+.1f} ms"
+        rows.append(f"| {n} | {o['ingress']['p50']:.1f} ms | {o['ingress']['p95']:.1f} ms | "
+                    f"{o['exhaustive']['p50']:.1f} ms | {o['speedup_p50']:.1f}x | {cells[0]} | {cells[1]} |")
+    return rows
 
 
 def cost_split_table(offline: Dict[str, Dict]) -> list:
