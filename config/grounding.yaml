@@ -12,7 +12,7 @@ proposals:                            # automatic proposals (when no boxes are g
   plane_distance_m: 0.012             # RANSAC inlier distance to the table plane (m)
   plane_iterations: 200               # RANSAC iterations for the table plane
   min_height_m: 0.004                 # points at least this high above the plane belong to objects (m)
-  edge_m: 0.03                        # depth steps larger than this between neighbouring pixels separate objects (m)
+  edge_m: 0.02                        # depth steps larger than this between neighbouring pixels separate objects (m); dev set seed 3 (testA/B-like, 60 scenes), auto proposals: 0.03 / 0.025 / 0.02 -> 81.4 / 82.5 / 83.0 % (given boxes 84.9), touching cups and jars no longer merge
   max_height_m: 0.5                   # ... and at most this high (m)
   min_pixels: 150                     # connected regions with fewer pixels are dropped
   merge_m: 0.060                      # regions whose centres are closer than this on the table plane are one object (m)
