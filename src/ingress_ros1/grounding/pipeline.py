@@ -172,8 +172,8 @@ class Grounder:
         prior = self._context_prior(feats, whole, expr)
         ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
-        # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus (weighted) the S-LSTM's log p(E | R),
-        # weighted more where the expression has no landmark phrase: then only the referent's own words are there
+        # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
+        # stage (E' = the referent's own phrase where E has a landmark), weighted by whether E has a landmark phrase
         w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
         pair_prior = None if prior is None else prior[torch.from_numpy(np.array(ctxs))]  # -1 (the image) is the last
         cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr, pair_prior).numpy() + w * self_cel[np.array(refs)]
