@@ -19,8 +19,8 @@ proposals:                            # automatic proposals (when no boxes are g
   max_depth_m: 2.5                    # ignore depth readings beyond this (m)
   rgb_colour_distance: 38.0           # RGB-only: Lab distance from the table/background colour that counts as object
   rgb_border_px: 8                    # RGB-only: image border used to estimate the background colour
-referent_phrase:                      # the referent's own words of an expression with a landmark phrase (grounding/referent_phrase.py)
-  use: landmark                       # landmark: the S-LSTM CEL and METEOR of both stages score only them ("the red cup" of "the red cup left of the bowl"); none: the whole expression (the paper). Val 1200: all 76.2 -> 85.0 %, relational 65.1 -> 81.0, self 90.1 either way
+referent_phrase:                      # the referent's own words of a relational expression (grounding/referent_phrase.py)
+  use: landmark                       # landmark: the S-LSTM CEL and METEOR of both stages score only them ("the red cup" of "the red cup left of the bowl", "the jar" of "the second jar from the right") for expressions with a landmark phrase or a relation word right after "the"; none: the whole expression (the paper). Val 1200: all 76.2 -> 85.0 % (landmark phrases), 86.3 -> 87.2 (leading relation words too)
   stop_words: [to, on, in, at, of, from, near, nearest, nearer, closest, closer, farthest, furthest, farther, further, most, left, right, next, adjacent, beside, behind, between, by, that, which, who, positioned, set, placed, standing, stands, sitting, lying, counting, neighbouring, alongside, beyond, than, first, second, third, fourth, last, central, middle]  # a word that ends the referent's phrase
   min_words: 2                        # shorter heads ("the" of "the closest of the two cups") leave the whole expression
 self_stage:

@@ -236,8 +236,13 @@ def test_referent_phrase_is_the_words_before_the_relation():
     assert referent_phrase.head("the toy bear that is to the right of the tumbler", stops) == "the toy bear"
     assert referent_phrase.head("the water bottle with the polar label next to the bowl", stops) == \
         "the water bottle with the polar label"
-    for whole in ("the closest of the two cups", "counting from the right, the third ball", "the red cup"):
-        assert referent_phrase.head(whole, stops) == whole  # no head of "the" + a word: the whole expression
+    assert referent_phrase.head("the second jar from the right", stops) == "the jar"  # leading relation words go
+    assert referent_phrase.head("the closest of the two paper cups", stops) == "the paper cup"  # after a count: singular
+    assert referent_phrase.head("the middle one of the five boxes", stops) == "the box"
+    for whole in ("counting from the right, the third ball", "the red cup", "the closest of the two"):
+        assert referent_phrase.head(whole, stops) == whole  # no "the" first, no relation, or no words left
+    assert referent_phrase.leads_with_relation("the farthest apple", stops)
+    assert not referent_phrase.leads_with_relation("the red cup left of the bowl", stops)
 
 
 def test_both_stages_score_the_referent_phrase_of_a_landmark_expression(grounder, scene):

@@ -137,7 +137,8 @@ class Grounder:
         """What the S-LSTM scores in both stages: for an expression with a landmark phrase the referent's own words
         ("the red cup" of "the red cup left of the bowl"; config referent_phrase), else the whole expression."""
         rp = self.cfg["referent_phrase"]
-        if rp["use"] != "landmark" or not landmark_phrases(expr, self.rlstm.landmark_markers):
+        if rp["use"] != "landmark" or not (landmark_phrases(expr, self.rlstm.landmark_markers) or
+                                           referent_phrase.leads_with_relation(expr, rp["stop_words"])):
             return expr
         return referent_phrase.head(expr, rp["stop_words"], int(rp["min_words"]))
 
