@@ -21,7 +21,7 @@ proposals:                            # automatic proposals (when no boxes are g
   rgb_border_px: 8                    # RGB-only: image border used to estimate the background colour
 referent_phrase:                      # the referent's own words of a relational expression (grounding/referent_phrase.py)
   use: landmark                       # landmark: the S-LSTM CEL and METEOR of both stages score only them ("the red cup" of "the red cup left of the bowl", "the jar" of "the second jar from the right") for expressions with a landmark phrase or a relation word right after "the"; none: the whole expression (the paper). Val 1200: all 76.2 -> 85.0 % (landmark phrases), 86.3 -> 87.2 (leading relation words too)
-  stop_words: [to, on, in, at, of, from, near, nearest, nearer, closest, closer, farthest, furthest, farther, further, most, left, right, next, adjacent, beside, behind, between, by, that, which, who, positioned, set, placed, standing, stands, sitting, lying, counting, neighbouring, alongside, beyond, than, first, second, third, fourth, last, central, middle]  # a word that ends the referent's phrase
+  stop_words: [to, "on", in, at, of, from, near, nearest, nearer, closest, closer, farthest, furthest, farther, further, most, left, right, next, adjacent, beside, behind, between, by, that, which, who, positioned, set, placed, standing, stands, sitting, lying, counting, neighbouring, alongside, beyond, than, first, second, third, fourth, last, central, middle]  # a word that ends the referent's phrase
   min_words: 2                        # shorter heads ("the" of "the closest of the two cups") leave the whole expression
 self_stage:
   cel_scale: 1.0                      # CEL is divided by this before clustering (nats per word)

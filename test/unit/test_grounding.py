@@ -265,3 +265,25 @@ def test_both_stages_score_the_referent_phrase_of_a_landmark_expression(grounder
         assert np.allclose(grounder.ground(request(scene, expr)).cel, s_cel(expr), atol=1e-5)
     finally:
         rp["use"] = "landmark"
+
+
+def test_word_lists_in_config_are_words():
+    """YAML reads a bare on / off / yes / no as a boolean: a word list with one silently loses that word (the
+    referent phrase's stop words lost "on" this way)."""
+    import glob
+    import yaml
+
+    def lists(x):
+        if isinstance(x, dict):
+            for v in x.values():
+                yield from lists(v)
+        elif isinstance(x, list):
+            yield x
+            for v in x:
+                yield from lists(v)
+    paths = glob.glob(str(config.CONFIG_DIR / "*.yaml"))
+    assert len(paths) >= 5
+    for path in paths:
+        for items in lists(yaml.safe_load(open(path))):
+            assert not any(isinstance(v, bool) for v in items), (path, items)
+    assert "on" in config.load("grounding")["referent_phrase"]["stop_words"]
