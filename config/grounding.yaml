@@ -23,6 +23,7 @@ referent_phrase:                      # the referent's own words of a relational
   use: landmark                       # landmark: the S-LSTM CEL and METEOR of both stages score only them ("the red cup" of "the red cup left of the bowl", "the jar" of "the second jar from the right") for expressions with a landmark phrase or a relation word right after "the"; none: the whole expression (the paper). Val 1200: all 76.2 -> 85.0 % (landmark phrases), 86.3 -> 87.2 (leading relation words too)
   stop_words: [to, "on", in, at, of, from, near, nearest, nearer, closest, closer, farthest, furthest, farther, further, most, left, right, next, adjacent, beside, behind, between, by, that, which, who, positioned, set, placed, standing, stands, sitting, lying, counting, neighbouring, alongside, beyond, than, first, second, third, fourth, last, central, middle]  # a word that ends the referent's phrase
   min_words: 2                        # shorter heads ("the" of "the closest of the two cups") leave the whole expression
+  position_words: [leftmost, rightmost, frontmost, backmost, front, back, rearmost, foremost, far, end, side, edge, corner]  # with stop_words: an expression with none of these is plain self-referential (relational_stage.self_weight_plain)
 self_stage:
   cel_scale: 1.0                      # CEL is divided by this before clustering (nats per word)
   meteor_weight: 1.0                  # METEOR's weight against CEL in clustering and ranking
@@ -34,6 +35,7 @@ relational_stage:
                                       # R-LSTM R' is the description pool, so landmarks lie outside it (val 600: 63.2 vs 62.5 %)
   self_weight: 2.0                    # the referent's S-LSTM CEL (of its own phrase, referent_phrase) is added to each pair's R-LSTM CEL with this weight (expressions with a landmark phrase). Val 1200 with the head phrase: 1 / 2 / 3 / 5 -> 79.2 / 79.8 / 79.8 / 79.2 % (first stage on the whole expression)
   self_weight_no_landmark: 2.0        # ... without a landmark phrase ("the red jar", "the leftmost cup"; landmark_prior.py). Full val: all / relational / self 67.4 / 53.0 / 85.6 % at 1, 70.0 / 53.7 / 90.6 at 2 (both weights 2: 69.6 / 53.0 / 90.6)
+  self_weight_plain: 25.0             # ... for plain self-referential expressions ("the small red cup"; no relation or position word, referent_phrase): the S-LSTM decides, the R-LSTM only breaks near-ties. Val 1200 self 89.7 / 90.7 / 91.6 / 92.0 % at 2 / 5 / 10 / 25, dev set seed 3 self 88.7 -> 92.4 %, its questions 1.26 -> 1.18
   cel_scale: 1.0                      # as self_stage
   meteor_weight: 1.0                  # as self_stage
   min_cluster_gap: 0.35               # as self_stage

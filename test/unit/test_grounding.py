@@ -180,30 +180,33 @@ def test_questions_prefer_informative_captions():
     assert (q, idx, kind) == ("Do you mean the cup left of 3?", 3, "relational")
 
 
-def test_s_lstm_weight_without_a_landmark(grounder, scene):
-    """relational_stage.self_weight_no_landmark weighs the S-LSTM only for expressions without a landmark phrase:
-    made huge, it orders a self-referential expression's R' by S-LSTM CEL (for some of these expressions the R-LSTM
-    alone prefers another object) and leaves a landmark expression alone."""
+@pytest.mark.parametrize("key, texts", [
+    ("self_weight_no_landmark", ("the leftmost object", "the one on the table", "the rightmost thing",
+                                 "the thing at the front", "the small thing on the left", "the object at the far end")),
+    ("self_weight_plain", ("the thing", "the object", "the item", "the small thing", "the big object", "the toy"))])
+def test_s_lstm_weight_of_each_kind_of_expression(grounder, scene, key, texts):
+    """relational_stage.self_weight_no_landmark weighs the S-LSTM for expressions with a relation but no landmark
+    phrase, self_weight_plain for plain self-referential ones: made huge, each orders its expressions' R' by S-LSTM CEL
+    (for some the R-LSTM alone prefers another object) and leaves a landmark expression alone."""
     rc = grounder.cfg["relational_stage"]
-    keep = rc["self_weight_no_landmark"]
+    keep = rc[key]
     _, _, truth, _ = scene
-    plains = ("the thing", "the object", "the item", "the one on the table", "the small thing", "the big object")
     landmark = f"the object left of the {truth[0].category}"
     try:
         before = grounder.ground(request(scene, landmark)).candidate_idxs
-        rc["self_weight_no_landmark"] = 0.0
-        r_lstm_only = [grounder.ground(request(scene, p)).referred_idx for p in plains]
-        rc["self_weight_no_landmark"] = 1000.0
+        rc[key] = 0.0
+        r_lstm_only = [grounder.ground(request(scene, t)).referred_idx for t in texts]
+        rc[key] = 1000.0
         changed = 0
-        for p, alone in zip(plains, r_lstm_only):
-            r = grounder.ground(request(scene, p))
+        for t, alone in zip(texts, r_lstm_only):
+            r = grounder.ground(request(scene, t))
             best_s_lstm = min(r.relevant_idxs, key=lambda i: r.cel[i])
-            assert r.referred_idx == best_s_lstm, p
+            assert r.referred_idx == best_s_lstm, t
             changed += best_s_lstm != alone
         assert changed >= 1  # the weight decided at least one of them
         assert grounder.ground(request(scene, landmark)).candidate_idxs == before
     finally:
-        rc["self_weight_no_landmark"] = keep
+        rc[key] = keep
 
 
 def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scene):
@@ -242,6 +245,10 @@ def test_referent_phrase_is_the_words_before_the_relation():
     for whole in ("counting from the right, the third ball", "the red cup", "the closest of the two"):
         assert referent_phrase.head(whole, stops) == whole  # no "the" first, no relation, or no words left
     assert referent_phrase.leads_with_relation("the farthest apple", stops)
+    words = stops + config.load("grounding")["referent_phrase"]["position_words"]
+    assert referent_phrase.names_a_relation("the leftmost cup", words)
+    assert referent_phrase.names_a_relation("the cup that is red", words)
+    assert not referent_phrase.names_a_relation("the small red plastic cup", words)
     assert not referent_phrase.leads_with_relation("the red cup left of the bowl", stops)
 
 

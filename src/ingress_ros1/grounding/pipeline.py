@@ -175,7 +175,11 @@ class Grounder:
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
         # stage (E' = the referent's own phrase where E has a landmark), weighted by whether E has a landmark phrase
-        w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
+        rp = self.cfg["referent_phrase"]
+        if not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"]):
+            w = rc["self_weight_plain"]  # "the small red cup": nothing for the R-LSTM to add but noise
+        else:
+            w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
         pair_prior = None if prior is None else prior[torch.from_numpy(np.array(ctxs))]  # -1 (the image) is the last
         cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr, pair_prior).numpy() + w * self_cel[np.array(refs)]
         caps = self.rlstm.captions(cond)

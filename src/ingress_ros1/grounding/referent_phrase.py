@@ -20,6 +20,12 @@ def leads_with_relation(expression: str, stop_words: Sequence[str]) -> bool:
     return len(toks) > 2 and toks[0] == "the" and toks[1] in set(stop_words)
 
 
+def names_a_relation(expression: str, relation_words: Sequence[str]) -> bool:
+    """True when the expression has a word of relation or position ("left", "nearest", "that", "leftmost"); False for
+    a plain self-referential one ("the small red cup")."""
+    return bool(set(tokenize(expression)) & set(relation_words))
+
+
 def head(expression: str, stop_words: Sequence[str], min_words: int = 2) -> str:
     """The referent's own words: "the" and the words up to the next stop word (a word that starts a relation:
     "left", "nearest", "that", "on"), after any relation words that lead ("the second jar from the right" ->
