@@ -134,8 +134,9 @@ class Grounder:
                                expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t)
 
     def _own_phrase(self, expr: str) -> str:
-        """What the S-LSTM scores in both stages: for an expression with a landmark phrase the referent's own words
-        ("the red cup" of "the red cup left of the bowl"; config referent_phrase), else the whole expression."""
+        """What the S-LSTM scores in both stages: for an expression with a landmark phrase or a leading relation word
+        the referent's own words ("the red cup" of "the red cup left of the bowl", "the jar" of "the second jar from
+        the right"; config referent_phrase), else the whole expression."""
         rp = self.cfg["referent_phrase"]
         if rp["use"] != "landmark" or not (landmark_phrases(expr, self.rlstm.landmark_markers) or
                                            referent_phrase.leads_with_relation(expr, rp["stop_words"])):
