@@ -100,12 +100,11 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     if p20 is not None:
         row("offline p50 at 20 objects", "<= 20 ms", f"{p20:.1f} ms", p20 <= 20)
     if "ros" in lat and "20" in lat["ros"]:
-        r20 = lat["ros"]["20"]
-        if "frame_p50" in r20:
-            add = r20["frame_p50"] - r20["frame_server_p50"]
-            row("ROS round trip adds (latest camera frame, as the stack calls it)", "<= 5 ms", f"{add:+.1f} ms", add <= 5)
-        add = r20["p50"] - r20.get("server_p50", p20)
-        row("ROS round trip adds (image and depth in the request)", "<= 5 ms", f"{add:+.1f} ms", add <= 5)
+        frame_add, request_add = ros_adds(lat["ros"]["20"], p20)
+        if frame_add is not None:
+            row("ROS round trip adds (latest camera frame, as the stack calls it)", "<= 5 ms", f"{frame_add:+.1f} ms",
+                frame_add <= 5)
+        row("ROS round trip adds (image and depth in the request)", "<= 5 ms", f"{request_add:+.1f} ms", request_add <= 5)
     L += ["", "### Disambiguation (simulated user)", "",
           f"{dis['trials']} trials on scenes with 2-7 look-alikes (mean {dis['mean_lookalikes']:.1f}); the command names "
           f"only the category. Corrections in {100 * dis['correction_share']:.0f} % of the user's 'no' answers.", "",
@@ -129,6 +128,13 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     return "\n".join(L)
 
 
+def ros_adds(ros: Dict, offline_p50: float):
+    """What ROS adds to the pipeline's time in the node: (latest camera frame or None for runs without those calls,
+    image in the request); runs without the node's own time fall back on the offline p50."""
+    frame = ros["frame_p50"] - ros["frame_server_p50"] if "frame_p50" in ros else None
+    return frame, ros["p50"] - ros.get("server_p50", offline_p50)
+
+
 def latency_table(lat: Dict) -> list:
     """Markdown rows: offline p50/p95 per scene size, the exhaustive pairs' p50, and the ROS round trips (latest camera
     frame; image in the request) with what ROS adds to the pipeline's own time in the node."""
@@ -138,9 +144,10 @@ def latency_table(lat: Dict) -> list:
         o, ros = lat["offline"][str(n)], lat.get("ros", {}).get(str(n))
         cells = ["- | -", "- | -"]
         if ros:
-            if "frame_p50" in ros:
-                cells[0] = f"{ros['frame_p50']:.1f} ms | {ros['frame_p50'] - ros['frame_server_p50']:+.1f} ms"
-            cells[1] = f"{ros['p50']:.1f} ms | {ros['p50'] - ros.get('server_p50', o['ingress']['p50']):+.1f} ms"
+            frame_add, request_add = ros_adds(ros, o["ingress"]["p50"])
+            if frame_add is not None:
+                cells[0] = f"{ros['frame_p50']:.1f} ms | {frame_add:+.1f} ms"
+            cells[1] = f"{ros['p50']:.1f} ms | {request_add:+.1f} ms"
         rows.append(f"| {n} | {o['ingress']['p50']:.1f} ms | {o['ingress']['p95']:.1f} ms | "
                     f"{o['exhaustive']['p50']:.1f} ms | {o['speedup_p50']:.1f}x | {cells[0]} | {cells[1]} |")
     return rows

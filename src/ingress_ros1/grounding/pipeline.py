@@ -175,7 +175,8 @@ class Grounder:
         ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
         refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
-        # stage (E' = the referent's own phrase where E has a landmark), weighted by whether E has a landmark phrase
+        # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
+        # landmark phrase, or with a relation but no landmark
         rp = self.cfg["referent_phrase"]
         if not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"]):
             w = rc["self_weight_plain"]  # "the small red cup": nothing for the R-LSTM to add but noise
