@@ -1,4 +1,4 @@
-"""MICO kinematics: the DH model (FACTS section 4), and FK/IK on the URDF in a private pybullet client.
+"""MICO kinematics: Kinova's published m1n6s200 DH table, and FK/IK on the URDF in a private pybullet client.
 
 IK iterates pybullet's solver (one call is 1-2 cm off) and checks joints 2 and 3 against their limits itself.
 """

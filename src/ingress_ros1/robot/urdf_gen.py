@@ -1,4 +1,4 @@
-"""Writes urdf/mico.urdf from the MICO kinematic table (FACTS section 4): plain cylinders, limits, masses, 2-finger hand.
+"""Writes urdf/mico.urdf from Kinova's published m1n6s200 joint table: plain cylinders, limits, masses, 2-finger hand.
 
 Run `python -m ingress_ros1.robot.urdf_gen urdf/mico.urdf`; a unit test checks the committed file matches this output.
 """
