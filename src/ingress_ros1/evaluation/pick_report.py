@@ -1,4 +1,4 @@
-"""The MICO part of docs/BENCHMARKS.md, generated from `ingress bench-pick --json` (goals of the MICO issue)."""
+"""The MICO part of docs/BENCHMARKS.md, generated from `ingress bench-pick --json` with its goal table."""
 from __future__ import annotations
 
 import collections
