@@ -32,7 +32,7 @@ rlstm:
   negatives: 3               # negative referents per expression: the rest of the description pool first, then others
   landmark_prior: 1.0        # > 0: a pair's loss adds this x the S-LSTM's loss of the expression's landmark phrase on its
                              # context ("the bowl" of "... closest to the bowl"), in training and grounding. With the two
-                             # below, val pair figure 78.1 -> 83.0 % (docs/RLSTM_EXPERIMENTS.md); 0 = off
+                             # below, val pair figure 78.1 -> 83.0 % (docs/experiments/rlstm.md); 0 = off
   landmark_markers: [left of, right of, front of, back of, side of, vicinity of, to, from, than, near, nearest, beside,
                      by, behind, beyond, between, and, alongside, neighbouring]  # a landmark phrase is "the ..." after one
   landmark_max_loss: 2.9     # a landmark phrase that no region explains below this mean loss gets no prior (0 = no bound);

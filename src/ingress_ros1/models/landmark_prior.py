@@ -2,7 +2,7 @@
 from the context region ("the bowl" of "the cup closest to the bowl").
 
 Without it the R-LSTM's latent context is whichever region happens to fit best, rarely the landmark, and a wrong
-referent finds a context it is "closest to" (docs/RLSTM_EXPERIMENTS.md). The S-LSTM names categories and colours
+referent finds a context it is "closest to" (docs/experiments/rlstm.md). The S-LSTM names categories and colours
 reliably, so its loss of the landmark phrase on each context says which regions the landmark words fit. A landmark
 phrase is the rest of the expression from a "the" that follows a relation marker ("left of", "closest to", "behind";
 config/training.yaml rlstm.landmark_markers); expressions without one ("the red cup", "the leftmost mug") get no
