@@ -10,6 +10,8 @@ train_styles: {testA: 0.4, testB: 0.4, free: 0.2}   # mix of scene styles in tra
 style_attempts: 30              # re-draws of a scene until it has its style's property
 self_per_object: 2              # self-referential expressions written per target (at most; distinct strings)
 relational_per_object: 2        # relational expressions written per target (at most; distinct strings)
+ambiguous_per_scene: 3          # expressions that fit several objects (kind ambiguous), at most, per scene
+ambiguous_splits: [val, testA, testB]  # splits that get them (training never does)
 target_min_pixels: 250          # an object seen by fewer pixels is never a target or a landmark
 colour_weight: 3.0              # self descriptions naming the colour are this much likelier (the S-LSTM must learn colour)
 generic_weight: 0.3             # descriptions without the category ("the red one", "the blue toy") are this much rarer

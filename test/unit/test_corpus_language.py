@@ -66,3 +66,18 @@ def test_generation_is_deterministic():
     a = [e.text for e in expressions_for_scene(objs, g, np.random.default_rng(0))]
     b = [e.text for e in expressions_for_scene(objs, g, np.random.default_rng(0))]
     assert a == b and a
+
+
+def test_ambiguous_expressions_fit_every_listed_object(corpus):
+    """Each fits several clearly visible objects, exactly those its description matches, and never claims one."""
+    from ingress_ros1.corpus.attributes import candidates
+    from ingress_ros1.corpus.generate import ambiguous_for_scene
+    g, scenes = corpus
+    n = 0
+    for k, (_, objs, _) in enumerate(scenes):
+        for e in ambiguous_for_scene(objs, g, np.random.default_rng(k), 3, [o.index for o in objs]):
+            assert e.kind == "ambiguous" and len(e.fits) >= 2 and e.target in e.fits
+            assert e.fits == tuple(o.index for o in candidates(e.meaning.target, objs)), e.text
+            assert not e.text.startswith("the only"), e.text
+            n += 1
+    assert n >= 100

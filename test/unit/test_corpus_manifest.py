@@ -61,3 +61,35 @@ def test_missing_field_duplicate_id_bad_json_and_missing_files(tmp_path):
     assert len(manifest.read(str(p))) == 1
     with pytest.raises(ManifestError, match="does not exist"):
         manifest.read(str(p), check_files=True)
+
+
+def test_fits_round_trip_and_old_manifests(tmp_path):
+    """Plain items fit their target alone; ambiguous ones list every box; a line written before `fits` existed loads."""
+    p = tmp_path / "m.jsonl"
+    old = _rec()  # no fits field, as every manifest written before it
+    amb = _rec(id="b", kind="ambiguous", target=0, fits=[0, 1], expression="the mug")
+    p.write_text(json.dumps(old) + "\n" + json.dumps(amb) + "\n")
+    a, b = manifest.read(str(p))
+    assert a.fits == [1] and b.fits == [0, 1] and b.kind == "ambiguous"
+    assert Record(**_rec()).to_dict()["fits"] == [1]
+    q = tmp_path / "n.jsonl"
+    manifest.write(str(q), [a, b])
+    assert manifest.read(str(q)) == [a, b]
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"kind": "ambiguous", "target": 0, "fits": [0]}, "at least two"),
+    ({"kind": "ambiguous", "target": 1, "fits": [0, 2]}, "out of range"),
+    ({"kind": "ambiguous", "target": 1, "fits": [0, 0]}, "does not contain the target|repeats"),
+    ({"kind": "ambiguous", "target": 1, "fits": [0]}, "does not contain the target"),
+    ({"kind": "ambiguous"}, "missing field.*fits"),
+    ({"kind": "self", "fits": [0, 1]}, "unless kind is ambiguous"),
+    ({"fits": "0"}, "non-empty list"),
+    ({"fits": [True]}, "non-empty list"),
+])
+def test_bad_fits_is_one_line_with_file_and_line(tmp_path, change, message):
+    p = tmp_path / "m.jsonl"
+    p.write_text(json.dumps(_rec()) + "\n" + json.dumps(_rec(id="b", **change)) + "\n")
+    with pytest.raises(ManifestError, match=message) as e:
+        manifest.read(str(p))
+    assert str(e.value).startswith(f"{p}:2:") and "\n" not in str(e.value)

@@ -17,7 +17,7 @@ from tqdm import tqdm
 from . import manifest
 from .attributes import candidates
 from .facts import facts_from_truth
-from .generate import GenCfg, expressions_for_scene
+from .generate import GenCfg, ambiguous_for_scene, expressions_for_scene
 from .scenes import scene_for, split_of
 
 
@@ -83,11 +83,17 @@ def _render_scene(world, job: Job, index: int) -> SceneResult:
     (d / "objects.json").write_text(json.dumps(objects, indent=1))
     objs = facts_from_truth(truth, frame.R, frame.t)
     rng = np.random.default_rng([job.seed, index, 7])
-    exprs = [e for e in expressions_for_scene(objs, GenCfg.from_dict(cc), rng) if e.target in box_of]
+    gen = GenCfg.from_dict(cc)
+    exprs = [e for e in expressions_for_scene(objs, gen, rng) if e.target in box_of]
+    if split in cc["ambiguous_splits"]:  # drawn after the others, from a stream of their own: those stay as they were
+        exprs += ambiguous_for_scene(objs, gen, np.random.default_rng([job.seed, index, 11]),
+                                     int(cc["ambiguous_per_scene"]), list(box_of))
     K = frame.K
     cam = {"fx": K.fx, "fy": K.fy, "cx": K.cx, "cy": K.cy}
     records = [manifest.Record(f"{index:06d}_{e.target}_{k}", f"{rel_dir}/rgb.png", f"{rel_dir}/depth.npy" if job.depth else None,
-                               cam, boxes, box_of[e.target], e.text, split, e.kind) for k, e in enumerate(exprs)]
+                               cam, boxes, box_of[e.target], e.text, split, e.kind,
+                               sorted(box_of[i] for i in e.fits) if e.fits else [box_of[e.target]])
+               for k, e in enumerate(exprs)]
     notes = expression_notes([r.id for r in records], exprs, objs, box_of)
     (d / "expressions.json").write_text(json.dumps(notes, indent=1))
     return SceneResult(index, split, records, [e.template for e in exprs])

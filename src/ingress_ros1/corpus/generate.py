@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -37,6 +37,7 @@ class Expression:
     kind: str  # self | relational
     template: str
     meaning: Meaning
+    fits: Tuple[int, ...] = ()  # kind ambiguous: every object (scene index) the expression fits, the target among them
 
 
 def landmark_desc(obj: ObjFact, objs: Sequence[ObjFact], rng: np.random.Generator) -> Optional[Desc]:
@@ -116,3 +117,29 @@ def _add(out: List[Expression], seen: set, t: ObjFact, m: Meaning, rng: np.rando
             seen.add(text)
             out.append(Expression(t.index, text, m.kind, tid, m))
             return
+
+
+def ambiguous_for_scene(objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.Generator, per_scene: int,
+                        visible: Sequence[int]) -> List[Expression]:
+    """Up to `per_scene` expressions that fit several objects ("the cup" among three cups, "the red cup" among two red
+    ones), each with a target drawn among them. Every object it fits must be a clearly visible one of `visible`
+    (objects with a box), so that the fit set is exactly what a person sees."""
+    mp, ok = cfg.target_min_pixels, set(visible)
+    found: Dict[Desc, Tuple[int, ...]] = {}
+    for t in objs:
+        for d in true_descs(t, objs):
+            fit = candidates(d, objs)
+            if d.size is None and d not in found and len(fit) >= 2 and all(o.index in ok and o.pixels >= mp for o in fit):
+                found[d] = tuple(o.index for o in fit)
+    descs = list(found)
+    if not descs:
+        return []
+    w = np.array([(cfg.colour_weight if d.colour else 1.0) * (1.0 if is_specific(d) else cfg.generic_weight) for d in descs])
+    picks = rng.choice(len(descs), size=min(per_scene, len(descs)), replace=False, p=w / w.sum())
+    out: List[Expression] = []
+    for i in picks:
+        d, fit = descs[i], found[descs[i]]
+        target = int(fit[rng.integers(len(fit))])
+        text, tid = render(Meaning(d), rng, len(fit), sum(o.category == objs[target].category for o in objs), unique=False)
+        out.append(Expression(target, text, "ambiguous", tid, Meaning(d), fit))
+    return out

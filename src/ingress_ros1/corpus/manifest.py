@@ -2,14 +2,16 @@
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 from ..errors import InputError
 
 SPLITS = ("train", "val", "testA", "testB")
-KINDS = ("self", "relational")
+KINDS = ("self", "relational", "ambiguous")
+FIELDS = ("id", "image", "depth", "camera", "boxes", "target", "expression", "split")  # required
+OPTIONAL = ("kind", "fits")
 
 
 class ManifestError(InputError):
@@ -27,7 +29,12 @@ class Record:
     target: int  # index into boxes
     expression: str
     split: str  # train | val | testA | testB
-    kind: Optional[str] = None  # self | relational (optional)
+    kind: Optional[str] = None  # self | relational | ambiguous (optional)
+    fits: List[int] = field(default_factory=list)  # every box the expression fits; [target] unless ambiguous
+
+    def __post_init__(self) -> None:
+        if not self.fits:
+            self.fits = [self.target]
 
     def to_dict(self) -> Dict[str, Any]:
         d = asdict(self)
@@ -40,10 +47,10 @@ def validate(d: Dict[str, Any]) -> Record:
     """A Record from one parsed JSON object, or ManifestError saying which field is wrong."""
     if not isinstance(d, dict):
         raise ManifestError("a line is not a JSON object")
-    missing = [k for k in ("id", "image", "depth", "camera", "boxes", "target", "expression", "split") if k not in d]
+    missing = [k for k in FIELDS if k not in d]
     if missing:
         raise ManifestError(f"missing field(s): {', '.join(missing)}")
-    extra = set(d) - {"id", "image", "depth", "camera", "boxes", "target", "expression", "split", "kind"}
+    extra = set(d) - set(FIELDS) - set(OPTIONAL)
     if extra:
         raise ManifestError(f"unknown field(s): {', '.join(sorted(extra))}")
     if not isinstance(d["id"], str) or not d["id"]:
@@ -76,7 +83,30 @@ def validate(d: Dict[str, Any]) -> Record:
     kind = d.get("kind")
     if kind is not None and kind not in KINDS:
         raise ManifestError(f"kind must be one of {', '.join(KINDS)}, got {kind!r}")
-    return Record(d["id"], d["image"], d["depth"], cam, [list(b) for b in boxes], t, d["expression"], d["split"], kind)
+    if kind == "ambiguous" and "fits" not in d:
+        raise ManifestError("missing field(s): fits (every ambiguous expression lists the boxes it fits)")
+    fits = _fits(d.get("fits", [t]), t, len(boxes), kind)
+    return Record(d["id"], d["image"], d["depth"], cam, [list(b) for b in boxes], t, d["expression"], d["split"], kind,
+                  fits)
+
+
+def _fits(fits: Any, target: int, n_boxes: int, kind: Optional[str]) -> List[int]:
+    """The checked `fits` list: distinct box indices holding the target; several only for kind ambiguous (manifests
+    written before the field existed have none: [target])."""
+    if not isinstance(fits, list) or not fits or not all(isinstance(i, int) and not isinstance(i, bool) for i in fits):
+        raise ManifestError(f"fits must be a non-empty list of box indices, got {fits!r}")
+    bad = [i for i in fits if not 0 <= i < n_boxes]
+    if bad:
+        raise ManifestError(f"fits index {bad[0]} is out of range (0..{n_boxes - 1})")
+    if len(set(fits)) != len(fits):
+        raise ManifestError(f"fits {fits!r} repeats a box")
+    if target not in fits:
+        raise ManifestError(f"fits {fits!r} does not contain the target {target}")
+    if kind == "ambiguous" and len(fits) < 2:
+        raise ManifestError(f"an ambiguous expression must fit at least two boxes, fits is {fits!r}")
+    if kind != "ambiguous" and fits != [target]:
+        raise ManifestError(f"fits must be [target] ([{target}]) unless kind is ambiguous, got {fits!r}")
+    return list(fits)
 
 
 def _num(v: Any) -> bool:

@@ -56,6 +56,9 @@ def _pick(rng: np.random.Generator, seq: Sequence[str]) -> str:
     return seq[rng.integers(len(seq))]
 
 
+CLAIMS_ONE = ("self:only",)  # templates that say the description fits one object
+
+
 # ---- self-referential templates: (id, applicable(phrase), render(phrase)) -------------------------
 def _pred(p: Phrase) -> str:
     parts = [w for w in (p.size, p.colour) if w]
@@ -174,11 +177,12 @@ def relational_choices(relation: str, pool: int) -> List[Tuple[str, str]]:
     return out
 
 
-def render(meaning: Meaning, rng: np.random.Generator, pool: int = 1, kin: int = 0) -> Tuple[str, str]:
-    """(expression, template id); `pool` = objects fitting the target's description, `kin` = objects of its category."""
+def render(meaning: Meaning, rng: np.random.Generator, pool: int = 1, kin: int = 0, unique: bool = True) -> Tuple[str, str]:
+    """(expression, template id); `pool` = objects fitting the target's description, `kin` = objects of its category;
+    unique=False (an expression that fits several objects) leaves out wordings that claim one ("the only cup")."""
     p = Phrase(meaning.target, rng, kin)
     if meaning.relation is None:
-        usable = [(tid, f) for tid, ok, f in SELF if ok(p)]
+        usable = [(tid, f) for tid, ok, f in SELF if ok(p) and (unique or tid not in CLAIMS_ONE)]
         tid, f = usable[rng.integers(len(usable))]
         return _tidy(f(p)), tid
     tid, pattern = _pick_pair(rng, relational_choices(meaning.relation, pool))

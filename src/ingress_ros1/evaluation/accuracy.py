@@ -22,6 +22,7 @@ def evaluate(grounder, dataset: str, proposals: str = "given", method: str = "in
     if method not in METHOD_OF:
         raise InputError(f"unknown method '{method}' (use {', '.join(METHOD_OF)})")
     root, records = read_dataset(dataset)
+    records = [r for r in records if r.kind != "ambiguous"]  # fit several objects: no one right answer (interaction.py)
     if split:
         records = [r for r in records if r.split == split]
         if not records:

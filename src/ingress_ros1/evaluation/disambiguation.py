@@ -55,7 +55,7 @@ def trials(dataset: str, max_per_image: int = 2, seed: int = 0) -> List[Trial]:
         looks = [g for g in groups.values() if 2 <= len(g) <= 7]
         for g in looks[:max_per_image]:
             t = int(rng.choice(g))
-            known = [r.expression for r in recs if r.target == t]
+            known = [r.expression for r in recs if r.target == t and r.kind != "ambiguous"]
             if known:
                 out.append(Trial(image, t, f"the {NOUNS[truth[t]['category']][0][0]}", truth, known, recs[0]))
     return out
