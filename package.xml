@@ -14,6 +14,7 @@
   <depend>trajectory_msgs</depend>
   <depend>visualization_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
+  <exec_depend>control_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>tf2_ros</exec_depend>

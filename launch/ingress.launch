@@ -1,7 +1,7 @@
 <!-- The whole stack: simulated world + camera + MICO driver (sim:=true), robot_state_publisher, grounding_server,
      mico_executor, dialogue_manager, echo_bridge (echo:=true), RViz (rviz:=true).
      Real hardware: sim:=false and the iai_kinect2 driver publishing /kinect2/qhd/*; a real arm driver serving
-     arm_action (same layout as action/FollowJointTrajectory.action) and /joint_states. -->
+     arm_action (control_msgs/FollowJointTrajectory) and /joint_states. -->
 <launch>
   <arg name="sim" default="true"/>
   <arg name="seed" default="0"/>

@@ -54,12 +54,16 @@ else
   say "wordnet: present"
 fi
 
-src_hash=$(find CMakeLists.txt package.xml setup.py $(ls -d srv msg action nodes 2>/dev/null) -type f -print0 | sort -z | xargs -0 cat | sha256sum | cut -c1-16)
+src_hash=$(find CMakeLists.txt package.xml setup.py $(ls -d srv msg action nodes deps 2>/dev/null) -type f -print0 | sort -z | xargs -0 cat | sha256sum | cut -c1-16)
 if [ ! -f "$ws/.stamp-$src_hash" ]; then
   say "catkin: building the workspace in $ws"
   mkdir -p "$ws/src"
   ln -sfn "$root" "$ws/src/ingress_ros1"
-  (cd "$ws" && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=OFF >"$ws/build.log" 2>&1) \
+  # control_msgs (FollowJointTrajectory) built from deps/: Debian ships no control_msgs package
+  ln -sfn "$root/deps/control_msgs" "$ws/src/control_msgs"
+  # the package's generated messages are made again: one whose .action/.srv went away must not linger
+  rm -rf "$ws/devel/share/ingress_ros1/msg" "$ws/devel/lib/python3/dist-packages/ingress_ros1/msg"
+  (cd "$ws" && catkin_make --force-cmake -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=OFF >"$ws/build.log" 2>&1) \
     || { tail -30 "$ws/build.log"; say "catkin build failed (log: $ws/build.log)"; exit 1; }
   rm -f "$ws"/.stamp-*; touch "$ws/.stamp-$src_hash"
 else

@@ -1,7 +1,7 @@
 """mico_executor node: actionlib servers /mico/pick_up, /mico/put_it, /mico/point_at over the core Executor.
 
-The arm is reached only through /mico/follow_joint_trajectory and /joint_states (hardware-agnostic); camera poses
-come from tf2 (frame mico_base <- the depth image's frame). PutIt's placement check looks at the live depth stream
+The arm is reached only through /mico/follow_joint_trajectory (control_msgs/FollowJointTrajectory) and /joint_states
+(hardware-agnostic); camera poses come from tf2 (frame mico_base <- the depth image's frame). PutIt's placement check looks at the live depth stream
 (view_depth_topic, view_info_topic in config/mico.yaml).
 """
 from __future__ import annotations
@@ -34,7 +34,7 @@ class RosArm(ArmInterface):
     """The arm behind /mico/follow_joint_trajectory, with joint readings from /joint_states."""
 
     def __init__(self):
-        from ingress_ros1.msg import FollowJointTrajectoryAction
+        from control_msgs.msg import FollowJointTrajectoryAction
         self._q: dict = {}
         self._lock = threading.Lock()
         rospy.Subscriber("/joint_states", JointState, self._on_joints, queue_size=5)
@@ -69,7 +69,7 @@ class RosArm(ArmInterface):
             return np.array([self._q[n] for n in K.TIPS]) if all(n in self._q for n in K.TIPS) else None
 
     def execute(self, traj: Trajectory, cancelled) -> str:
-        from ingress_ros1.msg import FollowJointTrajectoryGoal
+        from control_msgs.msg import FollowJointTrajectoryGoal
         jt = JointTrajectory(joint_names=list(traj.names))
         for i, t in enumerate(traj.t):
             p = JointTrajectoryPoint(positions=traj.q[i].tolist(), time_from_start=rospy.Duration(float(t)))

@@ -1,4 +1,5 @@
-"""The simulated MICO driver hosted by the world node: /mico/follow_joint_trajectory, /joint_states, shared physics.
+"""The simulated MICO driver hosted by the world node: /mico/follow_joint_trajectory (control_msgs/
+FollowJointTrajectory, as a real driver serves it), /joint_states, shared physics.
 
 It plays the part a real Kinova driver plays: the executor only sees the trajectory action and the joint states.
 Physics runs in one thread at physics_hz (wall clock) under the world node's lock, one MicoSim.tick() per step.
@@ -23,7 +24,7 @@ class MicoSimDriver:
     """Loads the arm into `world` (a SimWorld) and steps it; every pybullet call happens under `lock`."""
 
     def __init__(self, world: Any, lock: threading.RLock, world_cfg: Dict[str, Any]):
-        from ingress_ros1.msg import FollowJointTrajectoryAction
+        from control_msgs.msg import FollowJointTrajectoryAction
         self.cfg = config.load("mico")
         self.world, self.lock = world, lock
         with lock:
@@ -76,7 +77,7 @@ class MicoSimDriver:
         return Trajectory(list(msg.joint_names), t, q, qd)
 
     def on_goal(self, goal) -> None:
-        from ingress_ros1.msg import FollowJointTrajectoryResult as R
+        from control_msgs.msg import FollowJointTrajectoryResult as R
         jt = goal.trajectory
         res = R()
         bad = [n for n in jt.joint_names if n not in self.sim.names]

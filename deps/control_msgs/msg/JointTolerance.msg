@@ -1,0 +1,5 @@
+# How far a joint may be from its set point (0: the server's default; -1: no limit).
+string name
+float64 position      # rad (revolute) or m (prismatic)
+float64 velocity      # rad/s or m/s
+float64 acceleration  # rad/s^2 or m/s^2
