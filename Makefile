@@ -23,7 +23,9 @@ models: setup
 # Grounding accuracy, disambiguation and latency (+ the arm's figures) into docs/BENCHMARKS.md.
 benchmarks: setup
 	./ingress benchmarks --out docs/BENCHMARKS.md
-	./ingress bench-pick --scenes 200 --json docs/figures/bench_pick.json --report docs/BENCHMARKS.md
+	./ingress bench-pick --scenes 200 --json docs/figures/bench_pick.json
+	./ingress bench-pick --scenes 200 --first-seed 9000 --json docs/figures/bench_pick_fresh.json
+	./ingress bench-pick --from-json docs/figures/bench_pick.json docs/figures/bench_pick_fresh.json --report docs/BENCHMARKS.md
 
 # The whole stack, interactive: talk to it with ./ingress chat (or say) in another terminal, or an Echo Dot.
 run: setup

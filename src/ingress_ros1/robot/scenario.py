@@ -42,20 +42,32 @@ class Scenario:
                  kin: Optional[Kinematics] = None):
         self.wcfg = world_cfg or config.load("world")
         self.cfg = cfg or config.load("mico")
-        self.world = SimWorld(self.wcfg)
-        self.sim = MicoSim(self.world, self.cfg, self.wcfg)
-        self.arm = SimArm(self.sim, self.world, self.cfg)
-        self.executor = Executor(self.arm, self.cfg, kin, view=self.view)
+        self.kin = kin
+        self.world: Optional[SimWorld] = None
+        self._build()
         self.T_base_world = base_from_world(self.wcfg)
         self.frame: Optional[Frame] = None
         self.truth: List[ObjectTruth] = []
+
+    def _build(self) -> None:
+        """A new physics client with the table and the arm, and an executor on it (the planning model is kept)."""
+        if self.world is not None:
+            self.world.close()
+        self.world = SimWorld(self.wcfg)
+        self.sim = MicoSim(self.world, self.cfg, self.wcfg)
+        self.arm = SimArm(self.sim, self.world, self.cfg)
+        self.executor = Executor(self.arm, self.cfg, self.kin, view=self.view)
+        self.kin = self.executor.kin
 
     def close(self) -> None:
         self.executor.kin.close()
         self.world.close()
 
-    def load(self, spec: SceneSpec) -> None:
-        """Arm at rest, objects loaded and settled, the camera view rendered."""
+    def load(self, spec: SceneSpec, fresh: bool = False) -> None:
+        """Arm at rest, objects loaded and settled, the camera view rendered. `fresh`: in a new physics client, so
+        that nothing of an earlier scene (solver warm starts, contact caches, body ids) can change this one."""
+        if fresh:
+            self._build()
         self.sim.reset(self.cfg["home_q"], self.cfg["finger_open"])
         self.executor.held = None
         self.executor.tip = float(self.cfg["tip_angle"])  # the reset put the finger tips back there
@@ -63,12 +75,12 @@ class Scenario:
         self.frame = self.world.render()
         self.truth = self.world.ground_truth(self.frame)
 
-    def load_seed(self, seed: int, n_objects: Optional[int] = None) -> SceneSpec:
+    def load_seed(self, seed: int, n_objects: Optional[int] = None, fresh: bool = False) -> SceneSpec:
         if n_objects is None:
             lo, hi = self.wcfg["default_objects"]
             n_objects = int(np.random.default_rng(seed).integers(lo, hi + 1))
         spec = sample_scene(seed, n_objects, self.wcfg)
-        self.load(spec)
+        self.load(spec, fresh)
         return spec
 
     def view(self) -> ImageTarget:
