@@ -16,7 +16,7 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
-from .grasp import (Grasp, GoalError, ObjectEstimate, tilted, candidates, estimate, finger_gap, held_offset,
+from .grasp import (Grasp, GoalError, ObjectEstimate, TooLarge, tilted, candidates, estimate, finger_gap, held_offset,
                     segment_with_surroundings)
 from .place_check import find_placed
 from .round_footprint import complete_round
@@ -93,6 +93,7 @@ class Result:
     target: Optional[np.ndarray] = None  # PutIt / PointAt: the resolved target (base frame)
     place_errors: List[float] = field(default_factory=list)  # PutIt's placement check: seen distance to the target per look (m)
     pushes: int = 0  # PutIt's placement check: pushes made to bring the object onto the target
+    refused: bool = False  # PickUp: the object is too large for the hand (TooLarge), so nothing was tried
 
 
 @dataclass
@@ -293,13 +294,15 @@ class Executor:
         and the pick tried once more with the hand opened wider (pick_retry_preshape_margin)."""
         t0 = time.perf_counter()
         feedback("planning")
+        est = None
         try:
             est = self.perceive(goal)
             if self.held is not None:
                 raise GoalError("the hand already holds an object: put it down first")
             g, approach, lift = self.plan_pick(est)
         except (GoalError, TR.PlanningError) as e:
-            return Result(False, str(e), planning_time=time.perf_counter() - t0)
+            return Result(False, str(e), estimate=est, planning_time=time.perf_counter() - t0,
+                          refused=isinstance(e, TooLarge))
         res = self._attempt(est, g, approach, lift, t0, feedback, cancelled)
         if res.success or not res.message.startswith(MISSED) or goal.image is None or self.view is None \
                 or not self.cfg["pick_retry"]:

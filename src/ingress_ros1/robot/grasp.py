@@ -17,6 +17,10 @@ class GoalError(InputError):
     """A goal the arm cannot act on (bad box, no depth, NaN point, out of reach); the message says why."""
 
 
+class TooLarge(GoalError):
+    """An object the two-finger hand cannot hold (wider than its opening and too flat for a rim): refused untried."""
+
+
 @dataclass
 class ObjectEstimate:
     """An object as seen from depth, in the robot base frame (z = 0 is the table top)."""
