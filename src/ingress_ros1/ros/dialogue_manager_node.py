@@ -176,4 +176,9 @@ def main() -> None:
     rospy.init_node("dialogue_manager")
     logging.getLogger("ingress.dialogue").addHandler(_RosLogHandler())
     logging.getLogger("ingress.dialogue").setLevel(logging.INFO)
-    DialogueNode().spin()
+    try:
+        node = DialogueNode()
+    except InputError as e:  # a bad parameter (e.g. a boolean that is not true or false)
+        rospy.logfatal("dialogue_manager: %s", e)
+        raise SystemExit(2)
+    node.spin()
