@@ -68,6 +68,10 @@ place_check_grasps: [rim]             # PutIt: objects held with these grasps ar
 view_depth_topic: /kinect2/qhd/image_depth_rect  # mico_executor node: the live depth stream the placement check looks at
 view_info_topic: /kinect2/qhd/camera_info   # mico_executor node: its intrinsics
 view_timeout: 3.0                     # mico_executor node: wait this long for a depth frame newer than the request (s)
+trajectory_action: mico/follow_joint_trajectory  # mico_executor node: the arm's control_msgs/FollowJointTrajectory action
+gripper_action: ""                    # mico_executor node: the fingers' trajectory action ("" = trajectory_action)
+driver_joint_names: []                # mico_executor node: the driver's names for mico_joint_1..6, finger_1/2[, tip_1/2] ("-" = none; [] = ours)
+wait_for_driver: 30.0                 # mico_executor node: says what is missing after this long, then waits on (s)
 place_tolerance: 0.005                # placement check: an object seen this close to the target is left (m)
 place_pushes: 3                       # placement check: at most this many pushes, each followed by another look
 place_check_radius: 0.25              # placement check: the object is looked for this far round the target, beyond its own radius (m)
@@ -103,3 +107,9 @@ table_band: 0.006                     # points lower than this above the table t
 segment_merge_gap: 0.012             # depth-edge components of one box closer than this in 3-D are one object (a cup's wall and its inside) (m)
 depth_edge: 0.015                     # a depth jump bigger than this between neighbouring pixels separates two objects (m)
 joint_state_hz: 100                   # /joint_states rate of the simulated driver (Hz)
+workspace:                            # goal points the arm refuses before planning (robot/safety.py), base frame
+  keepout_radius: 0.12                # nothing nearer the base's vertical axis than this: base, column, straight above (m)
+  below_table_tolerance: 0.01         # a goal point more than this below the table top is refused (m)
+  shoulder_height: 0.2755             # joint 2 (shoulder) above the base (m)
+  max_reach: 0.70                     # goal points farther than this from the shoulder are out of reach (m)
+  max_horizontal_reach: 0.65          # ... or farther than this from the base axis (m)

@@ -16,10 +16,12 @@ from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
 from . import trajectory as TR
+from . import urdf_gen as U
 from .grasp import (Grasp, GoalError, ObjectEstimate, TooLarge, tilted, candidates, estimate, finger_gap, held_offset,
                     segment_with_surroundings)
 from .place_check import find_placed
 from .round_footprint import complete_round
+from .safety import check_goal_point
 from .mico_sim import Trajectory
 from ..world.camera import Intrinsics
 
@@ -144,10 +146,11 @@ class Executor:
             if self.cfg.get("round_completion", True):
                 est = complete_round(pts, est, T[:2, 3], self.cfg) or est
             est.neighbours = around
+            check_goal_point(est.centroid, self.cfg["workspace"], "the object seen in the box")
             return est
         if goal.point is None:
             raise GoalError("the goal has neither a box with depth nor a 3-D point")
-        p = _finite(goal.point, 3, "the point")
+        p = check_goal_point(_finite(goal.point, 3, "the point"), self.cfg["workspace"], "the point")
         ext = _finite(goal.extents, 3, "the extents")
         if np.any(ext <= 0):
             raise GoalError(f"the extents must be positive, got {list(map(float, ext))}")
@@ -217,6 +220,8 @@ class Executor:
         to `tip`."""
         c = self.cfg
         now = np.r_[np.asarray(self.arm.finger_positions(), float), [self.tip] * 2]
+        # a finger resting on its stop reads a little past it (-0.003 rad): the trajectory starts inside the limits
+        now = np.clip(now, 0.0, [U.FINGER_MAX, U.FINGER_MAX, U.TIP_MAX, U.TIP_MAX])
         tip = self.tip if tip is None else float(tip)
         goal = float(c["finger_closed"] if close else c["finger_open"]) if open_angle is None else float(open_angle)
         goal = np.array([goal, goal, tip, tip])
@@ -391,7 +396,7 @@ class Executor:
             return np.array([c[0] + d[0] * half, c[1] + d[1] * half, 0.0])
         if goal.point is None:
             raise GoalError("the goal has neither a point nor a box with depth")
-        return _finite(goal.point, 3, "the point")
+        return check_goal_point(_finite(goal.point, 3, "the point"), self.cfg["workspace"], "the point")
 
     def put_it(self, goal: PutGoal, feedback: Feedback = lambda s: None, cancelled: Cancelled = lambda: False) -> Result:
         """Move above the target, lower until the held object is just above the surface, open, retreat up; an object
@@ -591,7 +596,7 @@ class Executor:
                 est = self.perceive(PickGoal(image=goal.image))
                 target = np.array([est.centroid[0], est.centroid[1], est.top])
             elif goal.point is not None:
-                target = _finite(goal.point, 3, "the point")
+                target = check_goal_point(_finite(goal.point, 3, "the point"), self.cfg["workspace"], "the point")
             else:
                 raise GoalError("the goal has neither a point nor a box with depth")
             radial = np.array([target[0], target[1], 0.0])

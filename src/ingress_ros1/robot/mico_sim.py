@@ -56,9 +56,17 @@ class MicoSim:
     def __init__(self, world: Any, cfg: Dict[str, Any], world_cfg: Dict[str, Any]):
         self.world, self.cfg, self.client = world, cfg, world.client
         self.dt = 1.0 / float(world_cfg["physics_hz"])
-        base = world_cfg["robot_base_xyz"]
-        orn = pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])])
-        self.body = pb.loadURDF(str(K.URDF), base, orn, useFixedBase=True,
+        self.base_pose = (world_cfg["robot_base_xyz"], pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])]))
+        self._load()
+        self.target = np.zeros(len(self.names))
+        self.target_vel = np.zeros(len(self.names))
+        self.active: Optional[_Active] = None
+        self.time = 0.0
+        self.reset(cfg["home_q"], cfg["finger_open"])
+
+    def _load(self) -> None:
+        cfg = self.cfg
+        self.body = pb.loadURDF(str(K.URDF), self.base_pose[0], self.base_pose[1], useFixedBase=True,
                                 flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.client)
         self.joints, self.links = K.link_indices(self.client, self.body)
         self.arm = [self.joints[n] for n in K.ARM]
@@ -72,18 +80,23 @@ class MicoSim:
             pb.changeDynamics(self.body, j, lateralFriction=float(cfg["finger_friction"]),
                               spinningFriction=float(cfg["finger_spinning_friction"]),
                               physicsClientId=self.client)
-        self.target = np.zeros(len(self.names))
-        self.target_vel = np.zeros(len(self.names))
-        self.active: Optional[_Active] = None
-        self.time = 0.0
-        self.reset(cfg["home_q"], cfg["finger_open"])
+
+    def restore(self) -> None:
+        """Brings the arm back whatever it went through: the body is loaded afresh (pybullet keeps hidden NaN motor
+        state after a NaN joint state, and the arm then sags under its own weight) and reset to its home pose."""
+        self.active = None
+        pb.removeBody(self.body, physicsClientId=self.client)
+        self._load()
+        self.reset(self.cfg["home_q"], self.cfg["finger_open"])
 
     # ---- state -------------------------------------------------------------------------
     def reset(self, q_arm: Sequence[float], finger: float) -> None:
-        """Teleports the joints (scene set-up only, never during a task) and holds them there."""
+        """Teleports the joints (scene set-up, or bringing the arm back after a fault; never during a task) and holds
+        them there: every joint, its velocity and the motor targets are finite again afterwards."""
         vals = list(q_arm) + [finger] * 2 + [float(self.cfg["tip_angle"])] * 2
         for j, v in zip(self.all, vals):
             pb.resetJointState(self.body, j, float(v), 0.0, physicsClientId=self.client)
+        self.time = self.time if math.isfinite(self.time) else 0.0
         self.target = np.array(vals, float)
         self.target_vel[:] = 0
         self.active = None
@@ -122,10 +135,10 @@ class MicoSim:
 
     # ---- commands ----------------------------------------------------------------------
     def follow(self, traj: Trajectory) -> None:
-        """Starts playing `traj` (replacing any running one); joints it does not name keep their targets."""
-        unknown = [n for n in traj.names if n not in self.names]
-        if unknown:
-            raise ValueError(f"unknown joint(s) {', '.join(unknown)}")
+        """Starts playing `traj` (replacing any running one); joints it does not name keep their targets. Raises
+        safety.TrajectoryRejected (nothing moves) for bad joint names, non-finite or out-of-limit points."""
+        from .safety import check_trajectory
+        check_trajectory(traj, self.names)
         self.active = _Active(traj, [self.names.index(n) for n in traj.names])
 
     def stop(self) -> None:

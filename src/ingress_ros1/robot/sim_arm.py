@@ -7,6 +7,7 @@ import numpy as np
 
 from .executor import ArmInterface, Cancelled
 from .mico_sim import MicoSim, Trajectory
+from .safety import TrajectoryRejected
 
 
 class SimArm(ArmInterface):
@@ -35,7 +36,10 @@ class SimArm(ArmInterface):
         return True
 
     def execute(self, traj: Trajectory, cancelled: Cancelled) -> str:
-        self.sim.follow(traj)
+        try:
+            self.sim.follow(traj)
+        except TrajectoryRejected as e:
+            return f"trajectory refused: {e}"
         while self.sim.busy:
             if cancelled():
                 self.sim.stop()

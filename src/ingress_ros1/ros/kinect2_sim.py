@@ -47,7 +47,7 @@ class Kinect2SimNode:
         with self.lock:
             self.world.load(SceneSpec.from_json(spec_json) if spec_json else sample_scene(seed, n, self.cfg))
         self.arm = None
-        if rospy.get_param("~with_arm", True):  # the simulated MICO driver steps this world's physics under self.lock
+        if config.strict_bool(rospy.get_param("~with_arm", True), "~with_arm"):  # the simulated MICO driver steps this world's physics under self.lock
             from .mico_sim_driver import MicoSimDriver
             self.arm = MicoSimDriver(self.world, self.lock, self.cfg)
         self.mirror, self.arm_model = None, None
@@ -131,6 +131,10 @@ class Kinect2SimNode:
                 spec = SceneSpec.from_json(req.scene_spec_json)
             else:
                 spec = sample_scene(int(req.seed), int(req.num_objects) or self._default_count(req.seed), self.cfg)
+            if self.arm is not None:  # whatever the arm went through, it comes back home with finite joints
+                self.arm.reset_arm()
+                if self.arm_model is not None:
+                    self.arm_model.body = self.arm.sim.body
             with self.lock:
                 self.world.load(spec)
                 if self.mirror is not None:

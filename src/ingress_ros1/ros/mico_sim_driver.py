@@ -17,6 +17,7 @@ from sensor_msgs.msg import JointState
 
 from .. import config
 from ..robot.mico_sim import MicoSim, Trajectory
+from ..robot.safety import TrajectoryRejected, check_joint_names, check_points
 from ..robot.sim_arm import goal_error
 
 
@@ -39,6 +40,13 @@ class MicoSimDriver:
         self.timer = rospy.Timer(rospy.Duration(1.0 / float(self.cfg["joint_state_hz"])), self._publish_joints)
         self.server.start()
         rospy.on_shutdown(self._stop.set)
+
+    def reset_arm(self) -> None:
+        """Brings the arm back to its home pose with finite joint states (called by /sim/reset_scene); a running
+        goal ends (aborted: short of its goal). The body id may change."""
+        with self.lock:
+            self.sim.restore()
+            self._cache = (self.sim.positions(), self.sim.velocities(), self.sim.efforts())
 
     def _physics(self) -> None:
         dt = self.sim.dt
@@ -80,19 +88,19 @@ class MicoSimDriver:
         from control_msgs.msg import FollowJointTrajectoryResult as R
         jt = goal.trajectory
         res = R()
-        bad = [n for n in jt.joint_names if n not in self.sim.names]
-        if bad or not jt.points or any(len(p.positions) != len(jt.joint_names) for p in jt.points):
-            res.error_code = R.INVALID_JOINTS if bad else R.INVALID_GOAL
-            res.error_string = f"unknown joints {bad}" if bad else "the trajectory has no points or ragged points"
+        try:  # refused before anything moves (robot/safety.py): bad joints, non-finite or out-of-limit points
+            check_joint_names(jt.joint_names, self.sim.names)
+            check_points(jt.joint_names, [p.time_from_start.to_sec() for p in jt.points],
+                         [p.positions for p in jt.points], [p.velocities for p in jt.points],
+                         [p.accelerations for p in jt.points])
+            traj = self.to_trajectory(jt)
+            with self.lock:
+                self.sim.follow(traj)
+        except TrajectoryRejected as e:
+            res.error_code = R.INVALID_JOINTS if e.invalid_joints else R.INVALID_GOAL
+            res.error_string = f"trajectory refused: {e}"
             self.server.set_aborted(res, res.error_string)
             return
-        traj = self.to_trajectory(jt)
-        if np.any(np.diff(traj.t) < 0) or not np.all(np.isfinite(traj.q)):
-            res.error_code, res.error_string = R.INVALID_GOAL, "time_from_start must increase and positions be finite"
-            self.server.set_aborted(res, res.error_string)
-            return
-        with self.lock:
-            self.sim.follow(traj)
         settle_until = None
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():
