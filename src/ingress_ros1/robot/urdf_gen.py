@@ -30,6 +30,7 @@ FINGER_PIVOT = (0.0, 0.027, -0.045)   # proximal joint of finger 1 (finger 2 mir
 FINGER_OPEN_ANGLE = 1.0               # outward tilt of a finger at joint angle 0 (rad)
 PROX_LEN, TIP_LEN = 0.05, 0.04        # finger segment lengths (m)
 FINGER_W, FINGER_T = 0.022, 0.010     # finger width (x) and thickness (y) (m)
+FINGER_MAX, TIP_MAX = 1.51, 2.0       # upper limits of the proximal and tip finger joints (lower: 0) (rad)
 TCP_Z = 0.02                          # tool centre point between the fingers, along the approach axis (m)
 HAND_LEN = 0.105                      # palm cylinder length from the link-6 origin (m)
 
@@ -111,8 +112,8 @@ def build() -> str:
         out.append(_box_link(prox, PROX_LEN, 0.01))
         out.append(_box_link(tip, TIP_LEN, 0.01))
         out.append(_joint(f"mico_joint_finger_{i}", "mico_end_effector", prox, (px, sign * py, pz),
-                          (-FINGER_OPEN_ANGLE, 0, yaw), "revolute", 0.0, 1.51, axis="1 0 0", effort=2.0, vel=1.0))
-        out.append(_joint(f"mico_joint_finger_tip_{i}", prox, tip, (0, 0, PROX_LEN), (0, 0, 0), "revolute", 0.0, 2.0,
+                          (-FINGER_OPEN_ANGLE, 0, yaw), "revolute", 0.0, FINGER_MAX, axis="1 0 0", effort=2.0, vel=1.0))
+        out.append(_joint(f"mico_joint_finger_tip_{i}", prox, tip, (0, 0, PROX_LEN), (0, 0, 0), "revolute", 0.0, TIP_MAX,
                           axis="1 0 0", effort=2.0, vel=1.0))
     out.append("</robot>\n")
     return "".join(out)
