@@ -1,4 +1,4 @@
-# Topics `./ingress record` puts in a bag (camera, speech in and out, grounding results, dialogue state, arm, tf).
+# Topics `./ingress record` puts in a bag (camera, speech, grounding, dialogue state, arm, tf).
 topics:
   - /kinect2/qhd/image_color_rect
   - /kinect2/qhd/image_depth_rect

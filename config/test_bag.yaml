@@ -1,6 +1,6 @@
-# `./ingress make-test-bag`: the committed replay bag test/data/replay_inputs.bag (inputs only: camera and speech).
-scene_file: config/demo_scene.json   # the tabletop rendered into the frames (three cups, a plate, a bowl, an apple)
-frames: 3                            # camera frames written (each: bgr8 colour, 16UC1 depth, camera_info)
+# `./ingress make-test-bag`: the replay bag test/data/replay_inputs.bag (inputs: camera, speech).
+scene_file: config/demo_scene.json   # the tabletop rendered into the frames
+frames: 3                            # camera frames (each: bgr8 colour, 16UC1 depth, camera_info)
 frame_period_s: 0.5                  # seconds between frames (all before the first utterance)
 frame_id: kinect2_rgb_optical_frame  # header frame of the camera messages
 start_s: 1000.0                      # bag time of the first message (any positive value)

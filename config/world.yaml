@@ -14,10 +14,10 @@ clearance: 0.025                      # free gap between object footprints (m): 
 min_objects: 1                        # smallest scene a user may ask for
 max_objects: 15                       # largest scene that still fits uncluttered
 default_objects: [3, 8]               # object-count range when none is given
-label_probability: 0.5                # share of labellable objects (can, box, bottle, jar) given a brand label
-min_visible_pixels: 60                # an object seen by fewer pixels than this makes the layout be resampled
-camera_process: true                  # kinect2_sim renders in a child process that mirrors the poses, so a 1 s CPU render never stalls the arm's physics
-renderer: tiny                        # tiny | egl | auto: tiny is the default so images are identical on every machine
+label_probability: 0.5                # share of cans, boxes, bottles and jars given a brand label
+min_visible_pixels: 60                # an object seen by fewer pixels makes the layout be resampled
+camera_process: true                  # render in a child process that never stalls the physics
+renderer: tiny                        # tiny | egl | auto (tiny: identical images on every machine)
 camera:                               # simulated Kinect v2 (qhd stream of iai_kinect2)
   width: 960
   height: 540
@@ -29,7 +29,7 @@ camera:                               # simulated Kinect v2 (qhd stream of iai_k
   far: 4.0
   eye: [0.0, -0.66, 1.22]             # camera position in world (m), behind and above the robot
   target: [0.0, -0.02, 0.625]         # point the optical axis passes through (m)
-  depth_noise_m: 0.0                  # std of Gaussian depth noise added by the simulated sensor (m)
+  depth_noise_m: 0.0                  # std of Gaussian depth noise of the simulated sensor (m)
 viewpoints:                           # perspective frames used for "my left" / "your right"
   user_view:  {eye: [0.0, 1.0, 1.45], target: [0.0, -0.02, 0.625]}   # the person, across the table
   robot_view: {eye: [0.0, -0.60, 1.10], target: [0.0, -0.02, 0.625]} # the robot, behind the table
