@@ -6,10 +6,12 @@ from __future__ import annotations
 import base64
 import datetime as dt
 import json
+import math
 import posixpath
 import threading
 import time
 import urllib.request
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Mapping, Optional
 from urllib.parse import urlparse
@@ -41,6 +43,7 @@ class VerifierSettings:
     trusted_ca_file: str = "/etc/ssl/certs/ca-certificates.crt"
     fetch_timeout_s: float = 3.0
     cert_cache_s: float = 3600.0
+    cert_cache_entries: int = 8
 
     @classmethod
     def from_config(cls, d: dict) -> "VerifierSettings":
@@ -62,6 +65,13 @@ def check_cert_url(url: str) -> None:
         raise VerificationError(f"certificate URL path {u.path!r} is not under {CERT_PATH}")
     if port is not None and port != 443:
         raise VerificationError(f"certificate URL port {port} is not 443")
+
+
+def normalise_cert_url(url: str) -> str:
+    """The certificate URL as one key: lower-case scheme and host, the default port dropped, the path normalised
+    (so https://S3.amazonaws.com:443/echo.api/../echo.api/x.pem and https://s3.amazonaws.com/echo.api/x.pem match)."""
+    u = urlparse(url)
+    return f"https://{(u.hostname or '').lower()}{posixpath.normpath(u.path or '/')}"
 
 
 def split_pem(data: bytes) -> List[x509.Certificate]:
@@ -141,10 +151,18 @@ def check_signature(leaf: x509.Certificate, headers: Mapping[str, str], body: by
 
 def parse_timestamp(value) -> float:
     """Alexa's request.timestamp (ISO 8601, e.g. 2024-01-01T12:00:00Z; or epoch milliseconds) as epoch seconds."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise VerificationError(f"request timestamp must be a string or a number, got {type(value).__name__}")
     if isinstance(value, (int, float)):
-        return float(value) / 1000.0
+        try:
+            v = float(value) / 1000.0
+        except OverflowError:
+            v = math.inf
+        if not math.isfinite(v):
+            raise VerificationError("request timestamp is not a finite number")
+        return v
     try:
-        t = dt.datetime.fromisoformat(str(value).replace("Z", "+00:00"))
+        t = dt.datetime.fromisoformat(value.replace("Z", "+00:00"))
     except ValueError:
         raise VerificationError(f"request timestamp {value!r} is not ISO 8601") from None
     if t.tzinfo is None:
@@ -173,33 +191,46 @@ class RequestVerifier:
         self.cfg, self.clock = settings, clock
         self.fetch = fetch or self._https_get
         self.roots = roots if roots is not None else split_pem(open(settings.trusted_ca_file, "rb").read())
-        self._cache: Dict[str, tuple] = {}
+        self._cache: "OrderedDict[str, tuple]" = OrderedDict()  # normalised URL -> (fetched at, chain), LRU
         self._lock = threading.Lock()
+        self._use_lock = threading.Lock()
 
     def _https_get(self, url: str) -> bytes:
         with urllib.request.urlopen(url, timeout=self.cfg.fetch_timeout_s) as r:
             return r.read(256 * 1024)
 
     def _chain(self, url: str) -> List[x509.Certificate]:
+        """The chain at `url`, from a bounded LRU cache keyed by the normalised URL (cert_cache_entries)."""
+        key = normalise_cert_url(url)
         with self._lock:
-            hit = self._cache.get(url)
-        if hit and self.clock() - hit[0] < self.cfg.cert_cache_s:
-            return hit[1]
+            hit = self._cache.get(key)
+            if hit and self.clock() - hit[0] < self.cfg.cert_cache_s:
+                self._cache.move_to_end(key)
+                return hit[1]
         try:
-            certs = split_pem(self.fetch(url))
+            certs = split_pem(self.fetch(key))
         except (OSError, ValueError) as e:
             raise VerificationError(f"cannot get the certificate chain: {e}") from None
         with self._lock:
-            self._cache[url] = (self.clock(), certs)
+            self._cache[key] = (self.clock(), certs)
+            self._cache.move_to_end(key)
+            while len(self._cache) > max(1, int(self.cfg.cert_cache_entries)):
+                self._cache.popitem(last=False)
         return certs
+
+    @property
+    def cached_chains(self) -> int:
+        return len(self._cache)
 
     def verify(self, headers: Mapping[str, str], body: bytes) -> dict:
         h = {k.lower(): v for k, v in headers.items()}
         url = h.get("signaturecertchainurl", "")
         check_cert_url(url)
         now = dt.datetime.utcfromtimestamp(self.clock())
-        leaf = check_chain(self._chain(url), self.roots, now)
-        check_signature(leaf, h, body)
+        chain = self._chain(url)
+        with self._use_lock:  # cached certificate objects may not be read from two threads at once ("Already borrowed")
+            leaf = check_chain(chain, self.roots, now)
+            check_signature(leaf, h, body)
         envelope = parse_json(body)
         ts = parse_timestamp((envelope.get("request") or {}).get("timestamp", ""))
         if abs(self.clock() - ts) > self.cfg.timestamp_tolerance_s:
@@ -210,15 +241,83 @@ class RequestVerifier:
         return envelope
 
 
+MAX_DEPTH = 32  # Alexa envelopes nest about 6 levels; deeper bodies are refused before the JSON is parsed
+
+
+def json_depth(text: str, limit: int = MAX_DEPTH) -> int:
+    """How deep [ / { nest in `text` outside strings, counting stops just past `limit` (no recursion: 30,000 levels
+    cost a linear scan, not a RecursionError)."""
+    depth = best = 0
+    in_str = esc = False
+    for ch in text:
+        if in_str:
+            if esc:
+                esc = False
+            elif ch == "\\":
+                esc = True
+            elif ch == '"':
+                in_str = False
+        elif ch == '"':
+            in_str = True
+        elif ch in "[{":
+            depth += 1
+            if depth > best:
+                best = depth
+                if best > limit:
+                    return best
+        elif ch in "]}":
+            depth -= 1
+    return best
+
+
+def _no_constant(name: str):
+    raise VerificationError(f"the body holds {name}, which is not JSON")
+
+
 def parse_json(body: bytes) -> dict:
-    """The request envelope, or VerificationError(400) when the body is not a JSON object with a request."""
+    """The request envelope, or VerificationError(400) when the body is not a JSON object with a request of the
+    right shape (check_envelope); too deep nesting and NaN / Infinity are refused too."""
     try:
-        env = json.loads(body.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError):
+        text = body.decode("utf-8")
+    except UnicodeDecodeError:
+        raise VerificationError("the body is not UTF-8 JSON") from None
+    if json_depth(text) > MAX_DEPTH:
+        raise VerificationError(f"the body nests deeper than {MAX_DEPTH} levels")
+    try:
+        env = json.loads(text, parse_constant=_no_constant)
+    except (json.JSONDecodeError, RecursionError, ValueError):
         raise VerificationError("the body is not JSON") from None
+    check_envelope(env)
+    return env
+
+
+def check_envelope(env) -> None:
+    """The fields the bridge reads have the types Alexa sends: request (object) with type (string), timestamp
+    (string or finite number), intent (object: name string, slots object of objects with string values)."""
     if not isinstance(env, dict) or not isinstance(env.get("request"), dict):
         raise VerificationError("the body is not an Alexa request envelope")
-    return env
+    req = env["request"]
+    if not isinstance(req.get("type", ""), str):
+        raise VerificationError("request.type is not a string")
+    ts = req.get("timestamp")
+    if ts is not None and (isinstance(ts, bool) or not isinstance(ts, (str, int, float))
+                           or (isinstance(ts, float) and not math.isfinite(ts))):
+        raise VerificationError("request.timestamp is not a string or a finite number")
+    if "intent" not in req or req["intent"] is None:
+        return
+    intent = req["intent"]
+    if not isinstance(intent, dict):
+        raise VerificationError("request.intent is not an object")
+    if not isinstance(intent.get("name", ""), str):
+        raise VerificationError("request.intent.name is not a string")
+    slots = intent.get("slots")
+    if slots is None:
+        return
+    if not isinstance(slots, dict):
+        raise VerificationError("request.intent.slots is not an object")
+    for k, v in slots.items():
+        if not isinstance(v, dict) or not isinstance(v.get("value") or "", str):
+            raise VerificationError(f"slot {k!r} is not an object with a string value")
 
 
 def speech_response(text: str, end_session: bool, reprompt: str = "") -> dict:

@@ -2,12 +2,17 @@
 `publish`, and answers with the robot's next lines (from a ReplyBox) within Alexa's ~8 s."""
 from __future__ import annotations
 
+import io
+import json
 import logging
+import math
+import socket
 import ssl
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler, HTTPServer
 from typing import Callable, Dict, List, Optional, Tuple
 
 from .alexa import RequestVerifier, VerificationError, parse_json, speech_response
@@ -23,6 +28,11 @@ class BridgeSettings:
     port: int = 8443
     path: str = "/alexa"
     max_body_bytes: int = 65536
+    header_timeout_s: float = 2.0
+    body_timeout_s: float = 2.0
+    listen_backlog: int = 512
+    max_workers: int = 256
+    max_queued: int = 256
     reply_timeout_s: float = 6.5
     settle_s: float = 0.4
     stale_line_s: float = 120.0
@@ -147,21 +157,93 @@ class AlexaEndpoint:
         return speech_response(text, end_session=not keep_open, reprompt=self.cfg.reprompt if keep_open else "")
 
 
+class _DeadlineReader(io.RawIOBase):
+    """The socket as a raw stream whose every read ends by `deadline` (monotonic s): a client sending one byte a
+    second cannot stretch a request past its timeout the way a per-read socket timeout lets it."""
+
+    def __init__(self, sock):
+        self.sock, self.deadline, self.got = sock, math.inf, 0
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, b) -> int:
+        left = self.deadline - time.monotonic()
+        if left <= 0:
+            raise socket.timeout("request timed out")
+        self.sock.settimeout(min(left, 3600.0))
+        n = self.sock.recv_into(b)
+        self.got += n
+        return n
+
+
 class _Handler(BaseHTTPRequestHandler):
+    """POST to the endpoint path only (405 otherwise); request line and headers must arrive within
+    header_timeout_s, the body within body_timeout_s (else 408); every request gets a status line."""
     server: "BridgeServer"
     protocol_version = "HTTP/1.1"
+
+    def setup(self):
+        super().setup()
+        self._raw = _DeadlineReader(self.connection)
+        self.rfile = io.BufferedReader(self._raw)
+        self._answered = 0
 
     def log_message(self, fmt, *args):  # through logging, not stderr
         log.debug("%s " + fmt, self.address_string(), *args)
 
-    def _send(self, status: int, body: dict) -> None:
-        import json
+    def _send(self, status: int, body: dict, close: bool = False) -> None:
         data = json.dumps(body).encode()
+        if close:
+            self.close_connection = True
         self.send_response(status)
         self.send_header("Content-Type", "application/json;charset=UTF-8")
         self.send_header("Content-Length", str(len(data)))
+        if status == 405:
+            self.send_header("Allow", "POST")
+        if self.close_connection:
+            self.send_header("Connection", "close")
         self.end_headers()
-        self.wfile.write(data)
+        if self.command != "HEAD":
+            self.wfile.write(data)
+        self._answered += 1
+
+    def _timed_out(self) -> None:
+        self.close_connection = True
+        if self._answered and not self._raw.got:  # an idle keep-alive connection: no request, nothing to answer
+            return
+        self.requestline, self.request_version, self.command = "", "HTTP/1.1", "POST"
+        try:
+            self._send(408, {"error": "the request did not arrive in time"}, close=True)
+        except OSError:
+            pass
+
+    def handle_one_request(self):
+        self._raw.deadline, self._raw.got = time.monotonic() + float(self.server.cfg.header_timeout_s), 0
+        try:
+            self.raw_requestline = self.rfile.readline(65537)
+            if not self.raw_requestline:
+                self.close_connection = True
+                return
+            if len(self.raw_requestline) > 65536:
+                self.requestline, self.request_version, self.command = "", "HTTP/1.1", "POST"
+                return self._send(414, {"error": "request line too long"}, close=True)
+            if not self.parse_request():  # sent its own 4xx
+                return
+            if self.command != "POST":
+                return self._send(405, {"error": "POST only"}, close=self.command not in ("GET", "HEAD"))
+            self._post()
+            self.wfile.flush()
+        except (socket.timeout, TimeoutError):
+            self._timed_out()
+        except (ConnectionError, ssl.SSLError, BrokenPipeError):
+            self.close_connection = True
+        except Exception:  # a bug must still answer: never a connection closed without a status line
+            log.exception("echo bridge: error while handling a request")
+            try:
+                self._send(500, {"error": "internal error"}, close=True)
+            except OSError:
+                self.close_connection = True
 
     def _discard(self, n: int) -> None:
         while n > 0:
@@ -170,39 +252,72 @@ class _Handler(BaseHTTPRequestHandler):
                 return
             n -= len(chunk)
 
-    def do_GET(self):
-        self._send(405, {"error": "POST only"})
-
-    def do_POST(self):
-        if self.path.split("?")[0] != self.server.cfg.path:
-            self.close_connection = True
-            return self._send(404, {"error": "not found"})
+    def _post(self) -> None:
+        cfg = self.server.cfg
+        if self.path.split("?")[0] != cfg.path:
+            return self._send(404, {"error": "not found"}, close=True)
+        if self.headers.get("Transfer-Encoding"):
+            return self._send(411, {"error": "Content-Length required (no chunked bodies)"}, close=True)
         try:
             n = int(self.headers.get("Content-Length", ""))
         except ValueError:
-            self.close_connection = True
-            return self._send(411, {"error": "Content-Length required"})
-        if n < 0 or n > self.server.cfg.max_body_bytes:
-            self.close_connection = True
-            self._discard(min(n, _DRAIN_LIMIT))  # read and dropped in chunks, so the client sees the status
-            return self._send(413, {"error": f"body over {self.server.cfg.max_body_bytes} bytes"})
+            return self._send(411, {"error": "Content-Length required"}, close=True)
+        self._raw.deadline = time.monotonic() + float(cfg.body_timeout_s)
+        if n < 0 or n > cfg.max_body_bytes:
+            try:
+                self._discard(min(max(n, 0), _DRAIN_LIMIT))  # read and dropped in chunks, so the client sees the status
+            except (socket.timeout, TimeoutError):
+                pass
+            return self._send(413, {"error": f"body over {cfg.max_body_bytes} bytes"}, close=True)
         body = self.rfile.read(n)
+        if len(body) != n:
+            return self._send(400, {"error": f"the body ended after {len(body)} of {n} bytes"}, close=True)
         status, reply = self.server.endpoint.handle(dict(self.headers.items()), body)
         self._send(status, reply)
 
 
-class BridgeServer(ThreadingHTTPServer):
-    """The HTTP server (HTTPS when the settings name a certificate and key), served from a background thread."""
-    daemon_threads = True
+class BridgeServer(HTTPServer):
+    """The HTTP server (HTTPS when the settings name a certificate and key), served from a background thread:
+    a listen backlog of listen_backlog, requests handled by at most max_workers threads with max_queued more
+    waiting (beyond that: 503 at once); TLS handshakes happen in the workers, under header_timeout_s."""
 
     def __init__(self, cfg: BridgeSettings, endpoint: AlexaEndpoint):
         self.cfg, self.endpoint = cfg, endpoint
+        self.request_queue_size = int(cfg.listen_backlog)
         super().__init__((cfg.host, int(cfg.port)), _Handler)
+        self.ctx = None
         if cfg.certfile:
-            ctx = ssl.SSLContext(ssl.PROTOCOL_TLS_SERVER)
-            ctx.load_cert_chain(cfg.certfile, cfg.keyfile or None)
-            self.socket = ctx.wrap_socket(self.socket, server_side=True)
+            self.ctx = ssl.SSLContext(ssl.PROTOCOL_TLS_SERVER)
+            self.ctx.load_cert_chain(cfg.certfile, cfg.keyfile or None)
+        self.pool = ThreadPoolExecutor(int(cfg.max_workers), thread_name_prefix="echo_bridge")
+        self._slots = threading.BoundedSemaphore(int(cfg.max_workers) + int(cfg.max_queued))
         self.thread: Optional[threading.Thread] = None
+
+    def process_request(self, request, client_address):
+        if not self._slots.acquire(blocking=False):
+            try:
+                if self.ctx is None:
+                    request.settimeout(0.5)
+                    request.sendall(b"HTTP/1.1 503 Service Unavailable\r\nContent-Length: 0\r\nConnection: close\r\n\r\n")
+            except OSError:
+                pass
+            self.shutdown_request(request)
+            return
+        self.pool.submit(self._work, request, client_address)
+
+    def _work(self, request, client_address) -> None:
+        try:
+            request.settimeout(float(self.cfg.header_timeout_s))
+            if self.ctx is not None:
+                request = self.ctx.wrap_socket(request, server_side=True)
+            self.finish_request(request, client_address)
+        except (OSError, ssl.SSLError) as e:  # handshake failures, resets: nothing HTTP to answer
+            log.debug("echo bridge: connection from %s ended: %s", client_address, e)
+        except Exception:
+            log.exception("echo bridge: error in a worker")
+        finally:
+            self.shutdown_request(request)
+            self._slots.release()
 
     @property
     def url(self) -> str:
@@ -217,3 +332,4 @@ class BridgeServer(ThreadingHTTPServer):
     def stop(self) -> None:
         self.shutdown()
         self.server_close()
+        self.pool.shutdown(wait=False)
