@@ -1,8 +1,17 @@
 <!-- The grounding service alone: /ingress/ground (ingress_ros1/Ground) on the Kinect2 topics.
-     Parameters: config/grounding.yaml. -->
+     Parameters: config/grounding.yaml. machine:=HOST runs it on another host (a GPU workstation): roslaunch
+     starts it there over ssh with env_loader (the project's env.sh, at the same path on that host). -->
 <launch>
   <arg name="respawn" default="true"/>
-  <node pkg="ingress_ros1" type="grounding_server" name="grounding_server" output="screen" respawn="$(arg respawn)">
+  <arg name="machine" default=""/>  <!-- host name or address for grounding_server; "" = this machine -->
+  <arg name="env_loader" default="$(find ingress_ros1)/scripts/env_loader.sh"/>
+  <arg name="user" default=""/>  <!-- ssh user on that host; "" = ssh's default -->
+  <machine if="$(eval machine != '' and user != '')" name="grounding_host" address="$(arg machine)"
+           env-loader="$(arg env_loader)" user="$(arg user)"/>
+  <machine if="$(eval machine != '' and user == '')" name="grounding_host" address="$(arg machine)"
+           env-loader="$(arg env_loader)"/>
+  <node pkg="ingress_ros1" type="grounding_server" name="grounding_server" output="screen" respawn="$(arg respawn)"
+        machine="$(eval 'grounding_host' if machine != '' else '')">
     <rosparam file="$(find ingress_ros1)/config/grounding.yaml" command="load"/>
   </node>
 </launch>

@@ -1,7 +1,7 @@
 <!-- The whole stack: simulated world + camera + MICO driver (sim:=true), robot_state_publisher, grounding_server,
      mico_executor, dialogue_manager, echo_bridge (echo:=true), RViz (rviz:=true).
      Real hardware: sim:=false and the iai_kinect2 driver publishing /kinect2/qhd/*; a real arm driver serving
-     arm_action (control_msgs/FollowJointTrajectory) and /joint_states. -->
+     arm_action (control_msgs/FollowJointTrajectory) and /joint_states; launch/robot.launch is made for that. -->
 <launch>
   <arg name="sim" default="true"/>
   <arg name="seed" default="0"/>
@@ -28,11 +28,7 @@
     <param name="publish_frequency" value="50.0"/>
   </node>
   <node pkg="ingress_ros1" type="mico_executor" name="mico_executor" output="screen" respawn="true">
-    <remap from="/mico/follow_joint_trajectory/goal" to="$(arg arm_action)/goal"/>
-    <remap from="/mico/follow_joint_trajectory/cancel" to="$(arg arm_action)/cancel"/>
-    <remap from="/mico/follow_joint_trajectory/status" to="$(arg arm_action)/status"/>
-    <remap from="/mico/follow_joint_trajectory/feedback" to="$(arg arm_action)/feedback"/>
-    <remap from="/mico/follow_joint_trajectory/result" to="$(arg arm_action)/result"/>
+    <param name="trajectory_action" value="$(arg arm_action)"/>
   </node>
   <include file="$(find ingress_ros1)/launch/grounding.launch"/>
   <include file="$(find ingress_ros1)/launch/dialogue.launch">

@@ -31,28 +31,46 @@ BASE = "mico_base"
 
 
 class RosArm(ArmInterface):
-    """The arm behind /mico/follow_joint_trajectory, with joint readings from /joint_states."""
+    """The arm behind a control_msgs/FollowJointTrajectory action, with joint readings from /joint_states.
 
-    def __init__(self):
+    `names` maps the executor's joint names (K.ARM, K.FINGERS, K.TIPS) to the driver's ("" = the driver has no such
+    joint: left out of trajectories); finger trajectories go to `gripper_action` when it is given."""
+
+    def __init__(self, action: str, gripper_action: str = "", names: Optional[dict] = None):
         from control_msgs.msg import FollowJointTrajectoryAction
         self._q: dict = {}
         self._lock = threading.Lock()
-        rospy.Subscriber("/joint_states", JointState, self._on_joints, queue_size=5)
-        self.client = actionlib.SimpleActionClient("/mico/follow_joint_trajectory", FollowJointTrajectoryAction)
+        self.names = {n: n for n in K.ARM + K.FINGERS + K.TIPS}
+        self.names.update(names or {})
+        self._ours = {d: n for n, d in self.names.items() if d}
+        self.joint_states = rospy.resolve_name("joint_states")
+        rospy.Subscriber("joint_states", JointState, self._on_joints, queue_size=5)
+        self.action = rospy.resolve_name(action)
+        self.client = actionlib.SimpleActionClient(action, FollowJointTrajectoryAction)
+        self.gripper_action = rospy.resolve_name(gripper_action) if gripper_action else ""
+        self.gripper = (actionlib.SimpleActionClient(gripper_action, FollowJointTrajectoryAction) if gripper_action
+                        else self.client)
 
-    def wait(self, timeout: float) -> bool:
+    def missing(self, timeout: float) -> str:
+        """Waits up to `timeout` for the action server(s) and a joint reading of every arm and finger joint; what is
+        still missing then, as a phrase ("" once everything is there)."""
         end = time.monotonic() + timeout
-        ok = self.client.wait_for_server(rospy.Duration(timeout))
-        while ok and not rospy.is_shutdown() and time.monotonic() < end:
+        for name, c in ((self.action, self.client), (self.gripper_action, self.gripper)):
+            if name and not c.wait_for_server(rospy.Duration(max(0.01, end - time.monotonic()))):
+                return f"no control_msgs/FollowJointTrajectory action server at {name}"
+        while not rospy.is_shutdown():
             with self._lock:
-                if all(n in self._q for n in K.ARM + K.FINGERS):
-                    return True
+                absent = [self.names[n] for n in K.ARM + K.FINGERS if n not in self._q]
+            if not absent:
+                return ""
+            if time.monotonic() > end:
+                return f"no reading of {', '.join(absent)} on {self.joint_states}"
             time.sleep(0.05)
-        return False
+        return "shutting down"
 
     def _on_joints(self, msg: JointState) -> None:
         with self._lock:
-            self._q.update(zip(msg.name, msg.position))
+            self._q.update((self._ours[n], q) for n, q in zip(msg.name, msg.position) if n in self._ours)
 
     def _read(self, names) -> np.ndarray:
         with self._lock:
@@ -70,24 +88,39 @@ class RosArm(ArmInterface):
 
     def execute(self, traj: Trajectory, cancelled) -> str:
         from control_msgs.msg import FollowJointTrajectoryGoal
-        jt = JointTrajectory(joint_names=list(traj.names))
+        keep = [i for i, n in enumerate(traj.names) if self.names.get(n, n)]
+        jt = JointTrajectory(joint_names=[self.names.get(traj.names[i], traj.names[i]) for i in keep])
         for i, t in enumerate(traj.t):
-            p = JointTrajectoryPoint(positions=traj.q[i].tolist(), time_from_start=rospy.Duration(float(t)))
+            p = JointTrajectoryPoint(positions=traj.q[i, keep].tolist(), time_from_start=rospy.Duration(float(t)))
             if traj.qd is not None:
-                p.velocities = traj.qd[i].tolist()
+                p.velocities = traj.qd[i, keep].tolist()
             jt.points.append(p)
-        self.client.send_goal(FollowJointTrajectoryGoal(trajectory=jt))
-        while not self.client.wait_for_result(rospy.Duration(0.01)):
+        client = self.client if any(n in K.ARM for n in traj.names) else self.gripper
+        client.send_goal(FollowJointTrajectoryGoal(trajectory=jt))
+        while not client.wait_for_result(rospy.Duration(0.01)):
             if rospy.is_shutdown():
                 return "shutting down"
             if cancelled():
-                self.client.cancel_goal()
-                self.client.wait_for_result(rospy.Duration(2.0))
+                client.cancel_goal()
+                client.wait_for_result(rospy.Duration(2.0))
                 return "cancelled"
-        res = self.client.get_result()
-        if self.client.get_state() != actionlib.GoalStatus.SUCCEEDED:
+        res = client.get_result()
+        if client.get_state() != actionlib.GoalStatus.SUCCEEDED:
             return res.error_string if res and res.error_string else "the trajectory action failed"
         return ""
+
+
+def driver_names(value) -> dict:
+    """The driver's joint names (a list or one whitespace-separated string) for K.ARM + K.FINGERS + K.TIPS in that
+    order, as {ours: the driver's}; "-" for a joint the driver does not have. Empty: the driver uses ours."""
+    names = value.split() if isinstance(value, str) else list(value or [])
+    ours = K.ARM + K.FINGERS + K.TIPS
+    if not names:
+        return {}
+    if len(names) not in (len(K.ARM + K.FINGERS), len(ours)) or not all(isinstance(n, str) and n for n in names):
+        raise InputError(f"driver_joint_names must name {len(K.ARM + K.FINGERS)} or {len(ours)} joints "
+                         f"({' '.join(ours)}), got {value!r}")
+    return {n: ("" if d == "-" else d) for n, d in zip(ours, names + ["-"] * (len(ours) - len(names)))}
 
 
 class MicoExecutorNode:
@@ -98,9 +131,15 @@ class MicoExecutorNode:
         self.cfg = config.load("mico", overrides=rospy.get_param("~", {}) or None)
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
-        self.arm = RosArm()
-        if not self.arm.wait(float(rospy.get_param("~wait_for_driver", 30.0))):
-            raise InputError("no /mico/follow_joint_trajectory server or /joint_states: is the simulated world running?")
+        self.arm = RosArm(self.cfg["trajectory_action"], self.cfg["gripper_action"],
+                          driver_names(self.cfg["driver_joint_names"]))
+        # a missing driver (a wrong action name, the arm not started yet) is said and waited for, never fatal
+        while not rospy.is_shutdown():
+            missing = self.arm.missing(float(self.cfg["wait_for_driver"]))
+            if not missing:
+                break
+            rospy.logerr("mico_executor: %s after %.0f s; still waiting (trajectory_action, joint_states)",
+                         missing, float(self.cfg["wait_for_driver"]))
         self._frame_lock = threading.Lock()
         self._frames = {"depth": None, "info": None}
         rospy.Subscriber(self.cfg["view_depth_topic"], Image, self._keep("depth"), queue_size=1, buff_size=2 ** 24)
