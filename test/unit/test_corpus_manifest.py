@@ -28,7 +28,10 @@ def test_round_trip(tmp_path):
     ({"target": True}, "target must index boxes"),
     ({"boxes": [[10, 10, 5, 20]]}, "is not \\[x1, y1, x2, y2\\]"),
     ({"boxes": []}, "non-empty list"),
-    ({"split": "test"}, "split must be one of"),
+    ({"split": ""}, "split must be a non-empty word"),
+    ({"split": 3}, "split must be a non-empty word"),
+    ({"split": None}, "split must be a non-empty word"),
+    ({"split": "my split"}, "split must be a non-empty word"),
     ({"kind": "spatial"}, "kind must be one of"),
     ({"image": "/abs/rgb.png"}, "relative"),
     ({"depth": "scenes/0/depth.png"}, ".npy"),
@@ -41,7 +44,14 @@ def test_validation_errors(tmp_path, change, message):
     p.write_text(json.dumps(_rec()) + "\n" + json.dumps(_rec(id="b", **change)) + "\n")
     with pytest.raises(ManifestError, match=message) as e:
         manifest.read(str(p))
-    assert ":2:" in str(e.value) and "\n" not in str(e.value)
+    assert f"{p}:2:" in str(e.value) and "\n" not in str(e.value)
+
+
+@pytest.mark.parametrize("split", ["test", "my_val", "fold-3", "v1.2"])
+def test_any_split_word_is_read(tmp_path, split):
+    p = tmp_path / "m.jsonl"
+    p.write_text(json.dumps(_rec(split=split)) + "\n")
+    assert [r.split for r in manifest.read(str(p))] == [split]
 
 
 def test_missing_field_duplicate_id_bad_json_and_missing_files(tmp_path):

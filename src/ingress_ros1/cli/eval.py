@@ -11,7 +11,7 @@ def add_parser(subs) -> str:
     p.add_argument("dataset", help="folder with manifest.jsonl")
     p.add_argument("--proposals", default="given", choices=["given", "auto"])
     p.add_argument("--method", default="ingress", choices=["ingress", "s-ingress", "baseline", "exhaustive"])
-    p.add_argument("--split", default=None, help="evaluate one split only (train, val, testA, testB)")
+    p.add_argument("--split", default=None, help="evaluate one split only (any split the manifest names)")
     p.add_argument("--limit", type=int, default=None, help="first N records only")
     p.add_argument("--json", default=None, help="write the full result (with per-item records) here")
     p.add_argument("--no-progress", action="store_true")

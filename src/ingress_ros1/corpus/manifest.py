@@ -2,13 +2,15 @@
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 from ..errors import InputError
 
-SPLITS = ("train", "val", "testA", "testB")
+SPLITS = ("train", "val", "testA", "testB")  # the splits the generated corpus has; a manifest may name any split
+SPLIT_NAME = re.compile(r"^\w[\w.-]*$")  # a split name: one word (letters, digits, _ . -), e.g. test, my_val
 KINDS = ("self", "relational", "ambiguous")
 FIELDS = ("id", "image", "depth", "camera", "boxes", "target", "expression", "split")  # required
 OPTIONAL = ("kind", "fits")
@@ -28,7 +30,7 @@ class Record:
     boxes: List[List[float]]  # [[x1, y1, x2, y2], ...] pixels
     target: int  # index into boxes
     expression: str
-    split: str  # train | val | testA | testB
+    split: str  # any one-word name: train | val | testA | testB in the generated corpus, test in RefCOCOg
     kind: Optional[str] = None  # self | relational | ambiguous (optional)
     fits: List[int] = field(default_factory=list)  # every box the expression fits; [target] unless ambiguous
 
@@ -78,8 +80,8 @@ def validate(d: Dict[str, Any]) -> Record:
         raise ManifestError(f"target must index boxes (0..{len(boxes) - 1}), got {t!r}")
     if not isinstance(d["expression"], str) or not d["expression"].strip():
         raise ManifestError("expression must be a non-empty string")
-    if d["split"] not in SPLITS:
-        raise ManifestError(f"split must be one of {', '.join(SPLITS)}, got {d['split']!r}")
+    if not isinstance(d["split"], str) or not SPLIT_NAME.match(d["split"]):
+        raise ManifestError(f"split must be a non-empty word (letters, digits, _ . -), got {d['split']!r}")
     kind = d.get("kind")
     if kind is not None and kind not in KINDS:
         raise ManifestError(f"kind must be one of {', '.join(KINDS)}, got {kind!r}")

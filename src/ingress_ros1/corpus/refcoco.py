@@ -60,7 +60,7 @@ def convert(refs_path: str, instances_path: str, images_dir: str, out_dir: str) 
             sents = [s["sent"] for s in ref["sentences"]]
         except (KeyError, TypeError) as e:
             raise InputError(f"'{refs_path}': a ref lacks {e}") from None
-        if split not in manifest.SPLITS:
+        if not manifest.SPLIT_NAME.match(split):  # RefCOCOg's 'test' and any other one-word split are kept
             skipped["split " + split] += 1
             continue
         im = images.get(image_id)

@@ -24,9 +24,10 @@ def evaluate(grounder, dataset: str, proposals: str = "given", method: str = "in
     root, records = read_dataset(dataset)
     records = [r for r in records if r.kind != "ambiguous"]  # fit several objects: no one right answer (interaction.py)
     if split:
+        present = sorted({r.split for r in records})
         records = [r for r in records if r.split == split]
         if not records:
-            raise InputError(f"no records of split '{split}' in {dataset}")
+            raise InputError(f"no records of split '{split}' in {dataset} (its splits: {', '.join(present) or 'none'})")
     if limit is not None:
         if limit < 1:
             raise InputError("--limit must be at least 1")
@@ -37,8 +38,13 @@ def evaluate(grounder, dataset: str, proposals: str = "given", method: str = "in
         rgb, depth, cam = store.get(rec)
         boxes = np.asarray(rec.boxes, np.float32) if proposals == "given" else None
         t0 = time.perf_counter()
-        res = grounder.ground(GroundingRequest(rgb, rec.expression, depth, cam, boxes, viewpoints=viewpoints or {}),
-                              METHOD_OF[method])
+        try:
+            res = grounder.ground(GroundingRequest(rgb, rec.expression, depth, cam, boxes, viewpoints=viewpoints or {}),
+                                  METHOD_OF[method])
+        except InputError as e:  # refused (e.g. no known word): wrong, and the run goes on
+            items.append({"id": rec.id, "split": rec.split, "kind": rec.kind or "unknown", "predicted_box": None,
+                          "candidate_boxes": [], "question": "", "correct": False, "refused": str(e)})
+            continue
         times.append(time.perf_counter() - t0)
         target = rec.boxes[rec.target]
         pred = res.referred_box
@@ -56,7 +62,8 @@ def summarise(items: List[Dict], times: List[float], meta: Dict) -> Dict:
             table[key][1] += 1
     acc = {f"{s}/{k}": {"accuracy": c / n, "correct": c, "count": n} for (s, k), (c, n) in sorted(table.items())}
     t = np.array(times) * 1000 if times else np.zeros(1)
-    return {**meta, "accuracy": acc, "time_ms": {"mean": float(t.mean()), "p50": float(np.percentile(t, 50)),
+    refused = sum(1 for it in items if it.get("refused"))
+    return {**meta, "accuracy": acc, "refused": refused, "time_ms": {"mean": float(t.mean()), "p50": float(np.percentile(t, 50)),
                                                  "p95": float(np.percentile(t, 95))}, "items": items}
 
 
@@ -66,6 +73,9 @@ def format_table(result: Dict) -> str:
     for key, v in result["accuracy"].items():
         s, k = key.split("/")
         rows.append(f"{s:8} {k:11} {100 * v['accuracy']:8.1f}% {v['correct']:8d} {v['count']:6d}")
+    if result.get("refused"):
+        rows.append(f"refused: {result['refused']} of {result['accuracy']['all/all']['count']} expressions, counted as "
+                    "wrong (the message is in each item's 'refused')")
     tm = result["time_ms"]
     rows.append(f"time per query: mean {tm['mean']:.1f} ms, p50 {tm['p50']:.1f} ms, p95 {tm['p95']:.1f} ms")
     return "\n".join(rows)
