@@ -8,9 +8,10 @@ from typing import Any, Dict, Optional
 
 import yaml
 
+from . import paths
 from .errors import InputError
 
-CONFIG_DIR = Path(os.environ.get("INGRESS_CONFIG_DIR", Path(__file__).resolve().parents[2] / "config"))
+CONFIG_DIR = Path(os.environ.get("INGRESS_CONFIG_DIR", paths.data("config")))
 _cache: Dict[str, Dict[str, Any]] = {}
 
 

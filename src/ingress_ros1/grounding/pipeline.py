@@ -12,7 +12,7 @@ from typing import Dict, List, Optional
 import numpy as np
 import torch
 
-from .. import config
+from .. import config, paths
 from ..errors import InputError
 from ..models import checkpoint
 from ..models import region_features as RF
@@ -24,7 +24,7 @@ from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
 
-ROOT = Path(__file__).resolve().parents[3]
+ROOT = paths.ROOT  # the package's files (source tree or install space); model paths in config are relative to it
 METHODS = ("ingress", "s-ingress", "exhaustive", "baseline")
 
 

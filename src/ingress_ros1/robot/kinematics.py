@@ -11,9 +11,10 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from .. import paths
 from ..world.bullet import connect_direct, pb
 
-URDF = Path(__file__).resolve().parents[3] / "urdf" / "mico.urdf"
+URDF = paths.data("urdf", "mico.urdf")
 ARM = [f"mico_joint_{i}" for i in range(1, 7)]
 FINGERS = ["mico_joint_finger_1", "mico_joint_finger_2"]
 TIPS = ["mico_joint_finger_tip_1", "mico_joint_finger_tip_2"]
