@@ -5,6 +5,7 @@ threads: 2                            # torch CPU threads
 max_expression_chars: 300             # longer expressions are refused (characters)
 max_proposals: 100                    # more boxes than this are refused
 min_box_side: 2                       # boxes narrower or shorter than this (pixels) are refused
+depth_range_m: [0.05, 20.0]           # depth readings outside this range count as missing (m)
 min_known_word_share: 0.01            # fewer of its words known to the S-LSTM: refused
 proposals:                            # automatic proposals (when no boxes are given)
   nms_iou: 0.7                        # non-maximum suppression between proposals (paper)

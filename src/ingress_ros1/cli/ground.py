@@ -65,7 +65,7 @@ def load_request(args: argparse.Namespace):
         try:
             cam = Intrinsics(int(c.get("width", bgr.shape[1])), int(c.get("height", bgr.shape[0])),
                              float(c["fx"]), float(c["fy"]), float(c["cx"]), float(c["cy"]))
-        except (KeyError, TypeError, ValueError, AttributeError):
+        except (KeyError, TypeError, ValueError, AttributeError, OverflowError):
             raise InputError(f"camera '{args.camera}' needs numbers fx, fy, cx, cy") from None
     if args.boxes:
         boxes = _read_json(args.boxes, "boxes")
@@ -81,7 +81,9 @@ def load_request(args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    req = load_request(args)
+    from .. import config
+    from ..grounding.validation import check_request
+    req = check_request(load_request(args), config.load("grounding"))  # bad input fails before the models load
     from ..grounding.pipeline import Grounder
     from ..grounding.visualise import annotate
     res = Grounder().ground(req, args.method)

@@ -31,23 +31,45 @@ def check_request(req: GroundingRequest, cfg: Dict) -> GroundingRequest:
         raise InputError(f"the image must be HxWx3 uint8 RGB, got shape {rgb.shape} {rgb.dtype}")
     H, W = rgb.shape[:2]
     req.expression = clean_expression(req.expression, int(cfg["max_expression_chars"]))
+    check_index_lists(req, int(cfg["max_proposals"]))
     if req.depth is not None:
         d = np.asarray(req.depth, np.float32)
         if d.shape != (H, W):
             raise InputError(f"depth is {d.shape[1]}x{d.shape[0]} but the image is {W}x{H}")
-        d = np.where(np.isfinite(d) & (d > 0), d, 0).astype(np.float32)
+        lo, hi = (float(v) for v in cfg["depth_range_m"])
+        with np.errstate(invalid="ignore"):
+            d = np.where(np.isfinite(d) & (d >= lo) & (d <= hi), d, 0).astype(np.float32)
         if not (d > 0).any():
-            raise InputError("depth has no valid readings (all zero or NaN)")
+            raise InputError(f"depth has no valid readings (all zero, NaN or outside {lo:g}-{hi:g} m)")
         req.depth = d
         if req.camera is None:
             raise InputError("depth was given without camera intrinsics (fx, fy, cx, cy)")
+    if req.camera is not None:
+        check_intrinsics(req.camera, W, H)
     if req.boxes is not None:
         req.boxes = check_boxes(req.boxes, W, H, cfg)
     return req
 
 
+def check_intrinsics(K, W: int, H: int) -> None:
+    """fx, fy finite and positive (at most 1e5 px), the principal point finite and inside the image."""
+    try:
+        fx, fy, cx, cy = (float(v) for v in (K.fx, K.fy, K.cx, K.cy))
+    except (TypeError, ValueError, AttributeError):
+        raise InputError("the camera intrinsics must be numbers fx, fy, cx, cy") from None
+    if not all(np.isfinite([fx, fy, cx, cy])):
+        raise InputError(f"the camera intrinsics have a NaN or infinite value (fx {fx}, fy {fy}, cx {cx}, cy {cy})")
+    if not (0 < fx <= 1e5 and 0 < fy <= 1e5):
+        raise InputError(f"the focal lengths must be positive pixels up to 1e5, got fx {fx:g}, fy {fy:g}")
+    if not (0 <= cx <= W and 0 <= cy <= H):
+        raise InputError(f"the principal point ({cx:g}, {cy:g}) lies outside the {W}x{H} image")
+
+
 def check_boxes(boxes, W: int, H: int, cfg: Dict) -> np.ndarray:
-    b = np.asarray(boxes, np.float64)
+    try:
+        b = np.asarray(boxes, np.float64)
+    except (TypeError, ValueError):
+        raise InputError("boxes must be numbers [x1, y1, x2, y2]") from None
     if b.size == 0:
         return np.zeros((0, 4), np.float32)
     if b.ndim == 1:
@@ -69,10 +91,20 @@ def check_boxes(boxes, W: int, H: int, cfg: Dict) -> np.ndarray:
     return b.astype(np.float32)
 
 
+def check_index_lists(req: GroundingRequest, max_len: int) -> None:
+    """Candidate / excluded lists longer than `max_len` (max_proposals: every box once) are refused unread."""
+    for name, idxs in (("candidate", req.candidate_idxs), ("excluded", req.excluded_idxs)):
+        if idxs is not None and len(idxs) > max_len:
+            raise InputError(f"the {name} list has {len(idxs)} entries; at most {max_len} (one per box) are accepted")
+
+
 def check_indices(name: str, idxs, n: int) -> list:
-    out = []
-    for i in idxs:
+    """The indices, each in range, duplicates dropped (first kept: a set, so repeating one changes nothing)."""
+    out, seen = [], set()
+    for i in idxs or []:
         if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= int(i) < n:
             raise InputError(f"{name} index {i} is out of range (there are {n} boxes)")
-        out.append(int(i))
+        if int(i) not in seen:
+            seen.add(int(i))
+            out.append(int(i))
     return out
