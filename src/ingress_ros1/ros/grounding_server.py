@@ -7,7 +7,7 @@ import concurrent.futures
 import json
 import threading
 import time
-from typing import Deque, Dict, Optional
+from typing import Deque, Dict, Optional, Tuple
 
 import numpy as np
 import rospy
@@ -81,7 +81,9 @@ class GroundingServer:
                 return None
             time.sleep(0.02)
 
-    def _request(self, req) -> GroundingRequest:
+    def _request(self, req) -> Tuple[GroundingRequest, str]:
+        """The core's request and the image's frame id. Everything of one call stays in its locals: rospy serves
+        calls on several threads at once."""
         if req.image.width == 0:
             with self.lock:
                 img, info = self.latest["image"], self.latest["info"]
@@ -101,9 +103,9 @@ class GroundingServer:
             d = remove_robot(d, K, self._robot_segments(img.header.frame_id, img.header.stamp),
                              float(self.ros["self_filter_radius"]))
         boxes = np.asarray(req.boxes, np.float64) if len(req.boxes) else None
-        self.frame_id = img.header.frame_id or "kinect2_rgb_optical_frame"
+        frame_id = img.header.frame_id or "kinect2_rgb_optical_frame"
         return GroundingRequest(rgb, req.expression, d, K, boxes, list(req.candidate_idxs), list(req.excluded_idxs),
-                                self._viewpoints(self.frame_id, req.expression))
+                                self._viewpoints(frame_id, req.expression)), frame_id
 
     def _robot_segments(self, cam_frame: str, stamp):
         """The robot's link segments in the camera frame at the image's stamp (an unstamped image: the latest).
@@ -139,7 +141,7 @@ class GroundingServer:
 
     def on_ground(self, req):
         try:
-            g = self._request(req)
+            g, frame_id = self._request(req)
             t0 = time.perf_counter()
             res = self.torch_thread.submit(self.grounder.ground, g, req.method or "ingress").result()
             seconds = time.perf_counter() - t0
@@ -149,12 +151,12 @@ class GroundingServer:
         except Exception as e:  # a bug must not take the service down; say what happened
             rospy.logerr("ground(%r) failed: %r", req.expression[:80], e)
             return self._resp(success=False, message=f"internal error: {e!r}", referred_idx=-1, question_idx=-1)
-        header = Header(stamp=rospy.Time.now(), frame_id=self.frame_id)
+        header = Header(stamp=rospy.Time.now(), frame_id=frame_id)
         self._publish(g, res, header)
         with self.picture_cv:  # drawn by a worker: the ~20 ms picture never delays the answer
             self.picture = (g, res, header)
             self.picture_cv.notify()
-        return self._to_response(res, seconds)
+        return self._to_response(res, seconds, frame_id)
 
     def _draw_pictures(self) -> None:
         """Publishes the annotated picture of the latest answer; one superseded before it was drawn is skipped
@@ -170,8 +172,8 @@ class GroundingServer:
             except rospy.ROSException:  # shutting down: the topic is closed
                 return
 
-    def _to_response(self, res: GroundingResult, seconds: float):
-        pt = PointStamped(header=Header(stamp=rospy.Time.now(), frame_id=self.frame_id))
+    def _to_response(self, res: GroundingResult, seconds: float, frame_id: str):
+        pt = PointStamped(header=Header(stamp=rospy.Time.now(), frame_id=frame_id))
         if res.point:
             pt.point.x, pt.point.y, pt.point.z = res.point
         return self._resp(success=True, message=res.message, referred_idx=res.referred_idx,
