@@ -17,7 +17,7 @@ apt_pkgs=(catkin ros-message-generation ros-std-msgs ros-geometry-msgs ros-senso
   python3-visualization-msgs python3-std-srvs python3-rosbag python3-rostest
   python3-message-filters python3-image-geometry python3-cv-bridge python3-venv
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libactionlib-msgs-dev libtrajectory-msgs-dev
-  libvisualization-msgs-dev libstd-srvs-dev
+  libvisualization-msgs-dev libstd-srvs-dev librostest-dev
   ros-robot-state-publisher rosbash rospack-tools wordnet-base wordnet-sense-index)
 missing=()
 for p in "${apt_pkgs[@]}"; do
@@ -54,7 +54,7 @@ else
   say "wordnet: present"
 fi
 
-src_hash=$(find CMakeLists.txt package.xml setup.py $(ls -d srv msg action nodes deps 2>/dev/null) -type f -print0 | sort -z | xargs -0 cat | sha256sum | cut -c1-16)
+src_hash=$(find CMakeLists.txt package.xml setup.py $(ls -d srv msg action nodes deps env-hooks 2>/dev/null) -type f -print0 | sort -z | xargs -0 cat | sha256sum | cut -c1-16)
 if [ ! -f "$ws/.stamp-$src_hash" ]; then
   say "catkin: building the workspace in $ws"
   mkdir -p "$ws/src"
