@@ -61,6 +61,8 @@ class GroundingService(unittest.TestCase):
             (dict(expression="the cup " * 250), "characters"),
             (dict(expression="\u7ea2\u8272\u7684\u676f\u5b50"), "non-Latin"),
             (dict(expression="xyzzy plugh frobnicate"), "known"),
+            (dict(expression="grab the saucerz", boxes=self.boxes), "'saucerz'"),  # never grounded as "the"
+            (dict(expression="pick up", boxes=self.boxes), "names no object"),
             (dict(expression="the cup", image=yuv), "encoding"),
             (dict(expression="the cup", image=img, depth=small_depth, camera_info=self.info), "depth is"),
             (dict(expression="the cup", image=img, depth=nan_depth, camera_info=self.info), "no valid readings"),
@@ -105,7 +107,8 @@ class GroundingService(unittest.TestCase):
         K = self.info.K
         (tmp / "camera.json").write_text(json.dumps({"fx": K[0], "fy": K[4], "cx": K[2], "cy": K[5]}))
         (tmp / "boxes.json").write_text(json.dumps([o["box"] for o in self.objects]))
-        for expr in ("the " + self.objects[1]["colour"] + " " + self.objects[1]["category"], "the object on the left"):
+        for expr in ("the " + self.objects[1]["colour"] + " " + self.objects[1]["category"], "the object on the left",
+                     "can you grab me the tiny " + self.objects[2]["category"] + " please"):  # command and unknown words
             srv = self.call(expr, image=self.rgb_msg, depth=self.depth_msg, camera_info=self.info, boxes=self.boxes)
             cli = subprocess.run([str(ROOT / "ingress"), "ground", "--image", str(tmp / "rgb.png"), "--depth",
                                   str(tmp / "depth.npy"), "--camera", str(tmp / "camera.json"), "--boxes",
@@ -118,6 +121,9 @@ class GroundingService(unittest.TestCase):
             self.assertEqual(d["question"], srv.question, expr)
             self.assertEqual(d["captions"], list(srv.captions), expr)
             self.assertEqual(d["is_ambiguous"], srv.is_ambiguous, expr)
+            self.assertEqual(d["expression_used"], srv.expression_used, expr)
+            self.assertEqual([f"{k} -> {v}" for k, v in d["words_mapped"].items()], list(srv.words_mapped), expr)
+            self.assertEqual(d["words_unknown"], list(srv.words_unknown), expr)
 
 
 if __name__ == "__main__":

@@ -79,7 +79,7 @@ def test_bad_input_messages(grounder, scene, kw, words):
 
 
 def test_accents_are_folded(grounder, scene):
-    assert grounder.ground(request(scene, "the café cup")).expression_used == "the cafe cup"
+    assert grounder.ground(request(scene, "the rèd cüp")).expression_used == "the red cup"
 
 
 def test_no_objects_found(grounder):

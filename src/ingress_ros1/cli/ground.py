@@ -80,6 +80,13 @@ def load_request(args: argparse.Namespace):
                             viewpoints_from_world(config.load("world")))
 
 
+def _words_note(res) -> str:
+    """What the grounder did with words the networks do not know: " (saucer -> plate; left out, unknown: xyzzy)"."""
+    parts = [", ".join(f"{k} -> {v}" for k, v in res.words_mapped.items())] if res.words_mapped else []
+    parts += [f"left out, unknown: {', '.join(res.words_unknown)}"] if res.words_unknown else []
+    return f" ({'; '.join(parts)})" if parts else ""
+
+
 def run(args: argparse.Namespace) -> int:
     from .. import config
     from ..grounding.validation import check_request
@@ -98,6 +105,8 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(f"referred object: box {res.referred_idx} {[round(v) for v in res.referred_box]} "
                   f"(\"{res.captions[res.referred_idx]}\")")
+        if res.expression_used != req.expression:
+            print(f"read as: \"{res.expression_used}\"" + _words_note(res))
         if args.json:
             Path(args.json).write_text(json.dumps(d, indent=1))
     if args.viz:

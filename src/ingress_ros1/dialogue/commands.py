@@ -3,7 +3,9 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Optional, Union
+from typing import Iterable, Optional, Union
+
+from .. import config
 
 RELATIONS = {  # spoken relation -> PutIt relation (robot base frame words); "next to" is a config choice
     "on top of": "on", "onto": "on", "on": "on", "in": "on", "into": "on", "inside": "on",
@@ -15,9 +17,18 @@ RELATIONS = {  # spoken relation -> PutIt relation (robot base frame words); "ne
 }
 _REL = "|".join(sorted((re.escape(k) for k in RELATIONS), key=len, reverse=True))
 
-_PICK = r"(?:please\s+)?(?:can you\s+|could you\s+)?(?:pick up|pick|grab|take|get|lift|fetch)"
-_GIVE = r"(?:please\s+)?(?:can you\s+|could you\s+)?(?:give|hand|bring|pass)\s+(?:me|it to me)?"
-_PUT = r"(?:please\s+)?(?:can you\s+|could you\s+)?(?:put|place|set|drop|move|lay)"
+
+def _alt(words: Iterable[str]) -> str:
+    return "|".join(re.escape(w) for w in sorted(words, key=lambda w: (-len(w), w)))
+
+
+_WORDS = config.load("words")["commands"]  # the command words, shared with the grounder (grounding/words.py)
+_POLITE = rf"(?:(?:{_alt(_WORDS['polite'])})\s+)*"
+_PICK = rf"{_POLITE}(?:{_alt(_WORDS['pick'])})"
+_GIVE = rf"{_POLITE}(?:{_alt(_WORDS['give'])})\s+(?:{_alt(_WORDS['recipient'])})?"
+_PUT = rf"{_POLITE}(?:{_alt(_WORDS['put'])})"
+_LEADING = re.compile(rf"^(?:(?:{_alt(_WORDS['fillers'])})\b[\s,]*)+")
+_TRAILING = re.compile(rf"(?:[\s,]+(?:{_alt(_WORDS['trailing'])}))+$")
 
 YES = {"yes", "yeah", "yep", "yup", "yes please", "sure", "correct", "right", "that one", "that's it",
        "that is it", "thats it", "that's right", "that is right", "exactly", "affirmative", "ok", "okay",
@@ -77,8 +88,7 @@ def _bare(t: str) -> str:
 
 
 def _strip_filler(t: str) -> str:
-    t = re.sub(r"^(?:(?:hey|hi|ok|okay|robot|alexa|please|now|and|then|so|um|uh|er)\b[\s,]*)+", "", t)
-    return re.sub(r"(?:[\s,]+(?:please|thanks|thank you|now))+$", "", t).strip(" ,")
+    return _TRAILING.sub("", _LEADING.sub("", t)).strip(" ,")
 
 
 def _expr(t: str) -> str:
@@ -142,7 +152,7 @@ def _task(core: str) -> Optional[Task]:
         if m.group("rel"):
             return Task("pick_and_put", _expr(m.group("obj")), relation_of(m.group("rel")), _expr(m.group("ref")))
         return Task("pick", _expr(m.group("obj")))
-    m = re.match(rf"^(?:pick up|pick|grab|take|get|lift)\s+up\s+(?P<obj>.+)$", s)
+    m = re.match(rf"^(?:{_alt(_WORDS['pick'])})\s+up\s+(?P<obj>.+)$", s)
     if m:
         return Task("pick", _expr(m.group("obj")))
     m = re.match(rf"^{_GIVE}\s*(?P<obj>.+?)(?:\s+to me)?$", s)

@@ -23,6 +23,7 @@ from . import perspective, proposals, questions, referent_phrase, relevancy_clus
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
+from .words import WordMapper, strip_commands
 
 ROOT = paths.ROOT  # the package's files (source tree or install space); model paths in config are relative to it
 METHODS = ("ingress", "s-ingress", "exhaustive", "baseline")
@@ -34,6 +35,10 @@ class Grounder:
         torch.set_num_threads(int(self.cfg["threads"]))
         self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
+        wcfg = config.load("words")
+        self.commands = wcfg["commands"]
+        self.words = WordMapper(set(self.slstm.vocab.stoi) | set(self.rlstm.vocab.stoi), wcfg["wordnet"],
+                                self.cfg["referent_phrase"]["stop_words"])
         self._whole_memo: Optional[tuple] = None  # (image, its whole-image feature), see _whole
         warm_up()
         # one throw-away query so that the first real request pays for nothing (lazy torch set-up)
@@ -56,9 +61,9 @@ class Grounder:
         t0 = time.perf_counter()
         req = check_request(req, self.cfg)
         H, W = req.rgb.shape[:2]
-        view, expr = perspective.detect(req.expression, self.cfg["perspective"])
-        if not self.known_words(expr):
-            raise InputError(f"none of the words in '{req.expression[:60]}' are known to the grounding networks")
+        view, expr = perspective.detect(strip_commands(req.expression, self.commands), self.cfg["perspective"])
+        used = self.words.apply(expr)  # unknown words mapped through WordNet, or refused naming them (words.py)
+        expr = used.text
         if req.depth is None and view != "camera":
             perspective.apply(view, np.zeros((0, 4)), None, None, {}, self.cfg["perspective"])  # raises the message
         boxes = req.boxes if req.boxes is not None else \
@@ -70,7 +75,8 @@ class Grounder:
         cands = check_indices("candidate", req.candidate_idxs, n)
         excl = set(check_indices("excluded", req.excluded_idxs, n))
         empty = lambda msg: GroundingResult(-1, False, [], "", -1, boxes.tolist(), [""] * n, [], [], [], view, expr,
-                                            message=msg, timings=t)
+                                            message=msg, timings=t, words_mapped=used.mapped,
+                                            words_unknown=used.unknown)
         if n == 0:
             return empty("no objects found")
         allowed = [i for i in (cands or range(n)) if i not in excl]
@@ -131,7 +137,8 @@ class Grounder:
         t["total"] = time.perf_counter() - t0
         return GroundingResult(int(referred), bool(ambiguous), [int(i) for i in ranked], question, int(q_idx),
                                boxes.tolist(), captions, cel.tolist(), met.tolist(), [int(i) for i in relevant], view,
-                               expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t)
+                               expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t,
+                               words_mapped=used.mapped, words_unknown=used.unknown)
 
     def _own_phrase(self, expr: str) -> str:
         """What the S-LSTM scores in both stages: for an expression with a landmark phrase or a leading relation word

@@ -34,10 +34,12 @@ class GroundingResult:
     meteor: List[float]                             # METEOR(caption, that same phrase) per box
     relevant_idxs: List[int]                        # the relevant cluster R'
     viewpoint: str                                  # "camera", "user_view" or "robot_view"
-    expression_used: str                            # the expression after perspective words were stripped
+    expression_used: str                            # what the networks read: command and perspective words out, unknown words mapped (words.py)
     point: Optional[List[float]] = None             # referred object's 3-D centroid in the camera frame (m)
     message: str = ""
     timings: Dict[str, float] = field(default_factory=dict)  # seconds per stage
+    words_mapped: Dict[str, str] = field(default_factory=dict)  # unknown word(s) -> the known word(s) read instead (WordNet)
+    words_unknown: List[str] = field(default_factory=list)  # unknown words WordNet maps to nothing, left out
 
     @property
     def referred_box(self) -> Optional[List[float]]:

@@ -24,6 +24,7 @@ from ..grounding.pipeline import Grounder
 from ..grounding.self_filter import remove_robot
 from ..grounding.types import GroundingRequest, GroundingResult
 from ..grounding.visualise import annotate
+from ..grounding.words import strip_commands
 from .image_msgs import depth_from_msg, intrinsics_from_msg, rgb_from_msg, to_image_msg
 from .tf_frames import matrix_from_transform
 
@@ -127,7 +128,7 @@ class GroundingServer:
 
     def _viewpoints(self, cam_frame: str, expression: str) -> Dict[str, np.ndarray]:
         """tf transforms camera -> the viewpoint the expression names (looked up only then: tf waits cost time)."""
-        view, _ = perspective.detect(expression, self.cfg["perspective"])
+        view, _ = perspective.detect(strip_commands(expression, self.grounder.commands), self.cfg["perspective"])
         out = {}
         for name, frame in (("user_view", self.ros["user_frame"]), ("robot_view", self.ros["robot_frame"])):
             if name != view:
@@ -181,7 +182,9 @@ class GroundingServer:
                           question_idx=res.question_idx, boxes=np.asarray(res.boxes, np.float32).reshape(-1).tolist(),
                           captions=res.captions, cel=res.cel, meteor=res.meteor, relevant_idxs=res.relevant_idxs,
                           viewpoint=res.viewpoint, expression_used=res.expression_used, has_point=res.point is not None,
-                          point=pt, seconds=seconds)
+                          point=pt, seconds=seconds,
+                          words_mapped=[f"{k} -> {v}" for k, v in res.words_mapped.items()],
+                          words_unknown=res.words_unknown)
 
     def _publish(self, g: GroundingRequest, res: GroundingResult, header: Header) -> None:
         """The result as JSON (for rosbag) and the RViz markers; the picture is drawn by _draw_pictures."""
