@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 OUT ?= out/demo
 
-.PHONY: setup test demo run models benchmarks clean
+.PHONY: setup test demo run models benchmarks soak clean
 setup:
 	@bash scripts/setup.sh
 
@@ -26,6 +26,11 @@ benchmarks: setup
 	./ingress bench-pick --scenes 200 --json docs/figures/bench_pick.json
 	./ingress bench-pick --scenes 200 --first-seed 9000 --json docs/figures/bench_pick_fresh.json
 	./ingress bench-pick --from-json docs/figures/bench_pick.json docs/figures/bench_pick_fresh.json --report docs/BENCHMARKS.md
+
+# Reliability: 10,000 fuzzed /ingress/ground requests against the real node (crashes, internal errors, RSS growth,
+# latency and accuracy of the good ones) into the Reliability section of docs/BENCHMARKS.md. ~20 min.
+soak: setup
+	./ingress soak --requests 10000 --report docs/BENCHMARKS.md
 
 # The whole stack, interactive: talk to it with ./ingress chat (or say) in another terminal, or an Echo Dot.
 run: setup

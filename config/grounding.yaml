@@ -2,6 +2,7 @@
 slstm_model: models/slstm.pt          # S-LSTM checkpoint (relative to the package root)
 rlstm_model: models/rlstm.pt          # R-LSTM checkpoint (it carries its landmark-prior weight)
 threads: 2                            # torch CPU threads
+device: auto                          # auto | cpu | cuda: where the networks run (auto: CUDA when torch sees a GPU)
 max_expression_chars: 300             # longer expressions are refused (characters)
 max_proposals: 100                    # more boxes than this are refused
 min_box_side: 2                       # boxes narrower or shorter than this (pixels) are refused

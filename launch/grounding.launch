@@ -6,6 +6,7 @@
   <arg name="machine" default=""/>  <!-- host name or address for grounding_server; "" = this machine -->
   <arg name="env_loader" default="$(find ingress_ros1)/scripts/env_loader.sh"/>
   <arg name="user" default=""/>  <!-- ssh user on that host; "" = ssh's default -->
+  <arg name="device" default="auto"/>  <!-- auto | cpu | cuda: where the networks run (auto: CUDA if torch sees it) -->
   <machine if="$(eval machine != '' and user != '')" name="grounding_host" address="$(arg machine)"
            env-loader="$(arg env_loader)" user="$(arg user)"/>
   <machine if="$(eval machine != '' and user == '')" name="grounding_host" address="$(arg machine)"
@@ -13,5 +14,6 @@
   <node pkg="ingress_ros1" type="grounding_server" name="grounding_server" output="screen" respawn="$(arg respawn)"
         machine="$(eval 'grounding_host' if machine != '' else '')">
     <rosparam file="$(find ingress_ros1)/config/grounding.yaml" command="load"/>
+    <param name="device" value="$(arg device)"/>
   </node>
 </launch>

@@ -30,6 +30,7 @@
   <arg name="grounding_machine" default=""/>  <!-- host for grounding_server ("" = this one); see grounding.launch -->
   <arg name="grounding_env_loader" default="$(find ingress_ros1)/scripts/env_loader.sh"/>
   <arg name="grounding_user" default=""/>
+  <arg name="device" default="auto"/>  <!-- the grounder's: auto | cpu | cuda -->
 
   <!-- every node below reads the camera and the joints under these names -->
   <remap from="/kinect2/qhd/image_color_rect" to="$(arg color_topic)"/>
@@ -62,6 +63,7 @@
     <arg name="machine" value="$(arg grounding_machine)"/>
     <arg name="env_loader" value="$(arg grounding_env_loader)"/>
     <arg name="user" value="$(arg grounding_user)"/>
+    <arg name="device" value="$(arg device)"/>
   </include>
   <include if="$(arg dialogue)" file="$(find ingress_ros1)/launch/dialogue.launch">
     <arg name="echo" value="$(arg echo)"/>

@@ -32,6 +32,7 @@ def test_machine_places_grounding_server_on_that_host():
     n = node(cfg, "grounding_server")
     m = cfg.machines[n.machine_name]
     assert (m.address, m.user) == ("gpu-box", "ingress")
+    assert load("grounding.launch", "device:=cuda").params["/grounding_server/device"].value == "cuda"
     assert m.env_loader.endswith("scripts/env_loader.sh") and Path(m.env_loader).is_file()
 
 

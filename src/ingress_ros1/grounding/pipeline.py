@@ -14,7 +14,7 @@ import torch
 
 from .. import config, paths
 from ..errors import InputError
-from ..models import checkpoint
+from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_prior, pair_cel
 from ..models.pair_features import pair_features
@@ -35,6 +35,8 @@ class Grounder:
         torch.set_num_threads(int(self.cfg["threads"]))
         self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
+        self.device = device.resolve(self.cfg.get("device", "auto"))  # auto: CUDA when torch sees a GPU
+        self.slstm.to(self.device), self.rlstm.to(self.device)
         wcfg = config.load("words")
         self.commands = wcfg["commands"]
         self.words = WordMapper(set(self.slstm.vocab.stoi) | set(self.rlstm.vocab.stoi), wcfg["wordnet"],

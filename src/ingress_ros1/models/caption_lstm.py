@@ -52,7 +52,7 @@ class CaptionLSTM(nn.Module):
 
     def expression_cel(self, cond: torch.Tensor, ids: List[int], bos: int) -> torch.Tensor:
         """CEL of one encoded expression against every conditioning row: (B,), one batched pass."""
-        inp, tgt = pad_batch([ids], bos)
+        inp, tgt = (x.to(cond.device) for x in pad_batch([ids], bos))
         n = cond.shape[0]
         return self.nll(cond, inp.expand(n, -1), tgt.expand(n, -1))
 
@@ -79,9 +79,9 @@ class CaptionLSTM(nn.Module):
         gates, emb_gates, words = self._constant_parts(cond)
         h, c = (s[0] for s in self._state(cond))
         w_hh, w_out = self.lstm.weight_hh_l0.T, self.out.weight.T
-        tok = torch.full((B,), bos, dtype=torch.long)
-        out = torch.zeros((B, max_len + 1), dtype=torch.long)
-        rows = torch.arange(B)
+        tok = torch.full((B,), bos, dtype=torch.long, device=cond.device)
+        out = torch.zeros((B, max_len + 1), dtype=torch.long, device=cond.device)
+        rows = torch.arange(B, device=cond.device)
         for t in range(max_len + 1):
             h, c = _cell(gates + emb_gates[tok] + h @ w_hh, c)
             tok = (h @ w_out + words).argmax(1)
@@ -104,7 +104,7 @@ class CaptionLSTM(nn.Module):
             for _ in range(max_len + 1):
                 cand = []
                 for score, seq, state in beams:
-                    x = torch.cat([self.embed(torch.tensor([[seq[-1]]])), c[:, None]], 2)
+                    x = torch.cat([self.embed(torch.tensor([[seq[-1]]], device=c.device)), c[:, None]], 2)
                     h, st = self.lstm(x, state)
                     lp = F.log_softmax(self._words(h, c[:, None])[:, -1], -1)[0]
                     top = lp.topk(width)

@@ -48,9 +48,10 @@ def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[st
     and 0 for the whole image (`image_rows`, a bool mask)."""
     phrases = landmark_phrases(expression, markers)
     if phrases and len(f):
-        inp, tgt = pad_batch([slstm.vocab.encode(p) for p in phrases], slstm.vocab.bos)
+        inp, tgt = (x.to(f.device) for x in pad_batch([slstm.vocab.encode(p) for p in phrases], slstm.vocab.bos))
         S, M = len(phrases), len(f)
         prior = slstm.lm.nll(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S).min(1).values
+        prior = prior.cpu()  # scores on the CPU, whichever device the networks run on (models/device.py)
         if max_loss <= 0 or float(prior.min()) <= max_loss:
             return prior
     none = torch.full((len(f),), float(none_penalty))

@@ -31,11 +31,11 @@ class RLSTM(nn.Module):
 
     def condition(self, f_ref: torch.Tensor, f_ctx: torch.Tensor, spatial: torch.Tensor) -> torch.Tensor:
         """Region features of R and Rc (S-LSTM's encoder) + pair spatial features -> the LSTM's conditioning."""
-        return self.cond(torch.cat([f_ref, f_ctx, self.spatial(spatial)], 1))
+        return self.cond(torch.cat([f_ref, f_ctx, self.spatial(spatial.to(f_ref.device))], 1))
 
     def cel(self, cond: torch.Tensor, expression: str) -> torch.Tensor:
-        """Average cross-entropy of one expression for every pair: (P,), one batched forward pass."""
-        return self.lm.expression_cel(cond, self.vocab.encode(expression), self.vocab.bos)
+        """Average cross-entropy of one expression for every pair: (P,) on the CPU, one batched forward pass."""
+        return self.lm.expression_cel(cond, self.vocab.encode(expression), self.vocab.bos).cpu()
 
     def captions(self, cond: torch.Tensor, beam: int = 1) -> List[str]:
         return self.lm.describe(cond, self.vocab, beam)

@@ -19,11 +19,13 @@ class SLSTM(nn.Module):
         self.lm = CaptionLSTM(len(vocab), feat_dim, hidden=hidden)
 
     def features(self, crops: torch.Tensor, geom: torch.Tensor) -> torch.Tensor:
-        return self.encoder(crops, geom)
+        """Region features, on the network's device (the inputs may come from the CPU)."""
+        dev = self.lm.out.weight.device
+        return self.encoder(crops.to(dev), geom.to(dev))
 
     def cel(self, feats: torch.Tensor, expression: str) -> torch.Tensor:
-        """Average cross-entropy of one expression against every region: (N,), one batched forward pass."""
-        return self.lm.expression_cel(feats, self.vocab.encode(expression), self.vocab.bos)
+        """Average cross-entropy of one expression against every region: (N,) on the CPU, one batched pass."""
+        return self.lm.expression_cel(feats, self.vocab.encode(expression), self.vocab.bos).cpu()
 
     def captions(self, feats: torch.Tensor, beam: int = 1) -> List[str]:
         return self.lm.describe(feats, self.vocab, beam)
