@@ -26,6 +26,8 @@ ik_tolerance: 0.0003                  # IK position error accepted (m; 1 degree 
 ik_seeds: [[2.919, 3.888, 1.278, 6.125, 0.617, 1.19], [3.006, 4.257, 2.333, 5.869, 1.442, 1.021],
            [3.015, 5.353, 4.642, -0.666, 2.153, 0.739]]
 ik_restarts: 6                        # random IK restarts after the seeds fail (deterministic)
+reach_iterations: 8                   # grasps are ranked by the pose error of this many IK steps
+reach_tolerance: 0.03                 # ... those within this go first (m; 1 degree = 0.35 mm)
 cartesian_steps: 6                    # IK waypoints on a straight approach or lift line
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
 pregrasp_height: 0.10                 # the straight descent starts this far above the grasp (m)
@@ -44,6 +46,8 @@ side_grasp_height_ratio: 0.45         # side grasp at this fraction of the objec
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
 max_grasp_width: 0.15                 # the open hand spans this; wider objects: rim grasp (m)
 rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
+rim_angles: [0.0, 0.7, -0.7, 1.4, -1.4, 3.1416] # rim grasps: angles from its nearest point (rad)
+rim_depth: 0.012                      # rim grasps: the TCP this far below the object's top (m)
 rim_round_width: 0.13                 # round objects this wide get the rim grasp (m)
 rim_round_ratio: 1.15                 # ... round: footprint at most this elongated (ratio)
 pad_grasps: true                      # objects the upright pads span are pinched between them
@@ -59,6 +63,8 @@ preshape_margin: 0.015                # top grasp: the hand opens this far outsi
 pick_retry: true                      # PickUp: fingers closed on nothing: look again, try once more
 pick_retry_preshape_margin: 0.025     # ... the retry's preshape_margin (m)
 round_ratio: 1.35                     # footprints at most this elongated: gripped from any side
+flat_box_height: 0.035                # ... unless lower than this (m)
+box_fill: 0.9                         # ... and filling this share of their extents' box (a book)
 neighbour_window_px: 60               # points this far round the box are checked for fingers (px)
 hold_min_gap: 0.002                   # held: the fingers' inner faces stopped this far apart (m)
 hold_stall: 0.05                      # ... and the closing joints stopped this short (rad)
@@ -105,6 +111,7 @@ goal_tolerance: 0.02                  # arm joints end within this of the last p
 segment_min_points: 20                # fewest pixels in a box that make an object (else refused)
 self_filter_radius: 0.075             # depth points this close to the arm's links are the arm (m)
 extent_trim_points: 3                 # extents: points dropped at each end of the footprint spread
+rect_axes_ratio: 0.9                  # extents: min-area box axes if under this share of PCA's box
 round_completion: true                # round objects: centre and width from a circle on the outline
 round_fit_min_vertices: 8             # ... only with at least this many convex-hull vertices
 round_fit_max_rms: 0.0006             # ... and a circle fit within this rms (m)

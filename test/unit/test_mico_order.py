@@ -6,7 +6,7 @@ SEEDS = (186, 187)  # in one shared simulator 187's top grasp missed after 186 a
 
 
 def _outcome(row):
-    return {k: v for k, v in row.items() if k != "planning_ms"}  # wall time varies; everything else must not
+    return {k: v for k, v in row.items() if not k.startswith("planning")}  # times vary; nothing else may
 
 
 def test_two_scenes_give_the_same_outcomes_in_either_order():

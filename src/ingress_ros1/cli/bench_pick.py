@@ -48,6 +48,7 @@ def pick_scene(sc, seed: int, put_back: bool = True) -> dict:
     r = out.result
     row.update(picked=bool(r.success and out.held), refused=bool(r.refused), message=r.message,
                lifted=round(out.lifted, 4), planning_ms=round(r.planning_time * 1000, 1),
+               planning_cpu_ms=round(r.planning_cpu_time * 1000, 1),
                grasp=r.grasp.kind if r.grasp else None, duration=round(r.trajectory_time, 3),
                baseline=round(r.baseline_time, 3))
     if row["picked"] and put_back:
@@ -113,6 +114,7 @@ def summarise(rows) -> dict:
     vis = [r for r in rows if r["visible"]]
     errs = [r["place_error"] for r in picked if r.get("place_error") is not None]
     plan = [r["planning_ms"] for r in rows if r["grasp"]]
+    cpu = [r["planning_cpu_ms"] for r in rows if r["grasp"] and "planning_cpu_ms" in r]
     ratio = [r["duration"] / r["baseline"] for r in rows if r["grasp"] and r["baseline"] > 0]
     fails = collections.Counter(failure_reason(r["message"]) for r in rows if not r["picked"])
     per_cat = collections.defaultdict(lambda: {"tried": 0, "picked": 0, "refused": 0})
@@ -133,6 +135,8 @@ def summarise(rows) -> dict:
         "place_error_p95_cm": round(100 * float(np.percentile(errs, 95)), 2) if errs else None,
         "planning_ms_p50": round(float(np.median(plan)), 1) if plan else None,
         "planning_ms_p95": round(float(np.percentile(plan, 95)), 1) if plan else None,
+        "planning_cpu_ms_p50": round(float(np.median(cpu)), 1) if cpu else None,
+        "planning_cpu_ms_p95": round(float(np.percentile(cpu, 95)), 1) if cpu else None,
         "duration_vs_baseline_mean": round(float(np.mean(ratio)), 3) if ratio else None,
         "grasps": dict(collections.Counter(r["grasp"] for r in picked)),
         "per_category": dict(sorted(per_cat.items())), "per_grasp": dict(sorted(per_grasp.items())),

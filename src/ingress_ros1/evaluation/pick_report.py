@@ -55,6 +55,21 @@ def _per_category(rows: List[Dict]) -> Dict[str, Dict]:
     return per
 
 
+def hand_sizes() -> str:
+    """What the simulated hand's opening takes, from its geometry and config/mico.yaml."""
+    import math
+    from .. import config
+    from ..robot import grasp as G, urdf_gen as U
+    cfg = config.load("mico")
+    pads = 2 * (U.FINGER_PIVOT[1] + U.PROX_LEN * math.sin(U.FINGER_OPEN_ANGLE) - U.FINGER_T / 2)
+    return (f"What the two-finger hand can take: upright pads span objects up to {100 * pads:.1f} cm across; the "
+            f"fully opened tips pass round objects up to {100 * G.hand_span(cfg):.1f} cm across their narrow side "
+            f"({100 * cfg['tip_pinch_margin']:.1f} cm to spare each side) and pinch them if at least "
+            f"{100 * cfg['tip_pinch_min_height']:.1f} cm tall (a large book, 13.75 cm across). Round objects wider "
+            "than that (large bowls, plates) are held by their rim. Anything else wider across its narrow side is "
+            "refused before the arm moves (`TooLarge`: a tray, a 20 cm book).")
+
+
 def section(runs: List[Dict]) -> str:
     """The MICO section for one or more bench-pick runs (each {"figures", "rows", "command"}), side by side."""
     ok = lambda met: "met" if met else "**missed**"
@@ -71,6 +86,7 @@ def section(runs: List[Dict]) -> str:
          "hold are refused before the arm moves; a refusal counts as a failure, not a success."
          + (" Ranges marked fresh were run once, after the changes: no setting was tuned on them (settings were "
             f"tried on seeds {DEV_SEEDS})." if not all(_usual(r) for r in runs) else ""), "",
+         hand_sizes(), "",
          "| figure | goal | " + " | ".join(heads) + " |", "|---|---|" + "---|" * len(runs)]
 
     def row(name, goal, cells):
@@ -88,6 +104,9 @@ def section(runs: List[Dict]) -> str:
         f"p50 {f['planning_ms_p50']} ms, p95 {f['planning_ms_p95']} ms "
         + ok(f["planning_ms_p50"] is not None and f["planning_ms_p50"] <= 60 and f["planning_ms_p95"] <= 250)
         for f in figs])
+    if all(f.get("planning_cpu_ms_p50") is not None for f in figs):
+        row("... its CPU time (this thread; what other load on the machine does not add)", "", [
+            f"p50 {f['planning_cpu_ms_p50']} ms, p95 {f['planning_cpu_ms_p95']} ms" for f in figs])
     row("timed trajectory / untimed constant-speed baseline", "shorter", [
         f"{f['duration_vs_baseline_mean']} " + ok(f["duration_vs_baseline_mean"] is not None
                                                  and f["duration_vs_baseline_mean"] < 1) for f in figs])

@@ -96,6 +96,7 @@ class Result:
     place_errors: List[float] = field(default_factory=list)  # PutIt's placement check: seen distance to the target per look (m)
     pushes: int = 0  # PutIt's placement check: pushes made to bring the object onto the target
     refused: bool = False  # PickUp: the object is too large for the hand (TooLarge), so nothing was tried
+    planning_cpu_time: float = 0.0  # PickUp: CPU seconds of this thread spent planning (wall time less other load)
 
 
 @dataclass
@@ -142,7 +143,7 @@ class Executor:
             T = _finite(np.asarray(im.T_base_cam, float).ravel(), 16, "camera pose").reshape(4, 4)
             pts, around = segment_with_surroundings(im.depth, im.K, im.box, T, self.cfg, self.robot_segments(),
                                                     int(self.cfg["neighbour_window_px"]))
-            est = estimate(pts, int(self.cfg["extent_trim_points"]))
+            est = estimate(pts, int(self.cfg["extent_trim_points"]), float(self.cfg["rect_axes_ratio"]))
             if self.cfg.get("round_completion", True):
                 est = complete_round(pts, est, T[:2, 3], self.cfg) or est
             est.neighbours = around
@@ -251,7 +252,7 @@ class Executor:
         lift plan)."""
         q0 = np.asarray(self.arm.arm_positions(), float)
         reasons = []
-        for g in candidates(est, cfg or self.cfg):
+        for g in self._by_reach(candidates(est, cfg or self.cfg), q0):
             try:
                 R = g.rotation()
                 pre = self._ik(g.pregrasp, R, [q0])
@@ -272,6 +273,16 @@ class Executor:
             except TR.PlanningError as e:
                 reasons.append(f"{g.kind} grasp: {e}")
         raise TR.PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
+
+    def _by_reach(self, cands: List[Grasp], q0: np.ndarray) -> List[Grasp]:
+        """The candidates whose grasp pose a few batched IK steps reach first, each group in its own order: a scene
+        whose preferred grasps are out of reach no longer plans every one of them in full before one that works."""
+        if len(cands) < 2:
+            return cands
+        err = self.kin.reach_errors([(g.position, g.rotation()) for g in cands], [q0, self.home] + self.ik_seeds,
+                                    int(self.cfg["reach_iterations"]))
+        near = err <= float(self.cfg["reach_tolerance"])
+        return [g for g, ok in zip(cands, near) if ok] + [g for g, ok in zip(cands, near) if not ok]
 
     def _approach_line(self, q_pre: np.ndarray, q0: np.ndarray, g: Grasp, R: np.ndarray) -> List[np.ndarray]:
         """Joints from the pre-grasp down to the grasp. IK walked down from the pre-grasp can land on the other wrist
@@ -297,7 +308,7 @@ class Executor:
         """Perceive, plan pre-grasp -> approach -> close -> lift, execute; success if the fingers hold something.
         If they closed on nothing and a fresh view is available, the object is looked at again from clear of the view
         and the pick tried once more with the hand opened wider (pick_retry_preshape_margin)."""
-        t0 = time.perf_counter()
+        t0 = (time.perf_counter(), time.thread_time())
         feedback("planning")
         est = None
         try:
@@ -306,8 +317,8 @@ class Executor:
                 raise GoalError("the hand already holds an object: put it down first")
             g, approach, lift = self.plan_pick(est)
         except (GoalError, TR.PlanningError) as e:
-            return Result(False, str(e), estimate=est, planning_time=time.perf_counter() - t0,
-                          refused=isinstance(e, TooLarge))
+            return Result(False, str(e), estimate=est, planning_time=time.perf_counter() - t0[0],
+                          refused=isinstance(e, TooLarge), planning_cpu_time=time.thread_time() - t0[1])
         res = self._attempt(est, g, approach, lift, t0, feedback, cancelled)
         if res.success or not res.message.startswith(MISSED) or goal.image is None or self.view is None \
                 or not self.cfg["pick_retry"]:
@@ -315,10 +326,10 @@ class Executor:
         again = self._retry(goal.image, feedback, cancelled)
         return again if again is not None else res
 
-    def _attempt(self, est: ObjectEstimate, g: Grasp, approach: _Plan, lift: _Plan, t0: float, feedback: Feedback,
+    def _attempt(self, est: ObjectEstimate, g: Grasp, approach: _Plan, lift: _Plan, t0: tuple, feedback: Feedback,
                  cancelled: Cancelled) -> Result:
-        res = Result(False, "", g, est, time.perf_counter() - t0, approach.duration + lift.duration,
-                     approach.baseline + lift.baseline)
+        res = Result(False, "", g, est, time.perf_counter() - t0[0], approach.duration + lift.duration,
+                     approach.baseline + lift.baseline, planning_cpu_time=time.thread_time() - t0[1])
         err = self._run_gripper(False, feedback, cancelled, g.open_angle, g.tip_angle) or self._run(approach, feedback, cancelled) \
             or self._run_gripper(True, feedback, cancelled, g.close_proximal, g.close_tip) or self._run(lift, feedback, cancelled)
         if err:
@@ -342,12 +353,12 @@ class Executor:
     def _retry(self, image: ImageTarget, feedback: Feedback, cancelled: Cancelled) -> Optional[Result]:
         """The second try after a missed grasp: open, move clear of the view, segment the same box in a fresh depth
         frame, plan with the wider pre-shape and run. None if it cannot be tried (then the first result stands)."""
-        t0 = time.perf_counter()
         try:
             if self._run_gripper(False, feedback, cancelled) or self._clear_view(feedback, cancelled):
                 return None
         except TR.PlanningError:
             return None
+        t0 = (time.perf_counter(), time.thread_time())  # planning: from the fresh look on (not the moves before it)
         v = self.view()
         if v is None:
             return None

@@ -1,6 +1,7 @@
 """From a 2-D box and a depth frame to an object estimate (base frame), and from that to ordered grasp candidates."""
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Sequence
@@ -31,6 +32,7 @@ class ObjectEstimate:
     n_points: int = 0
     neighbours: Optional[np.ndarray] = None  # (N, 3) other points around it above the table, base frame
     wide_z: Optional[float] = None  # height at which the object is widest (highest such band; m)
+    fill: Optional[float] = None  # share of the extents' rectangle its top-view hull covers (box ~1, disc ~0.79)
 
 
 @dataclass
@@ -157,9 +159,11 @@ def _trimmed(v: np.ndarray, k: int) -> tuple:
     return float(s[k]), float(s[len(v) - 1 - k])
 
 
-def estimate(points: np.ndarray, trim: int = 3) -> ObjectEstimate:
+def estimate(points: np.ndarray, trim: int = 3, rect_ratio: float = 0.0) -> ObjectEstimate:
     """Footprint centre, extents and major-axis yaw from the points' xy spread (PCA; `trim` points dropped at each
-    end), top from the highest points."""
+    end), top from the highest points. Where the smallest rectangle round the footprint is under `rect_ratio` of the
+    PCA-aligned one, its sides give the axes: a large book seen nearer on one side has its points denser there,
+    which turned the PCA axes by up to 30 degrees and read it 22 x 17 cm instead of 19 x 14."""
     xy = points[:, :2]
     mean = xy.mean(axis=0)
     w, vecs = np.linalg.eigh(np.cov((xy - mean).T) + 1e-12 * np.eye(2))
@@ -170,10 +174,32 @@ def estimate(points: np.ndarray, trim: int = 3) -> ObjectEstimate:
     # edge (a 14 cm bowl measured 12.7 cm); a fixed count of points per side only drops stray edge pixels
     lo_a, hi_a = _trimmed(a, trim)
     lo_b, hi_b = _trimmed(b, trim)
+    if rect_ratio > 0 and len(xy) >= 3:
+        corners = cv2.boxPoints(cv2.minAreaRect((xy - mean).astype(np.float32)))
+        e1, e2 = corners[1] - corners[0], corners[2] - corners[1]
+        l1, l2 = float(np.linalg.norm(e1)), float(np.linalg.norm(e2))
+        if l1 * l2 < rect_ratio * (hi_a - lo_a) * (hi_b - lo_b) and min(l1, l2) > 0:
+            major = (e1 / l1 if l1 >= l2 else e2 / l2).astype(float)
+            minor = np.array([-major[1], major[0]])
+            a, b = (xy - mean) @ major, (xy - mean) @ minor
+            lo_a, hi_a = _trimmed(a, trim)
+            lo_b, hi_b = _trimmed(b, trim)
     top = float(np.percentile(points[:, 2], 99.5))
     c = mean + major * (lo_a + hi_a) / 2 + minor * (lo_b + hi_b) / 2
+    hull = cv2.convexHull(np.stack([a, b], axis=1).astype(np.float32))
+    fill = float(cv2.contourArea(hull)) / max((hi_a - lo_a) * (hi_b - lo_b), 1e-9)
     return ObjectEstimate(np.array([c[0], c[1], top / 2]), np.array([hi_a - lo_a, hi_b - lo_b, top]),
-                          float(math.atan2(major[1], major[0])), top, len(points), wide_z=_widest_height(points, a, top))
+                          float(math.atan2(major[1], major[0])), top, len(points), wide_z=_widest_height(points, a, top),
+                          fill=fill)
+
+
+def is_round(est: ObjectEstimate, cfg: Dict[str, Any]) -> bool:
+    """May be gripped from any side, its far half unseen: a footprint at most round_ratio elongated, unless it is a
+    flat box (a book, whose 1.36 ratio reads 1.3 at times: across its long side it is too wide for the pads)."""
+    if est.extents[0] > float(cfg["round_ratio"]) * max(est.extents[1], 1e-6):
+        return False
+    flat_box = est.top < float(cfg["flat_box_height"]) and (est.fill or 0.0) >= float(cfg["box_fill"])
+    return not flat_box
 
 
 def _widest_height(points: np.ndarray, along: np.ndarray, top: float, band: float = 0.005) -> float:
@@ -308,7 +334,7 @@ def _clear_yaws(est: ObjectEstimate, minor_yaw: float, width: float, opening: fl
                 cfg: Dict[str, Any]) -> List[float]:
     """Closing directions to try, clearest of neighbours first: across the narrow side, or any way round a round object."""
     ext = est.extents
-    round_ = ext[0] <= float(cfg["round_ratio"]) * max(ext[1], 1e-6)
+    round_ = is_round(est, cfg)
     steps = [k * math.pi / 6 for k in range(6)] if round_ else [0.0]
     scored = []
     for k, off in enumerate(steps):
@@ -355,6 +381,15 @@ def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.nd
     return out
 
 
+@functools.lru_cache(maxsize=8)
+def _tip_inner(q: float, n: int) -> np.ndarray:
+    """The tip link's inner face 3/4 of the way to its end (where a rim meets it) for tip angles 0..1.6 rad in 161
+    steps, proximal at q: the same for every object, so worked out once."""
+    out = np.array([float(finger_face(q, t, n)[n + 3 * n // 4, 0]) for t in np.linspace(0.0, 1.6, 161)])
+    out.setflags(write=False)
+    return out
+
+
 def _tip_pinch_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.ndarray, radial: np.ndarray,
                       lift: np.ndarray, pre: float, cfg: Dict[str, Any]) -> List[Grasp]:
     """Objects too wide for upright pads (bowls, small plates, big books): the hand fully open, the knuckles above the
@@ -367,11 +402,8 @@ def _tip_pinch_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down:
     margin = float(cfg["tip_pinch_margin"])
     n = 12
 
-    def end_inner(tip: float) -> float:  # the tip link's inner face 3/4 of the way to its end (where the rim meets it)
-        return float(finger_face(q, tip, n)[n + 3 * n // 4, 0])
-
     taus = np.linspace(0.0, 1.6, 161)
-    inner = np.array([end_inner(t) for t in taus])
+    inner = _tip_inner(q, n)
     if inner[0] < hw + margin:
         return []  # the hand cannot open wide enough
     tip_open = float(taus[np.flatnonzero(inner >= hw + margin)[-1]])
@@ -405,9 +437,25 @@ def radial_of(c: np.ndarray) -> np.ndarray:
     return r / max(float(np.linalg.norm(r)), 1e-9)
 
 
+def hand_span(cfg: Dict[str, Any]) -> float:
+    """The widest object the fully opened tips pass round with tip_pinch_margin to spare on each side (m)."""
+    return 2 * (float(_tip_inner(float(cfg["finger_open"]), 12)[0]) - float(cfg["tip_pinch_margin"]))
+
+
+def check_size(est: ObjectEstimate, cfg: Dict[str, Any]) -> None:
+    """TooLarge if the object's narrow side is wider than the open hand spans and it has no rim to pinch (a round
+    plate or bowl is held by its rim whatever its width)."""
+    w, span = float(est.extents[1]), hand_span(cfg)
+    if w > span and not is_round(est, cfg):
+        raise TooLarge(f"the object is {100 * w:.1f} cm across its narrow side: wider than the {100 * span:.1f} cm "
+                       "the open hand spans, with no rim to pinch; not tried")
+
+
 def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     """Grasps to try, best first: a side grasp for tall objects, then top-down: upright pads, a tip pinch for wide
-    objects, fingertips for thin ones, else a rim grasp; a side grasp last for objects of medium height."""
+    objects, fingertips for thin ones, else a rim grasp; a side grasp last for objects of medium height. TooLarge for
+    objects the hand cannot take."""
+    check_size(est, cfg)
     out: List[Grasp] = []
     c = est.centroid
     down = np.array([0.0, 0.0, -1.0])
@@ -446,7 +494,7 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
     """The top-down candidates after `out` (pads, tip pinch, fingertips, or a rim grasp for wide objects)."""
     minor_yaw = est.yaw + math.pi / 2
     width = float(est.extents[1])
-    round_ = est.extents[0] <= float(cfg["round_ratio"]) * max(est.extents[1], 1e-6)
+    round_ = is_round(est, cfg)
     if round_:  # the far side of a round object is unseen: its across-view spread (the major axis) is the better width
         width = float(est.extents[0])
     pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("pad_grasps", True) else []
@@ -476,8 +524,10 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
     if out and out[-1].kind == "top":
         return out
     r = float(max(est.extents[:2])) / 2
-    rim = np.array([c[0], c[1], 0.0]) - radial * (r - float(cfg["rim_inset"]))
-    z = max(est.top - 0.012, floor)
-    p = np.array([rim[0], rim[1], z])
-    out.append(Grasp("rim", p, down, radial.copy(), p + [0, 0, pre], p + lift, 2 * float(cfg["rim_inset"])))
+    z = max(est.top - float(cfg["rim_depth"]), floor)
+    for a in cfg["rim_angles"]:  # round the rim from the side nearest the robot (a wide plate near the base: its far side)
+        u = -np.array([math.cos(a) * radial[0] - math.sin(a) * radial[1], math.sin(a) * radial[0] + math.cos(a) * radial[1], 0.0])
+        rim = np.array([c[0], c[1], 0.0]) + u * (r - float(cfg["rim_inset"]))
+        p = np.array([rim[0], rim[1], z])
+        out.append(Grasp("rim", p, down, -u, p + [0, 0, pre], p + lift, 2 * float(cfg["rim_inset"])))
     return out

@@ -235,6 +235,39 @@ class Kinematics:
                 reason = f"IK did not converge ({err * 1000:.1f} mm off): pose out of reach"
         return IKResult(None, best_err, reason)
 
+    def reach_errors(self, poses: Sequence[Tuple[np.ndarray, np.ndarray]], seeds: Sequence[Sequence[float]],
+                     iterations: int = 12) -> np.ndarray:
+        """(N,) pose error (m; 1 degree = 0.35 mm) a few damped least-squares steps leave for each (position, 3x3
+        rotation) target, all targets and seeds (turned to face each target) in one batch: a cheap reachability
+        score to try likely grasps first. Joints 2 and 3 are held inside their limits."""
+        if not len(poses):
+            return np.zeros(0)
+        seeds = np.array([np.asarray(sd, float) for sd in seeds])
+        az_seed = np.arctan2(self.fk_many(seeds)[:, 1, 3], self.fk_many(seeds)[:, 0, 3])
+        P = np.array([np.asarray(p, float) for p, _ in poses])
+        Rt = np.array([np.asarray(R, float) for _, R in poses])
+        az = np.arctan2(P[:, 1], P[:, 0])
+        n, m = len(P), len(seeds)
+        Q = np.repeat(seeds[None], n, axis=0)  # (n, m, 6)
+        Q[:, :, 0] -= az[:, None] - az_seed[None, :]
+        Q = Q.reshape(n * m, 6)
+        Q[:, 1:3] = np.clip(Q[:, 1:3] % (2 * math.pi), LOWER[1:3], UPPER[1:3])
+        Pr, Rr = np.repeat(P, m, axis=0), np.repeat(Rt, m, axis=0)
+        for it in range(iterations + 1):
+            F = CHAIN.frames(Q)
+            T = F[:, 7]
+            ep = Pr - T[:, :3, 3]
+            er = _rotvecs(Rr @ T[:, :3, :3].transpose(0, 2, 1))
+            if it == iterations:
+                break
+            J = CHAIN.jacobian(F)
+            e = np.concatenate([ep, er], axis=1)
+            dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + 1e-4 * np.eye(6), e[..., None]))[..., 0]
+            Q = Q + np.clip(dq, -0.4, 0.4)
+            Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
+        err = np.sqrt((ep * ep).sum(1)) + 0.02 * np.sqrt((er * er).sum(1))
+        return err.reshape(n, m).min(axis=1)
+
     def _solve(self, Q: np.ndarray, pos: np.ndarray, Rt: np.ndarray):
         """Damped least-squares from all seeds at once (N, 6): (q, error, index of the seed) of the first seed (in
         seed order) that converged, or (None, smallest error, -1). Joints 2 and 3 are held inside their limits."""

@@ -9,6 +9,7 @@ edges with few hull vertices), and keep the estimate from the points' spread. A 
 tried as a sphere fitted to all its points: that holds even when a nearer object hides its lower half."""
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from typing import Any, Dict, Optional, Tuple
 
@@ -32,7 +33,8 @@ def _as_round(est: ObjectEstimate, centre_xy: np.ndarray, r: float) -> ObjectEst
     """`est` centred on `centre_xy` and at least 2r wide both ways."""
     d = 2 * r
     return replace(est, centroid=np.array([centre_xy[0], centre_xy[1], est.centroid[2]]),
-                   extents=np.array([max(d, est.extents[0]), max(d, est.extents[1]), est.extents[2]]))
+                   extents=np.array([max(d, est.extents[0]), max(d, est.extents[1]), est.extents[2]]),
+                   fill=math.pi / 4)  # a disc
 
 
 def resting_ball(points: np.ndarray, est: ObjectEstimate, width: float, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
