@@ -1,11 +1,11 @@
 # The dialogue: dialogue_manager (state machine, ground/point/pick/put) and echo_bridge (Alexa).
 topics:
-  utterance: /ingress/utterance        # the user's words in (std_msgs/String)
-  say: /ingress/say                    # the robot's lines out (std_msgs/String)
-  state: /ingress/dialogue_state       # the state on every change (std_msgs/String, latched)
-  image: /kinect2/qhd/image_color_rect # colour frame snapshotted per command (boxes refer to it)
-  depth: /kinect2/qhd/image_depth_rect # registered depth of that moment (sent in arm goals)
-  camera_info: /kinect2/qhd/camera_info  # intrinsics sent with depth
+  utterance: ingress/utterance        # the user's words in (std_msgs/String)
+  say: ingress/say                    # the robot's lines out (std_msgs/String)
+  state: ingress/dialogue_state       # the state on every change (std_msgs/String, latched)
+  image: kinect2/qhd/image_color_rect # colour frame snapshotted per command (boxes refer to it)
+  depth: kinect2/qhd/image_depth_rect # registered depth of that moment (sent in arm goals)
+  camera_info: kinect2/qhd/camera_info  # intrinsics sent with depth
 manager:
   answer_timeout_s: 15.0               # silence after a question before it is asked again (s)
   max_reasks: 1                        # questions repeated after silence before giving up

@@ -65,9 +65,9 @@ baseline:                             # --method baseline: single-stage UMD-Refe
   max_contexts: 9                     # context objects sampled at random per referent (paper)
   seed: 0                             # seed of that sampling
 ros:                                  # grounding_server node
-  image_topic: /kinect2/qhd/image_color_rect   # colour stream used when a request has no image
-  depth_topic: /kinect2/qhd/image_depth_rect   # registered depth stream
-  info_topic: /kinect2/qhd/camera_info         # intrinsics
+  image_topic: kinect2/qhd/image_color_rect   # colour stream used when a request has no image
+  depth_topic: kinect2/qhd/image_depth_rect   # registered depth stream
+  info_topic: kinect2/qhd/camera_info         # intrinsics
   max_image_age_s: 10.0               # an older latest frame is "no recent image", never used (s)
   depth_frames_kept: 4                # depth frames kept to pair with the latest colour frame
   depth_wait_s: 1.5                   # wait this long for the latest colour frame's depth (s)

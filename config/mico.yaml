@@ -76,8 +76,8 @@ rim_hangs: true                       # PutIt: a rim-held object hangs with its 
 rim_hang_clearance: 0.03              # PutIt: a rim-held object drops from this + its width (m)
 place_check_grasps: [rim]             # PutIt: objects held so are looked at again after letting go
                                       # and pushed onto the target if off; [] = never
-view_depth_topic: /kinect2/qhd/image_depth_rect  # mico_executor: depth the placement check uses
-view_info_topic: /kinect2/qhd/camera_info   # mico_executor node: its intrinsics
+view_depth_topic: kinect2/qhd/image_depth_rect  # mico_executor: depth the placement check uses
+view_info_topic: kinect2/qhd/camera_info   # mico_executor node: its intrinsics
 view_timeout: 3.0                     # mico_executor: wait for a depth frame after the goal (s)
 trajectory_action: mico/follow_joint_trajectory  # mico_executor: the arm's trajectory action
 gripper_action: ""                    # mico_executor: the fingers' action ("" = trajectory_action)

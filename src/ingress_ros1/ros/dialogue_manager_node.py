@@ -51,10 +51,10 @@ class DialogueNode:
         self.pub_state = rospy.Publisher(t["state"], String, queue_size=5, latch=True)
         from ingress_ros1.msg import PickUpAction, PointAtAction, PutItAction
         from ingress_ros1.srv import Ground
-        self.ground_srv = rospy.ServiceProxy("/ingress/ground", Ground)
-        self.clients = {"point": actionlib.SimpleActionClient("/mico/point_at", PointAtAction),
-                        "pick": actionlib.SimpleActionClient("/mico/pick_up", PickUpAction),
-                        "put": actionlib.SimpleActionClient("/mico/put_it", PutItAction)}
+        self.ground_srv = rospy.ServiceProxy("ingress/ground", Ground)  # relative names: remappable, namespaceable
+        self.clients = {"point": actionlib.SimpleActionClient("mico/point_at", PointAtAction),
+                        "pick": actionlib.SimpleActionClient("mico/pick_up", PickUpAction),
+                        "put": actionlib.SimpleActionClient("mico/put_it", PutItAction)}
         io = DialogueIO(say=self._say, publish_state=lambda s: self._publish(self.pub_state, s),
                         snapshot=self._snapshot, ground=self._ground, point=self._arm("point"),
                         pick=self._arm("pick"), put=self._arm("put"), cancel_arm=self._cancel,

@@ -49,14 +49,14 @@ class GroundingServer:
         rospy.Subscriber(self.ros["image_topic"], Image, self._keep("image"), queue_size=1, buff_size=2 ** 24)
         rospy.Subscriber(self.ros["depth_topic"], Image, self._keep_depth, queue_size=1, buff_size=2 ** 24)
         rospy.Subscriber(self.ros["info_topic"], CameraInfo, self._keep("info"), queue_size=1)
-        self.pub_img = rospy.Publisher("/ingress/grounding_image", Image, queue_size=1, latch=True)
-        self.pub_markers = rospy.Publisher("/ingress/grounding_markers", MarkerArray, queue_size=1, latch=True)
-        self.pub_result = rospy.Publisher("/ingress/grounding_result", String, queue_size=10)
+        self.pub_img = rospy.Publisher("ingress/grounding_image", Image, queue_size=1, latch=True)
+        self.pub_markers = rospy.Publisher("ingress/grounding_markers", MarkerArray, queue_size=1, latch=True)
+        self.pub_result = rospy.Publisher("ingress/grounding_result", String, queue_size=10)
         from ingress_ros1.srv import Ground, GroundResponse
         self._resp = GroundResponse
         self.picture, self.picture_cv = None, threading.Condition()
         threading.Thread(target=self._draw_pictures, name="grounding_pictures", daemon=True).start()
-        rospy.Service("/ingress/ground", Ground, self.on_ground)
+        rospy.Service("ingress/ground", Ground, self.on_ground)
         rospy.loginfo("grounding_server: /ingress/ground ready")
 
     def _keep(self, key):
@@ -89,7 +89,7 @@ class GroundingServer:
             with self.lock:
                 img, info = self.latest["image"], self.latest["info"]
             if img is None:
-                raise InputError(f"no image was given and none has arrived on {self.ros['image_topic']}")
+                raise InputError(f"no image was given and none has arrived on {rospy.resolve_name(self.ros['image_topic'])}")
             age = (rospy.Time.now() - img.header.stamp).to_sec()
             if age > float(self.ros["max_image_age_s"]):
                 raise InputError(f"no recent image: the latest camera frame is {age:.1f} s old "

@@ -31,7 +31,7 @@ class Kinect2SimNode:
         self.depth_encoding = rospy.get_param("~depth_encoding", "32FC1")
         if self.depth_encoding not in ("32FC1", "16UC1"):
             raise InputError(f"~depth_encoding must be 32FC1 or 16UC1, got {self.depth_encoding}")
-        ns = rospy.get_param("~topic_ns", "/kinect2/qhd")
+        ns = rospy.get_param("~topic_ns", "kinect2/qhd")
         self.pub_rgb = rospy.Publisher(f"{ns}/image_color_rect", Image, queue_size=1)
         self.pub_depth = rospy.Publisher(f"{ns}/image_depth_rect", Image, queue_size=1)
         self.pub_info = rospy.Publisher(f"{ns}/camera_info", CameraInfo, queue_size=1, latch=True)
@@ -57,8 +57,8 @@ class Kinect2SimNode:
         self._publish_static_frames()
         from ingress_ros1.srv import GetObjects, GetObjectsResponse, ResetScene, ResetSceneResponse
         self._reset_resp, self._objects_resp = ResetSceneResponse, GetObjectsResponse
-        rospy.Service("/sim/reset_scene", ResetScene, self.on_reset)
-        rospy.Service("/sim/get_objects", GetObjects, self.on_get_objects)
+        rospy.Service("sim/reset_scene", ResetScene, self.on_reset)
+        rospy.Service("sim/get_objects", GetObjects, self.on_get_objects)
         self.rate = float(rospy.get_param("~rate", 1.0))
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish_frame)
         rospy.loginfo("kinect2_sim: %d objects, publishing %s at %.1f Hz", len(self.world.bodies), ns, self.rate)

@@ -147,9 +147,9 @@ class MicoExecutorNode:
         self.executor = Executor(self.arm, self.cfg, view=self.view)
         self.busy = threading.Lock()
         self.servers = [
-            actionlib.SimpleActionServer("/mico/pick_up", PickUpAction, execute_cb=self.on_pick, auto_start=False),
-            actionlib.SimpleActionServer("/mico/put_it", PutItAction, execute_cb=self.on_put, auto_start=False),
-            actionlib.SimpleActionServer("/mico/point_at", PointAtAction, execute_cb=self.on_point, auto_start=False)]
+            actionlib.SimpleActionServer("mico/pick_up", PickUpAction, execute_cb=self.on_pick, auto_start=False),
+            actionlib.SimpleActionServer("mico/put_it", PutItAction, execute_cb=self.on_put, auto_start=False),
+            actionlib.SimpleActionServer("mico/point_at", PointAtAction, execute_cb=self.on_point, auto_start=False)]
         for s in self.servers:
             s.start()
         rospy.loginfo("mico_executor: /mico/pick_up, /mico/put_it, /mico/point_at ready")

@@ -31,8 +31,8 @@ class MicoSimDriver:
         with lock:
             self.sim = MicoSim(world, self.cfg, world_cfg)
             self._cache = (self.sim.positions(), self.sim.velocities(), self.sim.efforts())
-        self.pub = rospy.Publisher("/joint_states", JointState, queue_size=10)
-        self.server = actionlib.SimpleActionServer("/mico/follow_joint_trajectory", FollowJointTrajectoryAction,
+        self.pub = rospy.Publisher("joint_states", JointState, queue_size=10)
+        self.server = actionlib.SimpleActionServer("mico/follow_joint_trajectory", FollowJointTrajectoryAction,
                                                    execute_cb=self.on_goal, auto_start=False)
         self._stop = threading.Event()
         self.thread = threading.Thread(target=self._physics, name="mico_physics", daemon=True)
