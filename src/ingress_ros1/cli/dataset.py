@@ -15,6 +15,8 @@ def add_parser(subs) -> str:
     p.add_argument("--out", required=True, help="output folder (manifest.jsonl, info.json, scenes/)")
     p.add_argument("--workers", type=int, default=1, help="rendering processes (each its own pybullet world)")
     p.add_argument("--splits", default="", help="render only the scenes of these splits (comma-separated, e.g. testA,testB)")
+    p.add_argument("--look", default="standard",
+                   help="how scenes are drawn: a look of config/corpus.yaml (standard, varied, heldout)")
     p.add_argument("--no-depth", action="store_true", help="do not write depth.npy (depth is null in the manifest)")
     p.add_argument("--from-refcoco", nargs=3, metavar=("REFS_PICKLE", "INSTANCES_JSON", "IMAGES_DIR"), default=None,
                    help="convert RefCOCO refs(unc).p + instances.json instead of rendering")
@@ -42,9 +44,11 @@ def run(args: argparse.Namespace) -> int:
     bad = [v for v in splits if v not in SPLITS]
     if bad:
         raise InputError(f"unknown split '{bad[0]}' (use {', '.join(SPLITS)})")
+    from ..world.looks import check
+    look = check(args.look, config.load("corpus"))
     out = writable_dir(args.out)
     from ..corpus.dataset import Job, build
-    job = Job(str(out), int(args.seed), config.load("world"), config.load("corpus"), depth=not args.no_depth)
+    job = Job(str(out), int(args.seed), config.load("world"), config.load("corpus"), depth=not args.no_depth, look=look)
     info = build(job, args.scenes, workers=min(args.workers, args.scenes), splits=splits)
     print(f"wrote {out}/manifest.jsonl: {info['expressions']} expressions on {info['scenes']} scenes in {info['seconds']} s "
           f"({', '.join(f'{k} {v}' for k, v in sorted(info['expressions_per_split'].items()))}; "

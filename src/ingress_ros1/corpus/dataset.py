@@ -19,6 +19,7 @@ from .attributes import candidates
 from .facts import facts_from_truth
 from .generate import GenCfg, ambiguous_for_scene, expressions_for_scene
 from .scenes import scene_for, split_of
+from ..world import looks
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,7 @@ class Job:
     world_cfg: Dict[str, Any]
     corpus_cfg: Dict[str, Any]
     depth: bool = True
+    look: str = "standard"  # how scenes are drawn (config/corpus.yaml looks; world/looks.py)
 
 
 @dataclass
@@ -58,6 +60,7 @@ def _render_scene(world, job: Job, index: int) -> SceneResult:
     cc = job.corpus_cfg
     split = split_of(index, job.seed, cc["split_cycle"])
     spec = scene_for(index, job.seed, split, job.world_cfg, cc)
+    spec.look = looks.sample(job.look, cc, len(spec.objects), np.random.default_rng([job.seed, index, 13]))
     world.load(spec)
     frame = world.render()
     truth = world.ground_truth(frame)
@@ -137,7 +140,7 @@ def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: boo
     elapsed = time.time() - t0
     info = {
         "command": " ".join(["ingress"] + sys.argv[1:]),
-        "seed": job.seed, "scenes": scenes, "workers": workers, "depth": job.depth,
+        "seed": job.seed, "scenes": scenes, "workers": workers, "depth": job.depth, "look": job.look,
         "expressions": n_rec, "seconds": round(elapsed, 1), "scenes_per_second": round(scenes / max(elapsed, 1e-9), 3),
         "scenes_per_split": dict(scene_splits), "expressions_per_split": dict(splits),
         "expressions_per_kind": dict(kinds), "vocabulary_size": len(words),

@@ -40,9 +40,13 @@ class SceneSpec:
     light_direction: List[float] = field(default_factory=lambda: [0.4, -0.6, 1.0])
     camera_offset: List[float] = field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     table_rgb: List[float] = field(default_factory=lambda: [0.62, 0.48, 0.33])
+    look: Optional[Dict[str, Any]] = None  # the settings of a look it is drawn with (world/looks.py); None: standard
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), indent=1)
+        d = asdict(self)
+        if d["look"] is None:
+            d.pop("look")  # a standard scene's file stays as it was
+        return json.dumps(d, indent=1)
 
     @staticmethod
     def from_dict(d: Dict[str, Any]) -> "SceneSpec":
@@ -50,6 +54,10 @@ class SceneSpec:
             objs = [ObjectSpec(**o) for o in d["objects"]]
             spec = SceneSpec(seed=int(d.get("seed", 0)), objects=objs,
                              **{k: list(map(float, d[k])) for k in ("light_direction", "camera_offset", "table_rgb") if k in d})
+            look = d.get("look")
+            if look is not None and not isinstance(look, dict):
+                raise TypeError("look must be an object")
+            spec.look = look
         except (KeyError, TypeError) as e:
             raise SceneError(f"scene spec is malformed: {e}") from None
         validate(spec)

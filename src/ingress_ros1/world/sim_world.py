@@ -14,6 +14,7 @@ import numpy as np
 from .bullet import connect_direct, pb, pybullet_data
 
 from . import camera as C
+from . import looks
 from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
 from .meshes import hulls_obj, revolved_hulls
 from .scene import ObjectSpec, SceneSpec, validate
@@ -84,15 +85,17 @@ class SimWorld:
         for b in self.bodies:
             pb.removeBody(b, physicsClientId=self.client)
         self.bodies = []
-        pb.changeVisualShape(self.table, -1, rgbaColor=list(spec.table_rgb) + [1], physicsClientId=self.client)
-        for o in spec.objects:
-            self.bodies.append(self._spawn(o))
+        pb.changeVisualShape(self.table, -1, rgbaColor=looks.table_colour(spec.table_rgb, spec.look) + [1],
+                             physicsClientId=self.client)
+        for i, o in enumerate(spec.objects):
+            self.bodies.append(self._spawn(o, spec.look, i))
         for _ in range(int(self.cfg["settle_steps"])):
             pb.stepSimulation(physicsClientId=self.client)
         self.spec = spec
 
-    def _spawn(self, o: ObjectSpec) -> int:
+    def _spawn(self, o: ObjectSpec, look: Optional[Dict] = None, i: int = 0) -> int:
         cat = CATEGORIES[o.category]
+        rgba = looks.object_shade(COLOURS[o.colour], look, i) + [1]  # the named colour, or a look's shade of it
         s = SIZES[o.size]
         z0 = self.cfg["table_top_z"] + 0.002
         orn = pb.getQuaternionFromEuler([0, 0, o.yaw])
@@ -106,20 +109,21 @@ class SimWorld:
             pos, q = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
             shift = [o.x - (lo[0] + hi[0]) / 2, o.y - (lo[1] + hi[1]) / 2, 0.0]
             pb.resetBasePositionAndOrientation(body, [pos[0] + shift[0], pos[1] + shift[1], pos[2]], q, physicsClientId=cid)
-            pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], textureUniqueId=-1, physicsClientId=cid)
+            pb.changeVisualShape(body, -1, rgbaColor=rgba, textureUniqueId=-1, physicsClientId=cid)
         else:
             path = self._mesh_file(o.category, o.size)
             # hollow shapes (bowls, plates) collide as a compound of convex pieces that keeps their inside; the rest
             # as the convex hull of the visual mesh (what pybullet does with a moving mesh)
             col_path = self._collision_file(o.category, o.size) if cat.collision else path
-            col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(col_path), physicsClientId=cid)
-            vis = pb.createVisualShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid)
+            scale = {"meshScale": [1, 1, look["proportion"][i]]} if look and "proportion" in look else {}
+            col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(col_path), physicsClientId=cid, **scale)
+            vis = pb.createVisualShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid, **scale)
             body = pb.createMultiBody(cat.mass * s ** 3, col, vis, [o.x, o.y, z0], orn, physicsClientId=cid)
             if o.label or cat.banded:
                 tex = self._label_texture(o.colour, o.label) if o.label else self._band_texture(o.colour)
                 pb.changeVisualShape(body, -1, rgbaColor=[1, 1, 1, 1], textureUniqueId=tex, physicsClientId=cid)
             else:
-                pb.changeVisualShape(body, -1, rgbaColor=list(COLOURS[o.colour]) + [1], physicsClientId=cid)
+                pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
         pb.changeDynamics(body, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.002, physicsClientId=cid)
         return body
 
@@ -178,22 +182,32 @@ class SimWorld:
     # ---- sensing ----------------------------------------------------------------------
     def camera_pose(self, spec: Optional[SceneSpec] = None) -> Tuple[np.ndarray, np.ndarray]:
         cam = self.cfg["camera"]
-        off = (spec or self.spec).camera_offset if (spec or self.spec) else [0.0] * 6
+        s = spec or self.spec
+        off = s.camera_offset if s else [0.0] * 6
+        if s and s.look:
+            off = list(np.add(off, looks.camera_offset(s.look)))
         return C.look_at(np.add(cam["eye"], off[:3]), np.add(cam["target"], off[3:]))
 
     def intrinsics(self) -> C.Intrinsics:
         c = self.cfg["camera"]
-        return C.Intrinsics(int(c["width"]), int(c["height"]), float(c["fx"]), float(c["fy"]), float(c["cx"]), float(c["cy"]))
+        f = float(self.spec.look.get("focal_scale", 1.0)) if self.spec and self.spec.look else 1.0
+        return C.Intrinsics(int(c["width"]), int(c["height"]), float(c["fx"]) * f, float(c["fy"]) * f, float(c["cx"]),
+                            float(c["cy"]))
 
     def render(self, rng: Optional[np.random.Generator] = None) -> Frame:
         K, cam = self.intrinsics(), self.cfg["camera"]
         R, t = self.camera_pose()
         light = self.spec.light_direction if self.spec else [0.4, -0.6, 1.0]
+        look = self.spec.look if self.spec else None
+        lit = dict(lightDirection=light, shadow=1, lightAmbientCoeff=0.55, lightDiffuseCoeff=0.5, lightSpecularCoeff=0.05)
+        if look:
+            lit.update(lightDirection=looks.light_direction(look), shadow=int(round(look.get("shadow", 1))),
+                       lightAmbientCoeff=look.get("light_ambient", 0.55), lightDiffuseCoeff=look.get("light_diffuse", 0.5),
+                       lightSpecularCoeff=look.get("specular", 0.05), lightColor=look.get("light_colour", [1, 1, 1]))
         _, _, rgba, dbuf, seg = pb.getCameraImage(
             K.width, K.height, C.gl_view_matrix(R, t), C.gl_projection_matrix(K, cam["near"], cam["far"]),
-            lightDirection=light, shadow=1, lightAmbientCoeff=0.55, lightDiffuseCoeff=0.5, lightSpecularCoeff=0.05,
-            renderer=self.renderer, physicsClientId=self.client)
-        rgb = np.asarray(rgba, np.uint8).reshape(K.height, K.width, 4)[:, :, :3].copy()
+            renderer=self.renderer, physicsClientId=self.client, **lit)
+        rgb = looks.sensor(np.asarray(rgba, np.uint8).reshape(K.height, K.width, 4)[:, :, :3].copy(), look)
         depth = C.depth_buffer_to_metres(np.asarray(dbuf, np.float32).reshape(K.height, K.width), cam["near"], cam["far"])
         noise = float(cam.get("depth_noise_m", 0.0))
         if noise > 0:
