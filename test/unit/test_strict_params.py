@@ -42,3 +42,21 @@ def test_yaml_reads_only_true_and_false_as_booleans(tmp_path, monkeypatch):
 @pytest.mark.parametrize("name", ["corpus", "dialogue", "grounding", "mico", "record", "test_bag", "training", "world"])
 def test_every_shipped_config_loads_strictly(name):
     assert isinstance(config.load(name), dict)
+
+
+@pytest.mark.parametrize("value", ["no", "off", "1"])
+def test_the_echo_bridge_node_stops_at_start_naming_a_loose_boolean(tmp_path, monkeypatch, value):
+    import os
+    import time
+    from ingress_ros1.ros.launcher import Launch
+    for k in ("ROS_MASTER_URI", "ROS_IP"):  # Launch points this process at its own roscore: put them back after
+        monkeypatch.setenv(k, os.environ.get(k, ""))
+    log = tmp_path / "launch.log"
+    with Launch("strict_bool_bridge.launch", [f"insecure_no_verify:={value}"], log=log):
+        end = time.monotonic() + 90
+        while time.monotonic() < end and "exit code" not in log.read_text():
+            time.sleep(0.5)
+    text = log.read_text()
+    assert "parameter dialogue/bridge/insecure_no_verify must be true or false" in text, text[-2000:]
+    assert "exit code 2" in text
+    assert "VERIFICATION IS OFF" not in text
