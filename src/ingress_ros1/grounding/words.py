@@ -13,6 +13,7 @@ from ..errors import InputError
 from ..models.vocab import tokenize
 
 POSSESSIVE = "'s"
+SYNSET_MEMO = 4096  # synset-keyed memos (lemma counts, domains): each entry keeps a ~2 kB WordNet synset alive
 
 
 class UnknownWordsError(InputError):
@@ -235,7 +236,7 @@ class WordMapper:
                 return [gloss[i]]
         return []
 
-    @lru_cache(maxsize=65536)
+    @lru_cache(maxsize=SYNSET_MEMO)
     def _count(self, s) -> int:
         return sum(lemma.count() for lemma in s.lemmas())
 
@@ -244,11 +245,11 @@ class WordMapper:
             return any(h.name() in self.cfg["colour_adjectives"] for h in s.similar_tos())
         return s.pos() == "n" and self._under(s, "color.n.01")
 
-    @lru_cache(maxsize=65536)
+    @lru_cache(maxsize=SYNSET_MEMO)
     def _in_domain(self, s) -> bool:
         return s.pos() != "n" or any(self._under(s, d.name()) for d in self.domains)
 
-    @lru_cache(maxsize=65536)
+    @lru_cache(maxsize=SYNSET_MEMO)
     def _under(self, s, root: str) -> bool:
         r = self.wn.synset(root)
         return s == r or r in s.closure(lambda x: x.hypernyms() + x.instance_hypernyms())
