@@ -45,7 +45,7 @@ side_grasp_fallback_height: 0.07     # this tall: a side grasp as the last candi
 side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
 max_grasp_width: 0.15                 # the open hand spans this; wider objects: rim grasp (m)
-rim_inset: 0.012                      # rim grasps close this far inside the object's outer edge (m)
+rim_inset: 0.006                      # rim grasps close this far inside the object's outer edge (m)
 rim_angles: [0.0, 0.7, -0.7, 1.4, -1.4, 3.1416] # rim grasps: angles from its nearest point (rad)
 rim_depth: 0.012                      # rim grasps: the TCP this far below the object's top (m)
 rim_round_width: 0.13                 # round objects this wide get the rim grasp (m)
