@@ -12,13 +12,15 @@ test: setup
 demo: setup
 	@./ingress demo --out $(OUT)
 
-# Rebuilds the shipped checkpoints from nothing: render the corpus, train both networks, measure them.
+# Rebuilds the shipped checkpoints from nothing: render the corpus, train both networks, measure them, calibrate
+# the grounding probabilities and the ask threshold on val.
 CORPUS ?= data/corpus
 models: setup
 	./ingress dataset --scenes 1600 --seed 1 --out $(CORPUS) --workers 2
 	./ingress train slstm --data $(CORPUS) --out models/slstm.pt --fresh
 	./ingress train rlstm --data $(CORPUS) --slstm models/slstm.pt --out models/rlstm.pt --fresh
 	./ingress model-report --data $(CORPUS) --out models/README.md
+	./ingress calibrate --data $(CORPUS) --out models/calibration.json --write-config
 
 # Grounding accuracy, disambiguation and latency (+ the arm's figures) into docs/BENCHMARKS.md.
 benchmarks: setup

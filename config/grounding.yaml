@@ -53,9 +53,19 @@ relational_stage:
   cel_scale: 1.0                      # as self_stage
   meteor_weight: 1.0                  # as self_stage
   min_cluster_gap: 0.35               # as self_stage
+decision:                             # ask or act (grounding/calibration.py)
+  rule: calibrated                    # calibrated: ask when P(best) < ask_below; clusters: when R-LSTM's top cluster has several (paper)
+  ask_below: 0.8272                   # ask when the referred object's calibrated probability is below this; ./ingress calibrate sets it
+  max_wrong_share: 0.02               # the risk ask_below is chosen for on val: acting wrongly on <= this share of unambiguous items
+  calibration: models/calibration.json  # temperatures and candidate share fitted on val (./ingress calibrate)
 questions:
-  informative_meteor: 0.25            # informative: mean METEOR to the others below this (paper)
-  beam: 1                             # decoding width of the question captions (1 = greedy)
+  method: listener                    # listener: the description of the likeliest object the networks ground back to it; paper
+  listener_beam: 3                    # beam width of the extra S-LSTM description (1 = greedy only)
+  listener_contexts: 4                # R-LSTM descriptions against this many likeliest context objects (+ the whole image)
+  listener_margin: 0.0                # a description is asked only if it fits the asked object by more than this (nats)
+  fallback: "Do you mean this one?"   # when no description comes back to the asked object (the arm points at it)
+  informative_meteor: 0.25            # paper rule: a caption is informative if its mean METEOR against the others' is below this (paper)
+  beam: 1                             # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
   template: "Do you mean {}?"         # question template (paper)
 perspective:
   user_words: [my, mine, me, our, ours, i]        # possessives: the user's viewpoint (user_view)

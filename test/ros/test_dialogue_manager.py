@@ -118,7 +118,7 @@ class DialogueRos(unittest.TestCase):
         first, second = self.fakes.ground_reqs[g0:g0 + 2]
         self.assertEqual(first.expression, "the red cup")
         self.assertEqual((second.expression, list(second.excluded_idxs), list(second.candidate_idxs)),
-                         ("the cup on the left", [0], [1]))
+                         ("the cup on the left", [0], []))  # every object not rejected
         self.assertEqual(list(second.boxes), FLAT)  # the same boxes, on the same snapshot
         self.assertEqual(second.image.header.stamp, first.image.header.stamp)
         self.assertEqual(first.depth.encoding, "32FC1")

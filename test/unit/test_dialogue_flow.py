@@ -16,7 +16,7 @@ def test_ambiguous_command_solved_with_one_correction():
     say(m, "no, the one on the left")
     q = w.queries[-1]
     assert q.expression == "the cup on the left"
-    assert q.excluded_idxs == [0] and q.candidate_idxs == [1] and q.boxes == BOXES and q.scene == "scene-1"
+    assert q.excluded_idxs == [0] and q.candidate_idxs == [] and q.boxes == BOXES and q.scene == "scene-1"  # all left
     assert w.arm[-1][0] == "pick" and w.arm[-1][1].box == BOXES[1]
     assert w.states == ["grounding", "asking", "waiting_for_answer", "grounding", "picking", "done"]
     assert w.said[-1].startswith("I have the cup on the left")
@@ -39,7 +39,7 @@ def test_no_moves_on_to_the_other_candidate(answer):
     w, m = make(lambda q: ambiguous(q, candidates=(0, 1, 2)))
     say(m, "pick up the cup")
     say(m, answer)
-    assert w.queries[-1].excluded_idxs == [0] and w.queries[-1].candidate_idxs == [1, 2]
+    assert w.queries[-1].excluded_idxs == [0] and w.queries[-1].candidate_idxs == []  # every object not rejected
     assert m.state == "waiting_for_answer" and w.said[-1] == "Do you mean box 1?"
     assert w.arm[-1][0] == "point" and w.arm[-1][1].box == BOXES[1]
     say(m, "no")
@@ -58,12 +58,12 @@ def test_no_to_the_last_candidate_gives_up_cleanly():
     assert m.state == "waiting_for_answer"
 
 
-def test_description_regrounds_among_the_candidates_without_rejecting():
+def test_description_regrounds_every_object_without_rejecting():
     w, m = make(lambda q: ambiguous(q, candidates=(0, 1, 2)))
     say(m, "pick up the cup")
     say(m, "the one on the left")
     q = w.queries[-1]
-    assert q.expression == "the cup on the left" and q.excluded_idxs == [] and q.candidate_idxs == [0, 1, 2]
+    assert q.expression == "the cup on the left" and q.excluded_idxs == [] and q.candidate_idxs == []
     assert w.arm[-1][0] == "pick" and w.arm[-1][1].box == BOXES[2]
 
 

@@ -373,18 +373,20 @@ class DialogueManager:
         self._say("I did not hear an answer, so I stopped. Tell me again when you are ready.")
         return True
 
+    # After an answer the expression is grounded again over every object not rejected ("what is left"), and the
+    # grounder's calibrated rule decides again whether to act or ask: the offered set can miss the object meant.
     def reject(self) -> bool:
         j = self.job
         self._cancel_op()
         j.excluded.append(j.question_idx)
-        self._ground(j.expression, self._remaining())
+        self._ground(j.expression, [])
         return True
 
     def reject_and_refine(self) -> bool:
         j = self.job
         self._cancel_op()
         j.excluded.append(j.question_idx)
-        self._ground(merge_correction(j.base, self._input.expression), self._remaining())
+        self._ground(merge_correction(j.base, self._input.expression), [])
         return True
 
     def refine_among_all(self) -> bool:
@@ -397,7 +399,7 @@ class DialogueManager:
     def refine(self) -> bool:
         j = self.job
         self._cancel_op()
-        self._ground(merge_correction(j.base, self._input.expression), j.candidates)
+        self._ground(merge_correction(j.base, self._input.expression), [])
         return True
 
     def out_of_candidates(self) -> bool:

@@ -19,7 +19,7 @@ from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_prior, pair_cel
 from ..models.pair_features import pair_features
 from ..models.vocab import tokenize
-from . import perspective, proposals, questions, referent_phrase, relevancy_clustering
+from . import calibration, listener, perspective, proposals, questions, referent_phrase, relevancy_clustering
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
@@ -30,8 +30,10 @@ METHODS = ("ingress", "s-ingress", "exhaustive", "baseline")
 
 
 class Grounder:
-    def __init__(self, cfg: Optional[Dict] = None, slstm_path: Optional[str] = None, rlstm_path: Optional[str] = None):
+    def __init__(self, cfg: Optional[Dict] = None, slstm_path: Optional[str] = None, rlstm_path: Optional[str] = None,
+                 calibration_path: Optional[str] = None):
         self.cfg = cfg or config.load("grounding")
+        self.calibration = calibration.Calibration.load(self._path(calibration_path or self.cfg["decision"]["calibration"]))
         torch.set_num_threads(int(self.cfg["threads"]))
         self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
@@ -113,16 +115,32 @@ class Grounder:
         t["clustering"] = time.perf_counter() - t3
 
         t4 = time.perf_counter()
+        rel_scores, group = None, "self"
         if method == "baseline":
             ranked, ambiguous = self._single_stage(req, boxes, geo_boxes, geom, feats, expr, allowed, W, H), False
         elif method == "s-ingress" or len(relevant) == 1:
             ranked, ambiguous = relevant, False
         else:
-            ranked, ambiguous = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, cel)
+            ranked, ambiguous, rel_scores, group = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant,
+                                                                    W, H, cel)
         t["relational_stage"] = time.perf_counter() - t4
 
+        t6 = time.perf_counter()  # the calibrated distribution, and from it whether to ask and whom to offer
+        dc = self.cfg["decision"]
+        clusters_ambiguous = bool(ambiguous)  # the paper's rule, kept for comparison
+        self_scores = relevancy_clustering.score(cel, met, sc["cel_scale"], sc["meteor_weight"])
+        probs = calibration.distribution(n, allowed, self_scores, relevant, rel_scores, group, self.calibration)
+        if method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
+            ambiguous = bool(probs[ranked[0]] < float(dc["ask_below"]) and len(allowed) > 1)
+            ranked = calibration.prediction_set(probs, self.calibration.candidate_share, ranked[0], 2 if ambiguous else 1)
+        t["decision"] = time.perf_counter() - t6
+
         question, q_idx = "", -1
-        if ambiguous:
+        if ambiguous and self.cfg["questions"]["method"] == "listener":
+            t5 = time.perf_counter()
+            question, q_idx = self._listened_question(ranked, feats, boxes, geo_boxes, geom, req.rgb, W, H)
+            t["question"] = time.perf_counter() - t5
+        elif ambiguous:
             t5 = time.perf_counter()
             qb = self.cfg["questions"]["beam"]
             caps = [captions[i] for i in ranked] if qb == self.cfg["self_stage"]["beam"] else \
@@ -137,10 +155,26 @@ class Grounder:
             c = perspective.centroids(req.depth, req.camera, boxes[referred:referred + 1], self.cfg["perspective"]["centroid_inner"])[0]
             point = c.tolist() if np.isfinite(c).all() else None
         t["total"] = time.perf_counter() - t0
+        scores = {"self": self_scores.tolist(), "allowed": [int(i) for i in allowed], "group": group,
+                  "clusters_ambiguous": clusters_ambiguous,
+                  "relational": {int(k): float(v) for k, v in (rel_scores or {}).items()}}
         return GroundingResult(int(referred), bool(ambiguous), [int(i) for i in ranked], question, int(q_idx),
                                boxes.tolist(), captions, cel.tolist(), met.tolist(), [int(i) for i in relevant], view,
                                expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t,
-                               words_mapped=used.mapped, words_unknown=used.unknown)
+                               probs.tolist(), scores, words_mapped=used.mapped,
+                               words_unknown=used.unknown)
+
+    def _listened_question(self, ranked, feats, boxes, geo_boxes, geom, rgb, W, H):
+        """(question, asked) about the most probable candidate, ranked[0]: of its generated descriptions one that the
+        listener brings back to it over the other candidates (listener.choose); the fallback question (the arm
+        points) when none does."""
+        qc, asked = self.cfg["questions"], ranked[0]
+        texts = listener.descriptions(self, asked, feats, boxes, geo_boxes, geom, rgb, W, H,
+                                      int(qc["listener_contexts"]), int(qc["listener_beam"]))
+        scores = listener.listen(self, texts, list(ranked), feats, boxes, geo_boxes, geom, rgb, W, H,
+                                 float(self.cfg["relational_stage"]["self_weight"]))
+        heard, k = listener.choose(texts, scores, list(ranked), asked, float(qc["listener_margin"]))
+        return (qc["template"].format(heard[k].text) if k >= 0 else qc["fallback"]), asked
 
     def _own_phrase(self, expr: str) -> str:
         """What the S-LSTM scores in both stages: for an expression with a landmark phrase or a leading relation word
@@ -187,7 +221,8 @@ class Grounder:
         # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
         # landmark phrase, or with a relation but no landmark
         rp = self.cfg["referent_phrase"]
-        if not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"]):
+        plain = not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"])
+        if plain:
             w = rc["self_weight_plain"]  # "the small red cup": nothing for the R-LSTM to add but noise
         else:
             w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
@@ -200,7 +235,10 @@ class Grounder:
         for p in top:  # referents of the top cluster, best pair first
             if refs[p] not in ranked:
                 ranked.append(refs[p])
-        return ranked, len(ranked) > 1
+        best: Dict[int, float] = {}  # each referent's best pair score, for its probability (calibration.py)
+        for r, v in zip(refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
+            best[r] = max(best.get(r, -np.inf), float(v))
+        return ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
     def _context_prior(self, feats: torch.Tensor, whole: torch.Tensor, expr: str) -> Optional[torch.Tensor]:
         """The landmark prior of every region as a context, then of the whole image: (N + 1,); None when the R-LSTM

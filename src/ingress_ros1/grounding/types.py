@@ -38,6 +38,8 @@ class GroundingResult:
     point: Optional[List[float]] = None             # referred object's 3-D centroid in the camera frame (m)
     message: str = ""
     timings: Dict[str, float] = field(default_factory=dict)  # seconds per stage
+    probabilities: List[float] = field(default_factory=list)  # calibrated P(referred = box) per box (calibration.py)
+    scores: Dict = field(default_factory=dict)      # the raw stage scores the probabilities come from (for calibrating)
     words_mapped: Dict[str, str] = field(default_factory=dict)  # unknown word(s) -> the known word(s) read instead (WordNet)
     words_unknown: List[str] = field(default_factory=list)  # unknown words WordNet maps to nothing, left out
 

@@ -182,7 +182,7 @@ class GroundingServer:
                           question_idx=res.question_idx, boxes=np.asarray(res.boxes, np.float32).reshape(-1).tolist(),
                           captions=res.captions, cel=res.cel, meteor=res.meteor, relevant_idxs=res.relevant_idxs,
                           viewpoint=res.viewpoint, expression_used=res.expression_used, has_point=res.point is not None,
-                          point=pt, seconds=seconds,
+                          point=pt, seconds=seconds, probabilities=res.probabilities,
                           words_mapped=[f"{k} -> {v}" for k, v in res.words_mapped.items()],
                           words_unknown=res.words_unknown)
 

@@ -1,0 +1,146 @@
+"""Asking only when unsure: the calibrated distribution and its threshold from config, candidate sets, questions that
+the listener brings back to the asked object, corrections that lead to acting, and the reader of descriptions."""
+import json
+
+import numpy as np
+import pytest
+
+from ingress_ros1 import config
+from ingress_ros1.corpus.attributes import Desc
+from ingress_ros1.corpus.reading import read
+from ingress_ros1.dialogue.manager import DialogueIO, DialogueManager, GroundAnswer, Outcome
+from ingress_ros1.grounding import calibration, listener
+from ingress_ros1.grounding.calibration import Calibration
+from ingress_ros1.grounding.pipeline import Grounder
+from ingress_ros1.grounding.types import GroundingRequest
+from ingress_ros1.world.scene import SceneSpec
+from ingress_ros1.world.sim_world import SimWorld
+
+
+@pytest.fixture(scope="module")
+def grounder():
+    return Grounder()
+
+
+@pytest.fixture(scope="module")
+def demo():
+    """The demo tabletop (three cups, two red), rendered, with its ground truth."""
+    wcfg = config.load("world")
+    w = SimWorld(wcfg)
+    w.load(SceneSpec.from_json((config.CONFIG_DIR / "demo_scene.json").read_text()))
+    f = w.render()
+    truth = [o for o in w.ground_truth(f) if o.visible_pixels > 0]
+    w.close()
+    return f, np.array([o.box for o in truth], np.float32), truth
+
+
+def _req(demo, expr, cands=(), excl=()):
+    f, boxes, _ = demo
+    return GroundingRequest(f.rgb, expr, f.depth, f.K, boxes, list(cands), list(excl))
+
+
+def test_the_threshold_comes_from_config_and_decides(grounder, demo):
+    assert grounder.cfg["decision"]["ask_below"] == config.load("grounding")["decision"]["ask_below"]
+    assert grounder.calibration.fitted, "the shipped models/calibration.json is loaded"
+    res = grounder.ground(_req(demo, "the cup"))
+    p = res.probabilities[res.referred_idx]
+    assert abs(sum(res.probabilities) - 1) < 1e-6 and max(res.probabilities) == pytest.approx(p)
+    assert res.is_ambiguous == (p < grounder.cfg["decision"]["ask_below"])
+    old = grounder.cfg["decision"]["ask_below"]
+    try:
+        for tau, asks in ((p + 1e-3, True), (p - 1e-3, False)):
+            grounder.cfg["decision"]["ask_below"] = tau
+            r = grounder.ground(_req(demo, "the cup"))
+            assert r.is_ambiguous == asks and r.candidate_idxs[0] == res.referred_idx
+            assert len(r.candidate_idxs) >= 2 or not asks
+            assert r.referred_idx == res.referred_idx and bool(r.question) == asks
+    finally:
+        grounder.cfg["decision"]["ask_below"] = old
+
+
+def test_distribution_and_prediction_set():
+    cal = Calibration(1.0, 1.0, 1.0)
+    p = calibration.distribution(4, [0, 1, 3], np.array([2.0, 1.0, 9.0, 0.0]), [0, 1], {0: 0.0, 1: 3.0}, "relational", cal)
+    assert p[2] == 0 and abs(p.sum() - 1) < 1e-9 and p[1] > max(p[0], p[3])
+    assert p[0] + p[1] == pytest.approx(np.exp([2, 1]).sum() / np.exp([2, 1, 0]).sum())  # R's mass is the self stage's
+    assert calibration.prediction_set(np.array([0.6, 0.3, 0.1]), 0.85, 0) == [0, 1]
+    assert calibration.prediction_set(np.array([0.97, 0.02, 0.01]), 0.9, 0, at_least=2) == [0, 1]
+    assert calibration.ece([0.9, 0.9], [True, False]) == pytest.approx(0.4)
+
+
+def test_a_description_the_listener_sends_elsewhere_is_never_asked():
+    texts = [("the red cup", "self"), ("the cup left of the bowl", "relational"), ("the blue cup", "self")]
+    scores = np.array([[-1.0, -0.5], [-2.0, -1.0], [-0.2, -3.0]])  # the first two fit candidate 7 better than 4
+    heard, k = listener.choose(texts, scores, [4, 7], 4, 0.0)
+    assert k == 2 and heard[0].margin < 0 and heard[1].margin < 0
+    _, k = listener.choose(texts[:2], scores[:2], [4, 7], 4, 0.0)
+    assert k == -1  # none comes back to the asked object: the fallback question, no description
+    assert not listener.usable("the brown brown drink bottle") and listener.usable("the brown drink bottle")
+
+
+def test_questions_come_back_to_the_asked_object(grounder, demo):
+    """With the real networks: the asked description, grounded over the offered candidates, picks the asked one."""
+    old = grounder.cfg["decision"]["ask_below"]
+    grounder.cfg["decision"]["ask_below"] = 1.01  # ask every time
+    try:
+        for expr in ("the cup", "the red cup", "the object"):
+            res = grounder.ground(_req(demo, expr))
+            assert res.is_ambiguous and res.question_idx == res.referred_idx == res.candidate_idxs[0]
+            if res.question == grounder.cfg["questions"]["fallback"]:
+                continue
+            said = res.question[len("Do you mean "):-1]
+            back = grounder.ground(_req(demo, said, res.candidate_idxs))
+            assert back.referred_idx == res.question_idx, (expr, res.question)
+    finally:
+        grounder.cfg["decision"]["ask_below"] = old
+
+
+def _manager(grounder, demo):
+    """The dialogue manager on the real grounder (synchronous calls, an arm that always succeeds)."""
+    said, arm = [], []
+
+    def ground(q, done):
+        r = grounder.ground(_req(demo, q.expression, q.candidate_idxs, q.excluded_idxs))
+        done(GroundAnswer(True, r.message, r.referred_idx, r.is_ambiguous, r.candidate_idxs, r.question, r.question_idx,
+                          r.boxes))
+
+    def act(kind):
+        return lambda target, done: (arm.append((kind, target.box)), done(Outcome(True)))
+    io = DialogueIO(said.append, lambda s: None, lambda: "scene", ground, act("point"), act("pick"), act("put"),
+                    lambda: None)
+    return DialogueManager(io), said, arm
+
+
+def test_a_correction_that_fits_one_object_leads_to_acting(grounder, demo):
+    _, boxes, truth = demo
+    left_red = min((i for i, o in enumerate(truth) if o.category == "cup" and o.colour == "red"),
+                   key=lambda i: truth[i].position[0])
+    m, said, arm = _manager(grounder, demo)
+    m.post_utterance("pick up the cup")
+    m.pump()
+    assert m.state == "waiting_for_answer" and said[-1].startswith("Do you mean")
+    if arm[-1][1] == list(boxes[left_red]):  # it asked about the right cup
+        m.post_utterance("yes")
+    else:
+        m.post_utterance("no, the red cup on the left")
+    m.pump()
+    questions = [s for s in said if s.endswith("?") and "Where should I put it" not in s]
+    assert len(questions) == 1, said
+    assert arm[-1][0] == "pick" and arm[-1][1] == [float(v) for v in boxes[left_red]]
+
+
+def test_reader_gives_the_corpus_meaning():
+    m = read("the red cup to the left of the bowl")
+    assert m.target == Desc("cup", "red") and m.relation == "left_of" and m.landmarks == (Desc("bowl"),)
+    assert read("the rearmost blue object").relation == "backmost"
+    assert read("the zesty can").target == Desc("can", label="zesty")
+    assert read("the frobnicated gizmo") is None
+
+
+def test_calibration_file_round_trip(tmp_path):
+    cal = Calibration(0.5, 2.0, 3.0, 0.9, {"ece_after": 0.01})
+    p = tmp_path / "c.json"
+    p.write_text(cal.to_json())
+    back = Calibration.load(p)
+    assert (back.t_self, back.t_relational, back.t_plain, back.candidate_share) == (0.5, 2.0, 3.0, 0.9)
+    assert json.loads(p.read_text())["fitted"]["ece_after"] == 0.01
