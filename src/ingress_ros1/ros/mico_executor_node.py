@@ -113,8 +113,10 @@ class RosArm(ArmInterface):
 def driver_names(value) -> dict:
     """The driver's joint names (a list or one whitespace-separated string) for K.ARM + K.FINGERS + K.TIPS in that
     order, as {ours: the driver's}; "-" for a joint the driver does not have. Empty: the driver uses ours."""
-    names = value.split() if isinstance(value, str) else list(value or [])
+    names = value.split() if isinstance(value, str) else list(value) if isinstance(value, (list, tuple)) else None
     ours = K.ARM + K.FINGERS + K.TIPS
+    if names is None:
+        raise InputError(f"driver_joint_names must be a list of joint names or one string of them, got {value!r}")
     if not names:
         return {}
     if len(names) not in (len(K.ARM + K.FINGERS), len(ours)) or not all(isinstance(n, str) and n for n in names):
