@@ -404,7 +404,8 @@ class Executor:
                 return np.array([c[0], c[1], est.top])
             half = float(max(est.extents[:2])) / 2 + float(self.cfg["place_side_gap"])
             d = {"left": (0, 1), "right": (0, -1), "front": (-1, 0), "behind": (1, 0)}[goal.relation]
-            return np.array([c[0] + d[0] * half, c[1] + d[1] * half, 0.0])
+            return check_goal_point([c[0] + d[0] * half, c[1] + d[1] * half, 0.0], self.cfg["workspace"],
+                                    f"the place {goal.relation} of the object")
         if goal.point is None:
             raise GoalError("the goal has neither a point nor a box with depth")
         return check_goal_point(_finite(goal.point, 3, "the point"), self.cfg["workspace"], "the point")
