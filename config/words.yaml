@@ -1,5 +1,5 @@
-# Words the networks were not taught (grounding/words.py) and the command words said before an object's description,
-# read by both the grounder and the dialogue's command parser (dialogue/commands.py), so there is one list.
+# Words the networks were not taught (grounding/words.py) and the command words before a description,
+# one list read by both the grounder and the dialogue's command parser (dialogue/commands.py).
 commands:
   fillers: [hey, hi, ok, okay, robot, alexa, please, now, and, then, so, um, uh, er]  # words said before anything else
   polite: [can you, could you, would you, will you, please]  # said before the verb of a command
@@ -16,5 +16,5 @@ wordnet:
   max_cost: 3              # a known word further than this from every sense of an unknown word is no match
   noun_domains: [artifact.n.01, natural_object.n.01, animal.n.01, matter.n.03, color.n.01]  # other noun senses (places, plants, ideas) are never used
   colour_adjectives: [chromatic.a.03, achromatic.a.01]  # the heads WordNet gives colour adjectives ('maroon', 'jet')
-  vague: [container, containers, color, colour, colored, coloured, object, objects, thing, things, item, items, piece, pieces, one, ones, group, space, way, it, there, here]  # never targets: they say nothing about the object, or ('container') much less in the corpus than in WordNet
+  vague: [container, containers, color, colour, colored, coloured, object, objects, thing, things, item, items, piece, pieces, one, ones, group, space, way, it, there, here]  # never targets: say nothing of the object, or ('container') far less in the corpus than in WordNet
   function_words: [the, a, an, this, that, these, those, it, its, one, ones, is, of, and, with, which, whose, where, there, here, very, most]  # say nothing on their own: a phrase of only these describes nothing
