@@ -24,11 +24,25 @@ def add_parser(subs) -> str:
     p.add_argument("--json", default=None, help="write the figures and per-scene rows to this JSON file")
     p.add_argument("--report", default=None, help="rewrite the MICO section of this BENCHMARKS.md with the figures")
     p.add_argument("--from-json", nargs="+", default=None,
-                   help="no picking: write --report from JSONs earlier runs wrote (one seed range each, side by side)")
+                   help="no picking: write --report from JSONs earlier runs wrote (one seed range each, side by side; "
+                        "A.json+B.json: runs of adjacent seeds as one range)")
     return "bench-pick"
 
 
 def _read(path: str) -> dict:
+    """One run from a JSON bench-pick wrote, or from several joined by '+' (adjacent seeds run in parallel)."""
+    if "+" in path:
+        parts = [_read(p) for p in path.split("+")]
+        rows = sorted((r for part in parts for r in part["rows"]), key=lambda r: r.get("seed", 0))
+        seeds = [r.get("seed", 0) for r in rows]
+        if len(set(seeds)) != len(seeds):
+            raise InputError(f"'{path}': the joined runs share seeds")
+        figs = summarise(rows)
+        figs["wall_s"] = round(sum(p["figures"].get("wall_s", 0.0) for p in parts), 1)
+        figs["first_seed"] = min(seeds)
+        figs["commit"] = ",".join(dict.fromkeys(str(p["figures"].get("commit", "unknown")) for p in parts))
+        cmd = f"ingress bench-pick --scenes {len(rows)}" + (f" --first-seed {min(seeds)}" if min(seeds) else "")
+        return {"figures": figs, "rows": rows, "command": cmd + f" (as {len(parts)} runs in parallel)"}
     try:
         d = json.loads(Path(path).read_text())
         return {"figures": d["figures"], "rows": d["rows"], "command": d.get("command", "ingress bench-pick")}
