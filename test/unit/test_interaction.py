@@ -144,3 +144,43 @@ def test_calibration_file_round_trip(tmp_path):
     back = Calibration.load(p)
     assert (back.t_self, back.t_relational, back.t_plain, back.candidate_share) == (0.5, 2.0, 3.0, 0.9)
     assert json.loads(p.read_text())["fitted"]["ece_after"] == 0.01
+
+
+def test_questions_are_judged_on_ground_truth():
+    """The corpus's reader and fact checker, not the networks, say whether a question fits the asked object only."""
+    from types import SimpleNamespace
+
+    from corpus_helpers import scene
+    from ingress_ros1.corpus.relations import RelCfg
+    from ingress_ros1.evaluation.interaction import judge
+    facts = scene(("cup", "red", -0.2, 0.5), ("cup", "blue", 0.2, 0.5), ("bowl", "white", 0.0, 0.6))
+    sc = SimpleNamespace(facts=facts, obj_of={0: 0, 1: 1, 2: 2})
+    rel = RelCfg.from_dict(config.load("corpus")["relations"])
+    t = "Do you mean {}?"
+    assert judge("Do you mean the red cup?", 0, [0, 1], sc, t, rel) == "true"
+    assert judge("Do you mean the cup?", 0, [0, 1], sc, t, rel) == "false"
+    assert judge("Do you mean the blue cup?", 0, [0, 1], sc, t, rel) == "false"
+    assert judge("Do you mean the cup to the left of the bowl?", 0, [0, 1], sc, t, rel) == "true"
+    assert judge("Do you mean this one?", 0, [0, 1], sc, t, rel) == "pointing"
+    assert judge("Do you mean the frobnicated gizmo?", 0, [0, 1], sc, t, rel) == "unreadable"
+
+
+def test_interaction_section_and_plot_are_written(tmp_path):
+    from ingress_ros1.evaluation import interaction_report
+    from ingress_ros1.evaluation.interaction import curve, summary
+    items = [{"asked": a, "right": r, "conf": c, "truth": "true" if a else None, "question": "Do you mean the cup?"}
+             for a, r, c in ((True, True, 0.4), (False, True, 0.95), (False, False, 0.9), (True, False, 0.3))]
+    users = {"0.79": [{"asked": True, "solved": True, "questions": 1, "truth": ["true"]}],
+             "0.0": [{"asked": True, "solved": True, "questions": 2, "truth": ["false", "true"]}]}
+    s = summary(items, users)
+    assert s["asked"] == 0.5 and s["wrong_without_asking"] == 0.25 and s["user_0.79"]["mean_questions"] == 1
+    r = {"dataset": "d", "unambiguous_items": 4, "ambiguous_items": 1, "ask_below": 0.8, "correction_share": 0.79,
+         "calibrated": s, "paper": s, "curve": curve(items)}
+    md = tmp_path / "BENCHMARKS.md"
+    md.write_text("# Benchmarks\n\nkept\n")
+    interaction_report.plot(r, tmp_path / "figures" / "risk_coverage.png")
+    interaction_report.write(md, interaction_report.section(r, "./ingress interaction d"))
+    interaction_report.write(md, interaction_report.section(r, "./ingress interaction d"))  # replaced, not added twice
+    text = md.read_text()
+    assert "kept" in text and text.count("## Interaction") == 1 and "| unambiguous: asked | 50.0 %" in text
+    assert (tmp_path / "figures" / "risk_coverage.png").stat().st_size > 1000

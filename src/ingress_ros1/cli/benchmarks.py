@@ -22,7 +22,9 @@ def run(args: argparse.Namespace) -> int:
     from ..corpus.dataset import Job, build
     from ..evaluation import report
     from ..evaluation.accuracy import evaluate, format_table
+    from ..evaluation import interaction_report
     from ..evaluation.disambiguation import study
+    from ..evaluation.interaction import study as interaction_study
     from ..evaluation.latency import offline, over_ros
     from ..grounding.perspective import viewpoints_from_world
     from ..grounding.pipeline import Grounder
@@ -43,6 +45,9 @@ def run(args: argparse.Namespace) -> int:
     dis = study(g, str(data))
     print(f"[benchmarks] disambiguation: INGRESS {dis['ingress']['mean_questions']:.2f}, baseline "
           f"{dis['baseline']['mean_questions']:.2f} questions", flush=True)
+    inter = interaction_study(g, str(data))
+    print(f"[benchmarks] interaction: unambiguous asked {100 * inter['calibrated']['asked']:.1f} %, wrong without "
+          f"asking {100 * inter['calibrated']['wrong_without_asking']:.1f} %", flush=True)
     sizes = [int(v) for v in args.objects.split(",")]
     lat = {"offline": offline(g, sizes, args.repeats), "ros": over_ros(sizes, args.repeats)}
     out = Path(args.out)
@@ -52,8 +57,10 @@ def run(args: argparse.Namespace) -> int:
                 "disambiguation": f"./ingress disambig-sim {data}",
                 "latency": f"./ingress bench --objects {args.objects} --repeats {args.repeats}"}
     report.write(out, report.section(acc, dis, lat, commands, str(data)))
+    interaction_report.plot(inter, out.parent / "figures" / "risk_coverage.png")
+    interaction_report.write(out, interaction_report.section(inter, f"./ingress interaction {data}"))
     (out.parent / "figures" / "benchmarks.json").write_text(json.dumps(
         {"accuracy": {k: {kk: vv for kk, vv in v.items() if kk != "items"} for k, v in acc.items()},
-         "disambiguation": dis, "latency": lat}, indent=1))
+         "disambiguation": dis, "interaction": inter, "latency": lat}, indent=1))
     print(f"[benchmarks] wrote {out} and {out.parent / 'figures'}")
     return 0
