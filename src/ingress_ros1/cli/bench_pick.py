@@ -94,6 +94,8 @@ def run(args: argparse.Namespace) -> int:
         for seed in range(args.first_seed, args.first_seed + args.scenes):
             row = pick_scene(sc, seed)
             rows.append(row)
+            if args.json:  # the rows so far, so that a run cut short still leaves its scenes (marked partial)
+                _dump(args.json, dict(summarise(rows), wall_s=round(time.time() - t0, 1), partial=True), rows, "")
             r = row["message"]
             print(f"seed {seed}: {row['what']}: "
                   + ("picked" if row["picked"] else ("REFUSED: " if row["refused"] else "FAILED: ") + r[:90])
@@ -110,9 +112,15 @@ def run(args: argparse.Namespace) -> int:
     command = f"ingress bench-pick --scenes {args.scenes}" + (f" --first-seed {args.first_seed}" if args.first_seed else "")
     run_ = {"figures": figs, "rows": rows, "command": command}
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump(run_, f, indent=1)
+        _dump(args.json, figs, rows, command)
     return _report(args, [run_]) if args.report else 0
+
+
+def _dump(path: str, figs: dict, rows: list, command: str) -> None:
+    tmp = f"{path}.tmp"
+    with open(tmp, "w") as f:
+        json.dump({"figures": figs, "rows": rows, "command": command}, f, indent=1)
+    Path(tmp).replace(path)
 
 
 def _report(args: argparse.Namespace, runs: list) -> int:
