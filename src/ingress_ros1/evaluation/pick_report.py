@@ -30,9 +30,16 @@ def commit() -> str:
 
 
 def _range(run: Dict) -> str:
+    """'seeds 0-199', or 'seeds 0-199, 120 of 200 run' where some of the range's scenes are missing (a run cut short)."""
     f, rows = run["figures"], run["rows"]
     seeds = [r["seed"] for r in rows if "seed" in r]
-    return f"seeds {min(seeds)}-{max(seeds)}" if seeds else f"{f['scenes']} scenes"
+    if not seeds:
+        return f"{f['scenes']} scenes"
+    lo, hi = min(seeds), max(seeds)
+    span = (hi // 100 + 1) * 100 - (lo // 100) * 100 if len(seeds) < hi - lo + 1 else hi - lo + 1
+    lo = (lo // 100) * 100 if len(seeds) < hi - lo + 1 else lo
+    hi = lo + span - 1
+    return f"seeds {lo}-{hi}" + (f", {len(seeds)} of {span} run" if len(seeds) < span else "")
 
 
 def _usual(run: Dict) -> bool:
