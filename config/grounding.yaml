@@ -60,7 +60,7 @@ decision:                             # ask or act (grounding/calibration.py)
   calibration: models/calibration.json  # temperatures and candidate share fitted on val (./ingress calibrate)
 questions:
   method: listener                    # listener: the description of the likeliest object the networks ground back to it; paper
-  listener_beam: 3                    # beam width of the extra S-LSTM description (1 = greedy only)
+  listener_beam: 1                    # beam width of an extra S-LSTM description (1 = greedy only; beam search is sequential)
   listener_contexts: 4                # R-LSTM descriptions against this many likeliest context objects (+ the whole image)
   listener_margin: 0.0                # a description is asked only if it fits the asked object by more than this (nats)
   fallback: "Do you mean this one?"   # when no description comes back to the asked object (the arm points at it)

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import List, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -33,21 +33,27 @@ def usable(text: str) -> bool:
     return bool(w) and not _DOUBLED.search(text) and len(pairs) == len(set(pairs))
 
 
-def descriptions(g, r: int, feats, boxes, geo_boxes, geom, rgb, W: int, H: int, contexts: int, beam: int
-                 ) -> List[Tuple[str, str]]:
-    """(text, kind) of the asked region r: the S-LSTM's greedy and beam captions, and the R-LSTM's greedy captions
-    against the `contexts` context regions it finds likeliest for r (and against the whole image); distinct, usable."""
+def descriptions(g, r: int, feats, boxes, geo_boxes, geom, rgb, W: int, H: int, contexts: int, beam: int,
+                 relational: bool = False, own: Optional[str] = None) -> List[Tuple[str, str]]:
+    """(text, kind) of the asked region r, distinct and usable: the S-LSTM's greedy caption (`own`, where the self
+    stage has it) and beam caption, or (relational) the R-LSTM's greedy captions against the `contexts` context
+    regions it finds likeliest for r and against the whole image."""
+    own = [own] if own is not None else g.slstm.captions(feats[[r]], 1)
+    if not relational:
+        if beam > 1:
+            own += g.slstm.captions(feats[[r]], beam)
+        return _distinct([(c, "self") for c in own])
     out: List[Tuple[str, str]] = []
-    own = g.slstm.captions(feats[[r]], 1)
-    if beam > 1:
-        own += g.slstm.captions(feats[[r]], beam)
-    out += [(c, "self") for c in own]
     whole = g._whole(rgb, W, H)
     others = [c for c in range(len(boxes)) if c != r]
     _, ctxs, cond, _ = g._pairs([r], others, boxes, geo_boxes, geom, feats, whole, list(range(len(boxes))), W, H)
     fit = g.rlstm.cel(cond, own[0]).numpy()  # contexts that best fit this object first (the image is the last)
     keep = sorted(np.argsort(fit, kind="stable")[:contexts].tolist() + [len(ctxs) - 1])
     out += [(c, "relational") for c in g.rlstm.captions(cond[keep])]
+    return _distinct(out)
+
+
+def _distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:
     seen, res = set(), []
     for text, kind in out:
         if text not in seen and usable(text):

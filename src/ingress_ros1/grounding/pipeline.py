@@ -138,7 +138,8 @@ class Grounder:
         question, q_idx = "", -1
         if ambiguous and self.cfg["questions"]["method"] == "listener":
             t5 = time.perf_counter()
-            question, q_idx = self._listened_question(ranked, feats, boxes, geo_boxes, geom, req.rgb, W, H)
+            question, q_idx = self._listened_question(ranked, feats, boxes, geo_boxes, geom, req.rgb, W, H,
+                                                      captions[ranked[0]] if sc["beam"] <= 1 else None)
             t["question"] = time.perf_counter() - t5
         elif ambiguous:
             t5 = time.perf_counter()
@@ -164,16 +165,22 @@ class Grounder:
                                probs.tolist(), scores, words_mapped=used.mapped,
                                words_unknown=used.unknown)
 
-    def _listened_question(self, ranked, feats, boxes, geo_boxes, geom, rgb, W, H):
+    def _listened_question(self, ranked, feats, boxes, geo_boxes, geom, rgb, W, H, own=None):
         """(question, asked) about the most probable candidate, ranked[0]: of its generated descriptions one that the
         listener brings back to it over the other candidates (listener.choose); the fallback question (the arm
         points) when none does."""
         qc, asked = self.cfg["questions"], ranked[0]
-        texts = listener.descriptions(self, asked, feats, boxes, geo_boxes, geom, rgb, W, H,
-                                      int(qc["listener_contexts"]), int(qc["listener_beam"]))
-        scores = listener.listen(self, texts, list(ranked), feats, boxes, geo_boxes, geom, rgb, W, H,
-                                 float(self.cfg["relational_stage"]["self_weight"]))
-        heard, k = listener.choose(texts, scores, list(ranked), asked, float(qc["listener_margin"]))
+        k, heard = -1, []
+        for relational in (False, True):  # relational descriptions only when no self-referential one comes back
+            texts = listener.descriptions(self, asked, feats, boxes, geo_boxes, geom, rgb, W, H,
+                                          int(qc["listener_contexts"]), int(qc["listener_beam"]), relational, own)
+            if not texts:
+                continue
+            scores = listener.listen(self, texts, list(ranked), feats, boxes, geo_boxes, geom, rgb, W, H,
+                                     float(self.cfg["relational_stage"]["self_weight"]))
+            heard, k = listener.choose(texts, scores, list(ranked), asked, float(qc["listener_margin"]))
+            if k >= 0:
+                break
         return (qc["template"].format(heard[k].text) if k >= 0 else qc["fallback"]), asked
 
     def _own_phrase(self, expr: str) -> str:
