@@ -62,7 +62,7 @@ questions:
   method: listener                    # listener: the description of the likeliest object the networks ground back to it; paper
   listener_beam: 1                    # beam width of an extra S-LSTM description (1 = greedy only; beam search is sequential)
   listener_contexts: 4                # R-LSTM descriptions against this many likeliest context objects (+ the whole image)
-  listener_margin: 0.0                # a description is asked only if it fits the asked object by more than this (nats)
+  listener_margin: 0.5                # a description is asked only if it fits the asked object by more than this (nats)
   fallback: "Do you mean this one?"   # when no description comes back to the asked object (the arm points at it)
   informative_meteor: 0.25            # paper rule: a caption is informative if its mean METEOR against the others' is below this (paper)
   beam: 1                             # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
