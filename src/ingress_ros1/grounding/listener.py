@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
+import torch
 
 from ..models.landmark_prior import pair_cel
 
@@ -66,7 +67,7 @@ def listen(g, texts: Sequence[Tuple[str, str]], cands: List[int], feats, boxes, 
            weight: float) -> np.ndarray:
     """(len(texts), len(cands)) listener scores: a self description by the S-LSTM's loss on each candidate; a
     relational one as the relational stage scores it, each candidate's best pair (R-LSTM loss + landmark prior +
-    `weight` x the S-LSTM loss of the description's own phrase)."""
+    `weight` x the S-LSTM loss of the description's own phrase) over the contexts the stage would pair."""
     out = np.zeros((len(texts), len(cands)))
     rel = [k for k, (_, kind) in enumerate(texts) if kind == "relational"]
     for k, (text, kind) in enumerate(texts):
@@ -75,15 +76,19 @@ def listen(g, texts: Sequence[Tuple[str, str]], cands: List[int], feats, boxes, 
     if not rel:
         return out
     whole = g._whole(rgb, W, H)
-    refs, ctxs, cond, fc = g._pairs(cands, list(range(len(boxes))), boxes, geo_boxes, geom, feats, whole,
-                                    list(range(len(boxes))), W, H)
-    refs_a = np.asarray(refs)
+    every = list(range(len(boxes)))
+    margin = float(g.cfg["relational_stage"]["landmark_margin"])
     pos = {c: j for j, c in enumerate(cands)}
-    of_ref = np.array([pos[x] for x in refs])
-    for k in rel:
+    for k in rel:  # as the relational stage pairs them: only contexts near the best on the text's landmark prior
         text = texts[k][0]
+        prior = g._context_prior(feats, whole, text)
+        ctx_set = g._likely_landmarks(every, prior, margin)
+        refs, ctxs, cond, fc = g._pairs(cands, ctx_set, boxes, geo_boxes, geom, feats, whole, every, W, H)
+        pair_prior = None if prior is None else prior[torch.from_numpy(np.array(ctxs))]
         own = g.slstm.cel(feats[cands], g._own_phrase(text)).numpy()
-        loss = pair_cel(g.rlstm, g.slstm, cond, fc, ctxs, text).numpy() + weight * own[of_ref]
+        loss = pair_cel(g.rlstm, g.slstm, cond, fc, ctxs, text, pair_prior).numpy() + \
+            weight * own[np.array([pos[x] for x in refs])]
+        refs_a = np.asarray(refs)
         out[k] = [-loss[refs_a == c].min() for c in cands]
     return out
 
