@@ -10,7 +10,7 @@ from typing import Dict, List
 from .report import machine, replace_section
 
 BEGIN, END = "<!-- mico-benchmarks:begin -->", "<!-- mico-benchmarks:end -->"
-DEV_SEEDS = "7000-7399"  # the scenes grasp settings are tried on; the fresh benchmark range (9000-9199) never is
+DEV_SEEDS = "7000-8999"  # the scenes grasp settings are tried on; the fresh benchmark range (9000-9199) never is
 
 
 def failure_reason(msg: str) -> str:
