@@ -81,6 +81,7 @@ ros:                                  # grounding_server node
   max_image_age_s: 10.0               # an older latest frame is "no recent image", never used (s)
   depth_frames_kept: 4                # depth frames kept to pair with the latest colour frame
   depth_wait_s: 1.5                   # wait this long for the latest colour frame's depth (s)
+  trim_every: 50                      # requests between hand-backs of freed heap to the system (0 = never)
   tf_timeout_s: 0.3                   # wait this long for the user_view / robot_view transforms
   user_frame: user_view               # tf frame of the user's viewpoint
   robot_frame: robot_view             # tf frame of the robot's viewpoint

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import collections
 import concurrent.futures
+import ctypes
+import ctypes.util
+import itertools
 import json
 import threading
 import time
@@ -56,6 +59,9 @@ class GroundingServer:
         self._resp = GroundResponse
         self.picture, self.picture_cv = None, threading.Condition()
         threading.Thread(target=self._draw_pictures, name="grounding_pictures", daemon=True).start()
+        self.trim_every, self.served, self.trim_due = int(self.ros["trim_every"]), itertools.count(1), threading.Event()
+        if self.trim_every > 0:
+            threading.Thread(target=self._trim_heap, name="grounding_trim", daemon=True).start()
         rospy.Service("ingress/ground", Ground, self.on_ground)
         rospy.loginfo("grounding_server: /ingress/ground ready")
 
@@ -141,6 +147,8 @@ class GroundingServer:
         return out
 
     def on_ground(self, req):
+        if self.trim_every > 0 and next(self.served) % self.trim_every == 0:  # (next() on a count is atomic)
+            self.trim_due.set()
         try:
             g, frame_id = self._request(req)
             t0 = time.perf_counter()
@@ -158,6 +166,19 @@ class GroundingServer:
             self.picture = (g, res, header)
             self.picture_cv.notify()
         return self._to_response(res, seconds, frame_id)
+
+    def _trim_heap(self) -> None:
+        """Hands the heap pages freed by past requests back to the system (glibc's malloc_trim), off the answer's
+        path: images in requests, decoded on rospy's threads, leave freed pages in many malloc arenas."""
+        name = ctypes.util.find_library("c")
+        trim = getattr(ctypes.CDLL(name), "malloc_trim", None) if name else None
+        if trim is None:
+            rospy.logwarn("grounding_server: no malloc_trim in this C library; freed memory stays with the node")
+            return
+        while not rospy.is_shutdown():
+            self.trim_due.wait()
+            self.trim_due.clear()
+            trim(0)
 
     def _draw_pictures(self) -> None:
         """Publishes the annotated picture of the latest answer; one superseded before it was drawn is skipped
