@@ -45,6 +45,17 @@ def _rotvec(R: np.ndarray) -> np.ndarray:
     return v * ang / (2 * math.sin(ang)) if ang < math.pi - 1e-6 else v * 0 + np.sqrt(np.maximum(np.diag(R) + 1, 0) / 2) * ang
 
 
+def _dls_step(Q: np.ndarray, F: np.ndarray, ep: np.ndarray, er: np.ndarray) -> np.ndarray:
+    """One damped least-squares step of every row of Q (N, 6) towards its position/rotation error (ep, er), each
+    joint moved at most 0.4 rad, joints 2 and 3 held inside their limits."""
+    J = CHAIN.jacobian(F)
+    e = np.concatenate([ep, er], axis=1)
+    dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + 1e-4 * np.eye(6), e[..., None]))[..., 0]
+    Q = Q + np.clip(dq, -0.4, 0.4)
+    Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
+    return Q
+
+
 def _rotvecs(R: np.ndarray) -> np.ndarray:
     """(N, 3) axis * angle of rotation matrices (N, 3, 3); angles near pi get a unit-length axis from the diagonal."""
     tr = np.clip((R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1) / 2, -1.0, 1.0)
@@ -260,11 +271,7 @@ class Kinematics:
             er = _rotvecs(Rr @ T[:, :3, :3].transpose(0, 2, 1))
             if it == iterations:
                 break
-            J = CHAIN.jacobian(F)
-            e = np.concatenate([ep, er], axis=1)
-            dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + 1e-4 * np.eye(6), e[..., None]))[..., 0]
-            Q = Q + np.clip(dq, -0.4, 0.4)
-            Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
+            Q = _dls_step(Q, F, ep, er)
         err = np.sqrt((ep * ep).sum(1)) + 0.02 * np.sqrt((er * er).sum(1))
         return err.reshape(n, m).min(axis=1)
 
@@ -290,11 +297,7 @@ class Kinematics:
                     k = int(good[0])
                     return Q[k], float(err[k]), k
                 break
-            J = CHAIN.jacobian(F)
-            e = np.concatenate([ep, er], axis=1)
-            dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + 1e-4 * np.eye(6), e[..., None]))[..., 0]
-            Q = Q + np.clip(dq, -0.4, 0.4)
-            Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
+            Q = _dls_step(Q, F, ep, er)
         return None, float(err.min()), -1
 
     @staticmethod
