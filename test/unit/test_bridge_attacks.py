@@ -127,6 +127,17 @@ def test_oversized_and_chunked_bodies_are_refused_in_time(bridge):
     assert line.startswith("HTTP/1.1 411") and took < 2.0
 
 
+
+@pytest.mark.parametrize("length", ["{n}\r\nContent-Length: {n}", "+{n}", " {n}_0", "0x{n}"])
+def test_a_length_that_is_not_one_plain_decimal_gets_400(pki, bridge, length):
+    body = envelope()  # validly signed: only its framing is wrong (int() read '+N', 'N_0', a repeated header)
+    n = len(body) if "_" not in length else len(body) // 10
+    head = "".join(f"{k}: {v}\r\n" for k, v in signed(pki, body).items() if k.lower() != "content-length")
+    data = (f"POST /alexa HTTP/1.1\r\n{head}Content-Length: {length.format(n=n)}\r\n\r\n").encode() + body
+    line, took = raw(bridge.server.server_address[1], data)
+    assert line.startswith("HTTP/1.1 400") and took < 2.0, line
+    assert bridge.published == []
+
 def _env(**request):
     base = json.loads(envelope())
     base["request"].update(request)

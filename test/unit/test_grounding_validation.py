@@ -54,6 +54,7 @@ def test_implausible_depth_in_places_is_missing_there():
 
 def test_index_lists_are_deduplicated_in_order_and_bounded():
     assert check_indices("candidate", [3, 1, 3, 3, 0, 1], 5) == [3, 1, 0]
+    assert check_indices("candidate", np.array([3, 1, 3]), 5) == [3, 1]  # an array, as a message field may be
     check_request(req(candidate_idxs=[0, 1] * 50), CFG)  # 100 entries: every box at most... still read
     with pytest.raises(InputError, match="6000 entries"):
         check_request(req(candidate_idxs=[0, 1, 0, 1, 0, 1] * 1000), CFG)

@@ -258,10 +258,12 @@ class _Handler(BaseHTTPRequestHandler):
             return self._send(404, {"error": "not found"}, close=True)
         if self.headers.get("Transfer-Encoding"):
             return self._send(411, {"error": "Content-Length required (no chunked bodies)"}, close=True)
-        try:
-            n = int(self.headers.get("Content-Length", ""))
-        except ValueError:
-            return self._send(411, {"error": "Content-Length required"}, close=True)
+        lengths = self.headers.get_all("Content-Length") or []
+        if len(lengths) != 1 or not lengths[0].strip().isdigit() or not lengths[0].strip().isascii():
+            # one plain decimal only: several, signed or '1_0' lengths let a proxy and us frame the stream differently
+            return self._send(411 if not lengths else 400, {"error": "one decimal Content-Length required"},
+                              close=True)
+        n = int(lengths[0].strip())
         self._raw.deadline = time.monotonic() + float(cfg.body_timeout_s)
         if n < 0 or n > cfg.max_body_bytes:
             try:
@@ -273,6 +275,8 @@ class _Handler(BaseHTTPRequestHandler):
         if len(body) != n:
             return self._send(400, {"error": f"the body ended after {len(body)} of {n} bytes"}, close=True)
         status, reply = self.server.endpoint.handle(dict(self.headers.items()), body)
+        self._raw.deadline = math.inf  # the body is in: the reply is not cut short by what was left of its deadline
+        self.connection.settimeout(float(cfg.body_timeout_s))
         self._send(status, reply)
 
 

@@ -101,7 +101,7 @@ def check_index_lists(req: GroundingRequest, max_len: int) -> None:
 def check_indices(name: str, idxs, n: int) -> list:
     """The indices, each in range, duplicates dropped (first kept: a set, so repeating one changes nothing)."""
     out, seen = [], set()
-    for i in idxs or []:
+    for i in ([] if idxs is None else idxs):  # (a numpy array has no truth value)
         if isinstance(i, bool) or not isinstance(i, (int, np.integer)) or not 0 <= int(i) < n:
             raise InputError(f"{name} index {i} is out of range (there are {n} boxes)")
         if int(i) not in seen:

@@ -11,11 +11,11 @@ import numpy as np
 from ..errors import InputError
 from . import kinematics as K
 from .grasp import GoalError
+from .urdf_gen import FINGER_MAX, TIP_MAX
 
 # joint name -> (lower, upper) in rad; continuous joints get a plausibility bound (+-continuous_bound)
-_FINITE_LIMITS = {"mico_joint_2": (0.873, 5.411), "mico_joint_3": (0.611, 5.672),
-                  "mico_joint_finger_1": (0.0, 1.51), "mico_joint_finger_2": (0.0, 1.51),
-                  "mico_joint_finger_tip_1": (0.0, 2.0), "mico_joint_finger_tip_2": (0.0, 2.0)}
+_FINITE_LIMITS = {**{n: (float(lo), float(hi)) for n, lo, hi in zip(K.ARM, K.LOWER, K.UPPER) if np.isfinite(lo)},
+                  **{n: (0.0, FINGER_MAX) for n in K.FINGERS}, **{n: (0.0, TIP_MAX) for n in K.TIPS}}
 CONTINUOUS_BOUND = 8 * math.pi  # a continuous joint commanded beyond this (rad) is a broken caller, not a goal
 LIMIT_TOLERANCE = 1e-3  # rad: planned trajectories end exactly on a limit now and then
 

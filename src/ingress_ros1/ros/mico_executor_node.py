@@ -24,6 +24,7 @@ from ..robot import kinematics as K
 from ..robot.executor import ArmInterface, Executor, ImageTarget, PickGoal, PointGoal, PutGoal, Result
 from ..robot.grasp import GoalError
 from ..robot.mico_sim import Trajectory
+from ..robot.safety import TrajectoryRejected, check_trajectory
 from .image_msgs import depth_from_msg, intrinsics_from_msg
 from .tf_frames import matrix_from_transform
 
@@ -88,6 +89,10 @@ class RosArm(ArmInterface):
 
     def execute(self, traj: Trajectory, cancelled) -> str:
         from control_msgs.msg import FollowJointTrajectoryGoal
+        try:  # the same refusals as the simulated driver's, before the real driver sees it
+            check_trajectory(traj, K.ARM + K.FINGERS + K.TIPS)
+        except TrajectoryRejected as e:
+            return f"trajectory refused: {e}"
         keep = [i for i, n in enumerate(traj.names) if self.names.get(n, n)]
         jt = JointTrajectory(joint_names=[self.names.get(traj.names[i], traj.names[i]) for i in keep])
         for i, t in enumerate(traj.t):
