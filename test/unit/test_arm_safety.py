@@ -55,6 +55,8 @@ def test_bad_joint_lists_are_invalid_joints(names, code):
     ([0.5, 1.0], [HOME, HOME[:5]], None, None, "5 positions for 6 joints"),
     ([0.5, 1.0], [HOME, HOME], [[0.0] * 6, [0.0] * 3], None, "3 velocities"),
     ([], [], None, None, "no points"),
+    ([0.5, 0.6], [HOME, [HOME[0] + 1.0] + HOME[1:]], None, None, "10.00 rad/s"),  # 1 rad in 0.1 s
+    ([0.5, 1.0], [HOME, HOME], _rows(2, 5.0), None, "5.00 rad/s"),
 ])
 def test_poisoned_points_are_invalid_goals(t, q, qd, qdd, words):
     with pytest.raises(TrajectoryRejected) as e:
@@ -88,6 +90,17 @@ def test_sim_refuses_a_nan_velocity_trajectory_and_does_not_move(sc):
     sc.arm.step(0.5)
     assert np.all(np.isfinite(sc.sim.positions()))
     assert np.max(np.abs(sc.sim.positions()[:6] - q0[:6])) < 1e-3
+
+
+def test_sim_refuses_a_first_point_far_from_where_the_arm_is(sc):
+    q0 = sc.sim.positions()
+    jump = Trajectory(list(K.ARM), np.array([0.01]), (q0[:6] + 1.0)[None])  # 1 rad in 10 ms: a swing, not a plan
+    out = sc.arm.execute(jump, lambda: False)
+    assert out.startswith("trajectory refused") and "rad/s" in out, out
+    sc.arm.step(0.3)
+    assert np.max(np.abs(sc.sim.positions()[:6] - q0[:6])) < 1e-3
+    near = Trajectory(list(K.ARM), np.array([0.0, 1.0]), np.stack([q0[:6] + 0.01, q0[:6] + 0.5]))
+    assert sc.arm.execute(near, lambda: False) == ""  # a start within START_SLACK of the arm is fine
 
 
 def _moved(sc, q0):

@@ -138,7 +138,8 @@ class MicoSim:
         """Starts playing `traj` (replacing any running one); joints it does not name keep their targets. Raises
         safety.TrajectoryRejected (nothing moves) for bad joint names, non-finite or out-of-limit points."""
         from .safety import check_trajectory
-        check_trajectory(traj, self.names)
+        now = self.positions()
+        check_trajectory(traj, self.names, [now[self.names.index(n)] if n in self.names else 0.0 for n in traj.names])
         self.active = _Active(traj, [self.names.index(n) for n in traj.names])
 
     def stop(self) -> None:

@@ -18,6 +18,8 @@ _FINITE_LIMITS = {**{n: (float(lo), float(hi)) for n, lo, hi in zip(K.ARM, K.LOW
                   **{n: (0.0, FINGER_MAX) for n in K.FINGERS}, **{n: (0.0, TIP_MAX) for n in K.TIPS}}
 CONTINUOUS_BOUND = 8 * math.pi  # a continuous joint commanded beyond this (rad) is a broken caller, not a goal
 LIMIT_TOLERANCE = 1e-3  # rad: planned trajectories end exactly on a limit now and then
+MAX_ARM_SPEED = 2.0  # rad/s: an arm joint faster than this (timing allows 1.2) is a broken caller, never a plan
+START_SLACK = 0.1  # rad: how far the first point may be from where the arm is (goal_tolerance is 0.02)
 
 
 class TrajectoryRejected(InputError):
@@ -61,9 +63,11 @@ def check_joint_names(names: Sequence[str], known: Sequence[str]) -> None:
 
 
 def check_points(names: Sequence[str], t: Sequence[float], q: Sequence[Sequence[float]],
-                 qd: Optional[Sequence[Sequence[float]]] = None, qdd: Optional[Sequence[Sequence[float]]] = None) -> None:
-    """Refuses (INVALID_GOAL) ragged, non-finite or out-of-limit points and times that do not increase. `qd` / `qdd`
-    rows may be empty (not given) or have one value per joint."""
+                 qd: Optional[Sequence[Sequence[float]]] = None, qdd: Optional[Sequence[Sequence[float]]] = None,
+                 start: Optional[Sequence[float]] = None) -> None:
+    """Refuses (INVALID_GOAL) ragged, non-finite or out-of-limit points, times that do not increase, and arm joints
+    faster than MAX_ARM_SPEED between points (from `start`, the joints' positions now, where given) or in `qd`.
+    `qd` / `qdd` rows may be empty (not given) or have one value per joint."""
     n = len(names)
     if len(q) == 0:
         raise TrajectoryRejected("the trajectory has no points")
@@ -94,13 +98,34 @@ def check_points(names: Sequence[str], t: Sequence[float], q: Sequence[Sequence[
         if bad.any():
             i = int(np.argmax(bad))
             raise TrajectoryRejected(f"point {i} puts {name} at {Q[i, j]:.3f} rad, outside its limits [{lo:.3f}, {hi:.3f}]")
+    _check_speed(names, tt, Q, qd, start)
 
 
-def check_trajectory(traj: Any, known: Sequence[str]) -> None:
-    """A playback Trajectory (names, t, q, qd) checked as a whole: names, then points."""
+def _check_speed(names, tt: np.ndarray, Q: np.ndarray, qd, start) -> None:
+    """Arm joints at most MAX_ARM_SPEED: point to point, from `start` to the first point (START_SLACK allowed at
+    once), and in the given velocities."""
+    arm = [j for j, n in enumerate(names) if n in K.ARM]
+    if not arm:
+        return
+    steps = np.abs(np.diff(Q[:, arm], axis=0)) / np.diff(tt)[:, None] if len(Q) > 1 else np.zeros((0, len(arm)))
+    if start is not None:
+        first = np.abs(Q[0, arm] - np.asarray(start, float)[arm]) - START_SLACK
+        steps = np.vstack([np.maximum(first, 0) / max(tt[0], 1e-9), steps])
+    rows = [] if qd is None else [r for r in qd if len(r)]
+    if rows:
+        steps = np.vstack([steps, np.abs(np.asarray(rows, float)[:, arm])])
+    if steps.size and steps.max() > MAX_ARM_SPEED:
+        i, j = np.unravel_index(int(np.argmax(steps)), steps.shape)
+        raise TrajectoryRejected(f"{names[arm[j]]} would move at {steps[i, j]:.2f} rad/s; at most {MAX_ARM_SPEED} "
+                                 "(a point too far from the one before, or from where the arm is)")
+
+
+def check_trajectory(traj: Any, known: Sequence[str], start: Optional[Sequence[float]] = None) -> None:
+    """A playback Trajectory (names, t, q, qd) checked as a whole: names, then points (`start`: the named joints'
+    positions now, in traj.names' order, where the caller knows them)."""
     check_joint_names(traj.names, known)
     check_points(traj.names, np.asarray(traj.t, float), np.asarray(traj.q, float),
-                 None if traj.qd is None else np.asarray(traj.qd, float))
+                 None if traj.qd is None else np.asarray(traj.qd, float), start=start)
 
 
 def check_goal_point(p: Sequence[float], cfg: Dict[str, Any], what: str = "the goal") -> np.ndarray:
