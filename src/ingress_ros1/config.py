@@ -56,7 +56,7 @@ def _check_loose(d: Dict[str, Any], path: str) -> None:
         if isinstance(v, dict):
             _check_loose(v, f"{path}/{k}")
         elif isinstance(v, str) and v.lower() in _LOOSE:
-            raise InputError(f"config {path}/{k} is {v!r}: write true or false (or quote a word)")
+            raise InputError(f"config {path}/{k} is {v!r}: write true or false (a mapping value cannot be the word yes, no, on or off)")
 
 
 def _check_bools(cfg: Dict[str, Any], defaults: Dict[str, Any], path: str) -> None:

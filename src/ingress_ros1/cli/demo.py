@@ -13,7 +13,9 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[3]
+from .. import paths
+
+ROOT = paths.ROOT
 
 
 def add_parser(subs) -> str:

@@ -4,7 +4,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-DEFAULT = Path(__file__).resolve().parents[3] / "docs" / "dialogue_states.md"
+from .. import paths
+
+DEFAULT = paths.ROOT / "docs" / "dialogue_states.md"
 
 
 def add_parser(subs) -> str:

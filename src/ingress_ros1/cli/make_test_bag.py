@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from .. import paths
 from ..errors import InputError
 
 
@@ -29,7 +30,7 @@ def run(args: argparse.Namespace) -> int:
     if out.suffix != ".bag" or not out.parent.is_dir():
         raise InputError(f"'{out}' must be a .bag file in an existing folder")
     c = config.load("test_bag")
-    root = Path(__file__).resolve().parents[3]
+    root = paths.ROOT
     world = SimWorld(config.load("world"))
     try:
         world.load(SceneSpec.from_json((root / c["scene_file"]).read_text()))

@@ -18,7 +18,6 @@ from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_prior, pair_cel
 from ..models.pair_features import pair_features
-from ..models.vocab import tokenize
 from . import calibration, listener, perspective, proposals, questions, referent_phrase, relevancy_clustering
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -53,9 +52,6 @@ class Grounder:
     def _path(p: str) -> Path:
         q = Path(p)
         return q if q.is_absolute() or q.exists() else ROOT / q
-
-    def known_words(self, text: str) -> List[str]:
-        return [w for w in tokenize(text) if w in self.slstm.vocab.stoi or w in self.rlstm.vocab.stoi]
 
     @torch.no_grad()
     def ground(self, req: GroundingRequest, method: str = "ingress") -> GroundingResult:
