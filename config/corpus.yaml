@@ -23,9 +23,9 @@ relations:                      # thresholds on the table as the camera sees it 
   far_gap_m: 0.16               # ... and clearly not near beyond this gap (between: unused)
   between_perp_m: 0.07          # between: at most this from the segment joining the landmarks
   superlative_margin_m: 0.04    # leftmost/closest/...: the winner beats the runner-up by this
-looks:                          # how scenes are drawn (./ingress dataset --look NAME; corpus/looks.py, docs/CORPUS.md)
+looks:  # how scenes are drawn (./ingress dataset --look NAME; corpus/looks.py, docs/CORPUS.md)
   standard: {}                  # the renderer's own look, unchanged (shipped models, benchmark set)
-  varied:                       # for training: each setting drawn uniformly in [lo, hi] per scene (per object: shade, proportion)
+  varied:  # training: each setting uniform in [lo, hi] per scene (shade, proportion: per object)
     light_azimuth_deg: [-80, 20]     # light direction around the table (deg; standard -56)
     light_elevation_deg: [40, 75]    # light height above the table plane (deg; standard 54)
     light_colour: [0.85, 1.0]        # each RGB channel of the light's colour (standard 1)
@@ -39,12 +39,12 @@ looks:                          # how scenes are drawn (./ingress dataset --look
     focal_scale: [0.95, 1.05]        # focal length factor (field of view; standard 1)
     table_hue_deg: [-15, 15]         # table colour's hue turned (deg)
     table_brightness: [0.85, 1.15]   # table colour's brightness factor
-    shade_hue_deg: [-6, 6]           # object colour's hue turned, per object (deg; the colour name stays true)
+    shade_hue_deg: [-6, 6]  # object colour's hue turned, per object (deg; the name stays true)
     shade_saturation: [0.85, 1.1]    # object colour's saturation factor, per object
     shade_value: [0.85, 1.1]         # object colour's brightness factor, per object
-    proportion: [0.9, 1.1]           # height factor of each object but the duck and the teddy, per object
+    proportion: [0.9, 1.1]  # height factor of each object but the duck and the teddy, per object
     noise_std: [0.0, 4.0]            # Gaussian sensor noise on the colour image (std, 0-255 levels)
-    blur_sigma_px: [0.0, 0.8]        # Gaussian blur of the colour image (std, pixels; under 0.3: none)
+    blur_sigma_px: [0.0, 0.8]  # Gaussian blur of the colour image (std, pixels; under 0.3: none)
   heldout:                      # for testing only: every range lies outside the varied look's
     light_azimuth_deg: [100, 160]
     light_elevation_deg: [22, 35]

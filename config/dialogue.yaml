@@ -25,11 +25,11 @@ bridge:
   port: 8443                           # TCP port of the endpoint
   path: /alexa                         # URL path the skill's endpoint points at
   max_body_bytes: 65536                # larger request bodies get 413 (Alexa requests are a few kB)
-  header_timeout_s: 2.0                # request line and headers must arrive within this, else 408 and closed (s)
-  body_timeout_s: 2.0                  # the body must arrive within this after the headers, else 408 and closed (s)
-  listen_backlog: 512                  # connections the kernel queues before the server accepts them
-  max_workers: 256                     # requests handled at once (each may wait reply_timeout_s for the robot)
-  max_queued: 256                      # accepted requests waiting for a worker; beyond this 503 at once
+  header_timeout_s: 2.0  # request line and headers must arrive within this, else 408 and closed (s)
+  body_timeout_s: 2.0  # the body must arrive within this after the headers, else 408 and closed (s)
+  listen_backlog: 512  # connections the kernel queues before the server accepts them
+  max_workers: 256  # requests handled at once (each may wait reply_timeout_s for the robot)
+  max_queued: 256  # accepted requests waiting for a worker; beyond this 503 at once
   reply_timeout_s: 6.5                 # wait for the robot's line, then "one moment" (s; Alexa: ~8)
   settle_s: 0.4                        # after a line, wait this long for lines that follow (s)
   stale_line_s: 120.0                  # unheard lines older than this are dropped, not spoken (s)
@@ -53,4 +53,4 @@ bridge:
     trusted_ca_file: /etc/ssl/certs/ca-certificates.crt  # roots the certificate chain must end at
     fetch_timeout_s: 3.0               # timeout of the certificate chain download
     cert_cache_s: 3600.0               # a fetched chain is reused this long, checked each time (s)
-    cert_cache_entries: 8              # chains kept at most (least recently used dropped), keyed by normalised URL
+    cert_cache_entries: 8  # chains kept (least recently used dropped), keyed by normalised URL

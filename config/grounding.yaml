@@ -2,7 +2,7 @@
 slstm_model: models/slstm.pt          # S-LSTM checkpoint (relative to the package root)
 rlstm_model: models/rlstm.pt          # R-LSTM checkpoint (it carries its landmark-prior weight)
 threads: 2                            # torch CPU threads
-device: auto                          # auto | cpu | cuda: where the networks run (auto: CUDA when torch sees a GPU)
+device: auto  # auto | cpu | cuda: where the networks run (auto: CUDA when torch sees a GPU)
 max_expression_chars: 300             # longer expressions are refused (characters)
 max_proposals: 100                    # more boxes than this are refused
 min_box_side: 2                       # boxes narrower or shorter than this (pixels) are refused
@@ -54,18 +54,18 @@ relational_stage:
   meteor_weight: 1.0                  # as self_stage
   min_cluster_gap: 0.35               # as self_stage
 decision:                             # ask or act (grounding/calibration.py)
-  rule: calibrated                    # calibrated: ask when P(best) < ask_below; clusters: when R-LSTM's top cluster has several (paper)
-  ask_below: 0.8272                   # ask when the referred object's calibrated probability is below this; ./ingress calibrate sets it
-  max_wrong_share: 0.02               # the risk ask_below is chosen for on val: acting wrongly on <= this share of unambiguous items
-  calibration: models/calibration.json  # temperatures and candidate share fitted on val (./ingress calibrate)
+  rule: calibrated  # calibrated: ask when P(best) < ask_below; clusters: the paper's rule
+  ask_below: 0.8272  # ask when the referred object's calibrated probability is below this
+  max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
+  calibration: models/calibration.json  # temperatures and candidate share fitted on val (calibrate)
 questions:
-  method: listener                    # listener: the description of the likeliest object the networks ground back to it; paper
-  listener_beam: 1                    # beam width of an extra S-LSTM description (1 = greedy only; beam search is sequential)
-  listener_contexts: 4                # R-LSTM descriptions against this many likeliest context objects (+ the whole image)
-  listener_margin: 0.5                # a description is asked only if it fits the asked object by more than this (nats)
-  fallback: "Do you mean this one?"   # when no description comes back to the asked object (the arm points at it)
-  informative_meteor: 0.25            # paper rule: a caption is informative if its mean METEOR against the others' is below this (paper)
-  beam: 1                             # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
+  method: listener  # listener: a description the networks ground back to the asked object; paper
+  listener_beam: 1  # beam width of an extra S-LSTM description (1 = greedy only)
+  listener_contexts: 4  # R-LSTM descriptions against this many likeliest contexts (+ image)
+  listener_margin: 0.5  # a description is asked only if it fits the asked object by more (nats)
+  fallback: "Do you mean this one?"  # when no description comes back to the asked object
+  informative_meteor: 0.25  # paper rule: informative below this mean METEOR to the others
+  beam: 1  # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
   template: "Do you mean {}?"         # question template (paper)
 perspective:
   user_words: [my, mine, me, our, ours, i]        # possessives: the user's viewpoint (user_view)
@@ -81,7 +81,7 @@ ros:                                  # grounding_server node
   max_image_age_s: 10.0               # an older latest frame is "no recent image", never used (s)
   depth_frames_kept: 4                # depth frames kept to pair with the latest colour frame
   depth_wait_s: 1.5                   # wait this long for the latest colour frame's depth (s)
-  trim_every: 50                      # requests between hand-backs of freed heap to the system (0 = never)
+  trim_every: 50  # requests between hand-backs of freed heap to the system (0 = never)
   tf_timeout_s: 0.3                   # wait this long for the user_view / robot_view transforms
   user_frame: user_view               # tf frame of the user's viewpoint
   robot_frame: robot_view             # tf frame of the robot's viewpoint
