@@ -42,13 +42,23 @@ def _match(toks: Sequence[str], i: int, phrases: Sequence[Tuple[str, ...]]) -> i
     return next((len(p) for p in phrases if tuple(toks[i:i + len(p)]) == p), 0)
 
 
+_COMMAND_KEYS = ("fillers", "polite", "want", "pick", "give", "recipient", "trailing", "particles")
+
+
+@lru_cache(maxsize=8)
+def _command_phrases(lists: Tuple[Tuple[str, ...], ...]):
+    """(lead, verbs, recipient, tail) phrase lists of the command-word lists (in _COMMAND_KEYS order), tokenized
+    once per configuration instead of on every request."""
+    fillers, polite, want, pick, give, recipient, trailing, particles = lists
+    return (_phrases(fillers + polite + want), _phrases(pick + give), _phrases(recipient),
+            _phrases(trailing + particles))
+
+
 def strip_commands(text: str, cfg: Dict) -> str:
     """The description without the command words before it ("please hand me the red cup" -> "the red cup") and the
     particles and thanks after it; `text` itself when there are none. Raises InputError when nothing is left."""
     toks = tokenize(text)
-    lead = _phrases(cfg["fillers"] + cfg["polite"] + cfg["want"])
-    verbs, recipient = _phrases(cfg["pick"] + cfg["give"]), _phrases(cfg["recipient"])
-    tail = _phrases(cfg["trailing"] + cfg["particles"])
+    lead, verbs, recipient, tail = _command_phrases(tuple(tuple(cfg[k]) for k in _COMMAND_KEYS))
     i, verb_seen = 0, False
     while i < len(toks):
         n = _match(toks, i, lead)
