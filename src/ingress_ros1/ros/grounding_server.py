@@ -27,6 +27,7 @@ from ..grounding.pipeline import Grounder
 from ..grounding.self_filter import remove_robot
 from ..grounding.types import GroundingRequest, GroundingResult
 from ..grounding.visualise import annotate
+from ..grounding.validation import clean_expression
 from ..grounding.words import strip_commands
 from .image_msgs import depth_from_msg, intrinsics_from_msg, rgb_from_msg, to_image_msg
 from .tf_frames import matrix_from_transform
@@ -134,7 +135,8 @@ class GroundingServer:
 
     def _viewpoints(self, cam_frame: str, expression: str) -> Dict[str, np.ndarray]:
         """tf transforms camera -> the viewpoint the expression names (looked up only then: tf waits cost time)."""
-        view, _ = perspective.detect(strip_commands(expression, self.grounder.commands), self.cfg["perspective"])
+        text = clean_expression(expression, int(self.cfg["max_expression_chars"]))  # length cap before any parsing
+        view, _ = perspective.detect(strip_commands(text, self.grounder.commands), self.cfg["perspective"])
         out = {}
         for name, frame in (("user_view", self.ros["user_frame"]), ("robot_view", self.ros["robot_frame"])):
             if name != view:
