@@ -4,7 +4,8 @@ import rospy
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from ingress_ros1 import config
-from ingress_ros1.robot.mico_sim import MicoSim, Trajectory
+from ingress_ros1.robot.mico_sim import MicoSim
+from ingress_ros1.robot.trajectory import Trajectory
 from ingress_ros1.robot.sim_arm import goal_error
 from ingress_ros1.ros.mico_sim_driver import MicoSimDriver
 from ingress_ros1.world.sim_world import SimWorld

@@ -4,8 +4,8 @@ import pytest
 
 from ingress_ros1 import config
 from ingress_ros1.robot import kinematics as K
-from ingress_ros1.robot import trajectory as TR
-from ingress_ros1.robot.mico_sim import Trajectory
+from ingress_ros1.robot import timing as TR
+from ingress_ros1.robot.trajectory import Trajectory
 
 
 @pytest.fixture(scope="module")

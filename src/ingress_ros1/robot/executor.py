@@ -15,14 +15,14 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from . import kinematics as K
-from . import trajectory as TR
+from . import timing as TR
 from . import urdf_gen as U
 from .grasp import (Grasp, GoalError, ObjectEstimate, TooLarge, tilted, candidates, estimate, finger_gap, held_offset,
                     segment_with_surroundings)
 from .place_check import find_placed
 from .round_footprint import complete_round
 from .safety import check_goal_point
-from .mico_sim import Trajectory
+from .trajectory import Trajectory
 from ..world.camera import Intrinsics
 
 Feedback = Callable[[str], None]

@@ -16,7 +16,8 @@ import rospy
 from sensor_msgs.msg import JointState
 
 from .. import config
-from ..robot.mico_sim import MicoSim, Trajectory
+from ..robot.mico_sim import MicoSim
+from ..robot.trajectory import Trajectory
 from ..robot.safety import TrajectoryRejected, check_joint_names, check_points
 from ..robot.sim_arm import goal_error
 
