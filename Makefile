@@ -6,8 +6,9 @@ OUT ?= out/demo
 setup:
 	@bash scripts/setup.sh
 
+# Lint first (ruff, configured in pyproject.toml), then every test.
 test: setup
-	@source scripts/env.sh && python -m pytest -q test
+	@source scripts/env.sh && ruff check src nodes test scripts && python -m pytest -q test
 
 demo: setup
 	@./ingress demo --out $(OUT)

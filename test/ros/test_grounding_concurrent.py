@@ -32,8 +32,12 @@ class GroundingConcurrent(unittest.TestCase):
             start.wait()
             answers[frame] = ground(expression="the cup", image=img, depth=dep, camera_info=info)
 
-        buf = io.BytesIO(); rgb.serialize(buf); rgb_bytes = buf.getvalue()
-        buf = io.BytesIO(); depth.serialize(buf); depth_bytes = buf.getvalue()
+        buf = io.BytesIO()
+        rgb.serialize(buf)
+        rgb_bytes = buf.getvalue()
+        buf = io.BytesIO()
+        depth.serialize(buf)
+        depth_bytes = buf.getvalue()
         for _ in range(2):
             threads = [threading.Thread(target=call, args=(f,)) for f in FRAMES]
             for t in threads:

@@ -8,7 +8,6 @@ import ipaddress
 import json
 import socket
 import ssl
-import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 

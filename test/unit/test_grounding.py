@@ -1,5 +1,4 @@
 """The grounding core: input checks (property-based), proposals, clustering, questions, perspective, exclusion."""
-import json
 
 import numpy as np
 import pytest

@@ -1,13 +1,12 @@
 """The simulated tabletop: deterministic scenes, boxes that match the objects, metric depth that matches the geometry."""
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from ingress_ros1.world import camera as C
+from ingress_ros1 import geometry as C
 from ingress_ros1.world.bullet import pb
 from ingress_ros1.world.catalog import CATEGORIES, COLOURS
 from ingress_ros1.world.scene import SceneError, SceneSpec, sample_scene

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import hashlib
-import math
 import os
 import tempfile
 from dataclasses import dataclass
@@ -13,6 +12,7 @@ import cv2
 import numpy as np
 from .bullet import connect_direct, pb, pybullet_data
 
+from .. import geometry as G
 from . import camera as C
 from . import looks
 from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
@@ -28,7 +28,7 @@ class Frame:
     rgb: np.ndarray
     depth: np.ndarray
     seg: np.ndarray
-    K: C.Intrinsics
+    K: G.Intrinsics
     R: np.ndarray  # optical frame in world
     t: np.ndarray
 
@@ -186,12 +186,12 @@ class SimWorld:
         off = s.camera_offset if s else [0.0] * 6
         if s and s.look:
             off = list(np.add(off, looks.camera_offset(s.look)))
-        return C.look_at(np.add(cam["eye"], off[:3]), np.add(cam["target"], off[3:]))
+        return G.look_at(np.add(cam["eye"], off[:3]), np.add(cam["target"], off[3:]))
 
-    def intrinsics(self) -> C.Intrinsics:
+    def intrinsics(self) -> G.Intrinsics:
         c = self.cfg["camera"]
         f = float(self.spec.look.get("focal_scale", 1.0)) if self.spec and self.spec.look else 1.0
-        return C.Intrinsics(int(c["width"]), int(c["height"]), float(c["fx"]) * f, float(c["fy"]) * f, float(c["cx"]),
+        return G.Intrinsics(int(c["width"]), int(c["height"]), float(c["fx"]) * f, float(c["fy"]) * f, float(c["cx"]),
                             float(c["cy"]))
 
     def render(self, rng: Optional[np.random.Generator] = None) -> Frame:
