@@ -3,7 +3,8 @@ from __future__ import annotations
 
 from typing import Callable, List, Optional
 
-from ingress_ros1.dialogue.manager import DialogueIO, DialogueManager, GroundAnswer, Outcome, Settings
+from ingress_ros1.dialogue.manager import DialogueManager
+from ingress_ros1.dialogue.types import DialogueIO, GroundAnswer, Outcome, Settings
 
 BOXES = [[10, 10, 50, 60], [100, 10, 150, 60], [200, 10, 250, 60], [300, 10, 350, 60]]
 

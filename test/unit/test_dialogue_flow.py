@@ -2,7 +2,7 @@
 unknown words, cancel during a pick, put with and without an object in the hand."""
 import pytest
 
-from ingress_ros1.dialogue.manager import GroundAnswer
+from ingress_ros1.dialogue.types import GroundAnswer
 
 from dialogue_helpers import BOXES, ambiguous, make, say
 

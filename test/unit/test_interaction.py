@@ -8,7 +8,8 @@ import pytest
 from ingress_ros1 import config
 from ingress_ros1.corpus.attributes import Desc
 from ingress_ros1.corpus.reading import read
-from ingress_ros1.dialogue.manager import DialogueIO, DialogueManager, GroundAnswer, Outcome
+from ingress_ros1.dialogue.manager import DialogueManager
+from ingress_ros1.dialogue.types import DialogueIO, GroundAnswer, Outcome
 from ingress_ros1.grounding import calibration, listener
 from ingress_ros1.grounding.calibration import Calibration
 from ingress_ros1.grounding.pipeline import Grounder

@@ -15,7 +15,9 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 
 from .. import config
-from ..dialogue.manager import ArmTarget, DialogueIO, DialogueManager, GroundAnswer, GroundQuery, Outcome, Settings
+from ..dialogue import phrases
+from ..dialogue.manager import DialogueManager
+from ..dialogue.types import ArmTarget, DialogueIO, GroundAnswer, GroundQuery, Outcome, Settings
 from ..errors import InputError
 
 
@@ -92,9 +94,9 @@ class DialogueNode:
                 break
             time.sleep(0.05)
         if img is None:
-            raise InputError(f"no camera image has arrived on {self.cfg['topics']['image']}")
+            raise InputError(phrases.no_camera_image(self.cfg['topics']['image']))
         if img.header.stamp.to_sec() > 0 and (rospy.Time.now() - img.header.stamp).to_sec() > self.max_age:
-            raise InputError("the latest camera image is too old")
+            raise InputError(phrases.IMAGE_TOO_OLD)
         return Scene(img, depth, info)
 
     # ---- grounding: a blocking service call in its own thread, the answer posted back ---------------------
@@ -116,12 +118,12 @@ class DialogueNode:
             r = self.ground_srv(req)
         except (rospy.ROSException, rospy.ServiceException):
             # the grounding node died (it respawns): say so, wait for it to come back, ask once more
-            self._say("Let me try again.")
+            self._say(phrases.RETRYING)
             try:
                 self.ground_srv.wait_for_service(self.retry_wait_s)
                 r = self.ground_srv(req)
             except (rospy.ROSException, rospy.ServiceException) as e:
-                return done(GroundAnswer(False, f"the grounding service is not available ({e})"))
+                return done(GroundAnswer(False, phrases.grounding_down(e)))
         flat = list(r.boxes)
         boxes = [flat[i:i + 4] for i in range(0, len(flat) - 3, 4)]
         done(GroundAnswer(r.success, r.message, r.referred_idx, r.is_ambiguous, list(r.candidate_idxs), r.question,
@@ -133,7 +135,7 @@ class DialogueNode:
             from ingress_ros1.msg import PickUpGoal, PointAtGoal, PutItGoal
             client = self.clients[kind]
             if not client.wait_for_server(rospy.Duration(self.wait_s)):
-                return done(Outcome(False, f"the arm's {kind} action is not available"))
+                return done(Outcome(False, phrases.arm_action_down(kind)))
             s: Scene = target.scene
             box = [int(round(v)) for v in target.box]
             extra = {"depth": s.depth} if s.depth is not None else {}
