@@ -26,7 +26,7 @@ def main() -> int:
     from ingress_ros1.corpus.dataset import expression_notes
     from ingress_ros1.corpus.facts import facts_from_truth
     from ingress_ros1.corpus.generate import GenCfg, expressions_for_scene
-    from ingress_ros1.world import camera as C
+    from ingress_ros1 import geometry as C
     from ingress_ros1.world.scene import SceneSpec
 
     ap = argparse.ArgumentParser()

@@ -12,7 +12,7 @@ from ingress_ros1 import config
 from ingress_ros1.errors import InputError
 from ingress_ros1.grounding.types import GroundingRequest
 from ingress_ros1.grounding.validation import check_indices, check_request
-from ingress_ros1.world.camera import Intrinsics
+from ingress_ros1.geometry import Intrinsics
 
 CFG = config.load("grounding")
 ROOT = Path(__file__).resolve().parents[2]

@@ -2,7 +2,7 @@
 import numpy as np
 
 from ingress_ros1.grounding.self_filter import remove_robot, robot_pixels
-from ingress_ros1.world.camera import Intrinsics
+from ingress_ros1.geometry import Intrinsics
 
 K = Intrinsics(160, 120, 150.0, 150.0, 80.0, 60.0)
 

@@ -48,7 +48,7 @@ def load_request(args: argparse.Namespace):
     from .. import config
     from ..grounding.perspective import viewpoints_from_world
     from ..grounding.types import GroundingRequest
-    from ..world.camera import Intrinsics
+    from ..geometry import Intrinsics
     bgr = cv2.imread(args.image, cv2.IMREAD_COLOR)
     if bgr is None:
         raise InputError(f"cannot read image '{args.image}' (not a PNG/JPEG file?)")

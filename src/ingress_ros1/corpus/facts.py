@@ -52,7 +52,7 @@ def facts_from_truth(truth: Sequence, R: np.ndarray, t: np.ndarray) -> List[ObjF
 
 def facts_from_spec(spec, world_cfg) -> List[ObjFact]:
     """Approximate ObjFacts straight from a SceneSpec (no physics, no rendering): for tests and corpus statistics."""
-    from ..world import camera as C
+    from .. import geometry as C
     cam = world_cfg["camera"]
     R, t = C.look_at(cam["eye"], cam["target"])
     K = C.Intrinsics(int(cam["width"]), int(cam["height"]), cam["fx"], cam["fy"], cam["cx"], cam["cy"])

@@ -28,7 +28,7 @@ from ..corpus.relations import RelCfg
 from ..corpus.uniqueness import resolve
 from ..dialogue.commands import merge_correction
 from ..grounding.types import GroundingRequest
-from ..world import camera as C
+from .. import geometry as C
 from .disambiguation import Trial, correction
 from .samples import ImageStore, read_dataset
 

@@ -10,7 +10,7 @@ from typing import Any, Dict, List, Optional
 
 import numpy as np
 
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 
 BOXES = 20  # boxes in every good request
 REFUSED, ANSWERED, EITHER = "refused", "answered", "either"

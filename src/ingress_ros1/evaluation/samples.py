@@ -10,7 +10,7 @@ import numpy as np
 
 from ..corpus import manifest
 from ..errors import InputError
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 
 
 class ImageStore:

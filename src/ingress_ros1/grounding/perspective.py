@@ -8,7 +8,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..models.vocab import tokenize
-from ..world.camera import Intrinsics, backproject, look_at
+from ..geometry import Intrinsics, backproject, look_at
 
 # What a possessive becomes once its viewpoint is applied ("the apple on my left" -> "the apple on the left").
 _REPLACE = {"my": "the", "our": "the", "your": "the", "mine": "", "ours": "", "yours": "", "me": "", "you": "", "i": ""}

@@ -6,7 +6,7 @@ from typing import Dict, Optional, Tuple
 import cv2
 import numpy as np
 
-from ..world.camera import Intrinsics, backproject
+from ..geometry import Intrinsics, backproject
 
 
 def iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -8,7 +8,7 @@ from typing import Sequence, Tuple
 
 import numpy as np
 
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 
 Segment = Tuple[np.ndarray, np.ndarray]
 

@@ -6,7 +6,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 
 
 @dataclass

@@ -23,7 +23,7 @@ from .place_check import find_placed
 from .round_footprint import complete_round
 from .safety import check_goal_point
 from .trajectory import Trajectory
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 
 Feedback = Callable[[str], None]
 View = Callable[[], Optional["ImageTarget"]]  # a fresh depth frame (box unused), or None if none came

@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 
 from ..errors import InputError
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 from . import urdf_gen as U
 
 

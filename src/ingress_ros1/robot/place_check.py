@@ -10,7 +10,7 @@ from typing import Any, Dict, Optional, Sequence
 import cv2
 import numpy as np
 
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 from .grasp import GoalError, ObjectEstimate, estimate, segment_with_surroundings
 from .round_footprint import complete_round
 

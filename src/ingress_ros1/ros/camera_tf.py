@@ -7,7 +7,7 @@ import rospy
 import tf2_ros
 
 from ..errors import InputError
-from ..world.camera import look_at
+from ..geometry import look_at
 from .tf_frames import transform
 
 

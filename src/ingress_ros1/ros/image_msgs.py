@@ -5,7 +5,7 @@ import numpy as np
 from sensor_msgs.msg import CameraInfo, Image
 
 from ..errors import InputError
-from ..world.camera import Intrinsics
+from ..geometry import Intrinsics
 
 _DTYPES = {"rgb8": (np.uint8, 3), "bgr8": (np.uint8, 3), "mono8": (np.uint8, 1), "16UC1": (np.uint16, 1),
            "32FC1": (np.float32, 1)}

@@ -13,7 +13,7 @@ from std_msgs.msg import Header
 
 from .. import config
 from ..errors import InputError
-from ..world.camera import look_at
+from ..geometry import look_at
 from ..world.scene import SceneSpec, sample_scene
 from ..world.sim_world import SimWorld
 from .image_msgs import camera_info_msg, to_image_msg
