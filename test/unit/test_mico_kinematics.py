@@ -6,6 +6,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from ingress_ros1.robot import kinematics as K
+from ingress_ros1.robot.chain import dh_fk
 from ingress_ros1.robot import urdf_gen
 
 
@@ -25,7 +26,7 @@ def test_urdf_fk_matches_dh_within_1mm(kin):
     R0 = None
     for _ in range(200):
         q = rng.uniform(np.clip(K.LOWER, -math.pi, None), np.clip(K.UPPER, None, math.pi + 3))
-        A, B = K.dh_fk(q), kin.fk(q, "mico_end_effector")
+        A, B = dh_fk(q), kin.fk(q, "mico_end_effector")
         assert np.linalg.norm(A[:3, 3] - B[:3, 3]) < 1e-3
         R = A[:3, :3].T @ B[:3, :3]  # the two end-effector frames differ by one constant rotation at most
         R0 = R if R0 is None else R0
@@ -33,7 +34,7 @@ def test_urdf_fk_matches_dh_within_1mm(kin):
 
 
 def test_candle_pose_height():
-    assert K.dh_fk([math.pi, math.pi, math.pi, 0, 0, 0])[2, 3] == pytest.approx(0.977, abs=1e-3)
+    assert dh_fk([math.pi, math.pi, math.pi, 0, 0, 0])[2, 3] == pytest.approx(0.977, abs=1e-3)
 
 
 def test_ik_round_trips_within_1mm(kin):

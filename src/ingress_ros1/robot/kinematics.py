@@ -1,4 +1,4 @@
-"""MICO kinematics: Kinova's published m1n6s200 DH table, and FK/IK on the URDF in a private pybullet client.
+"""MICO kinematics: joint tables and limits, FK, IK and a batched reach check on the URDF's chain (robot/chain.py).
 
 IK iterates pybullet's solver (one call is 1-2 cm off) and checks joints 2 and 3 against their limits itself.
 """
@@ -13,36 +13,15 @@ import numpy as np
 
 from .. import paths
 from ..world.bullet import connect_direct, pb
+from .chain import CHAIN, TCP_LINK
 
 URDF = paths.data("urdf", "mico.urdf")
 ARM = [f"mico_joint_{i}" for i in range(1, 7)]
 FINGERS = ["mico_joint_finger_1", "mico_joint_finger_2"]
 TIPS = ["mico_joint_finger_tip_1", "mico_joint_finger_tip_2"]
-TCP_LINK = "mico_tcp"
 LOWER = np.array([-np.inf, 0.873, 0.611, -np.inf, -np.inf, -np.inf])
 UPPER = np.array([np.inf, 5.411, 5.672, np.inf, np.inf, np.inf])
 CONTINUOUS = np.isinf(LOWER)
-DH = [(0.0, 0.2755, math.pi / 2), (0.29, 0.0, math.pi), (0.0, -0.007, math.pi / 2),
-      (0.0, -0.16608, math.pi / 3), (0.0, -0.08556, math.pi / 3), (0.0, -0.20278, math.pi)]
-
-
-def dh_fk(q: Sequence[float]) -> np.ndarray:
-    """4x4 pose of the end effector in the base frame from Kinova's standard DH parameters."""
-    th = [-q[0], q[1] - math.pi / 2, q[2] + math.pi / 2, q[3], q[4] - math.pi, q[5] + math.pi / 2]
-    T = np.eye(4)
-    for (a, d, al), t in zip(DH, th):
-        ct, st, ca, sa = math.cos(t), math.sin(t), math.cos(al), math.sin(al)
-        T = T @ np.array([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
-    return T
-
-
-def _rotvec(R: np.ndarray) -> np.ndarray:
-    """Axis * angle of a rotation matrix."""
-    ang = math.acos(max(-1.0, min(1.0, (np.trace(R) - 1) / 2)))
-    if ang < 1e-9:
-        return np.zeros(3)
-    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    return v * ang / (2 * math.sin(ang)) if ang < math.pi - 1e-6 else v * 0 + np.sqrt(np.maximum(np.diag(R) + 1, 0) / 2) * ang
 
 
 def _dls_step(Q: np.ndarray, F: np.ndarray, ep: np.ndarray, er: np.ndarray) -> np.ndarray:
@@ -83,86 +62,6 @@ def link_indices(client: int, body: int) -> Tuple[Dict[str, int], Dict[str, int]
         joints[info[1].decode()] = j
         links[info[12].decode()] = j
     return joints, links
-
-
-def _rpy_matrix(rpy: Sequence[float]) -> np.ndarray:
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
-
-
-def _origin(xyz: Sequence[float], rpy: Sequence[float]) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, :3], T[:3, 3] = _rpy_matrix(rpy), xyz
-    return T
-
-
-class Chain:
-    """The URDF's arm chain (joint origins from urdf_gen, all axes local z) as numpy: batched FK of every link frame
-    and the geometric Jacobian of the TCP. Same frames as pybullet's link frames of urdf/mico.urdf."""
-
-    def __init__(self):
-        from . import urdf_gen as U
-        self.origins = [_origin(j[3], j[4]) for j in U.ARM_JOINTS]
-        self.ee = _origin(*U.EE_JOINT)
-        self.tcp = np.eye(4)
-        self.tcp[2, 3] = U.TCP_Z
-        self.index = {f"mico_link_{i + 1}": i for i in range(6)}
-
-    def frames1(self, q: Sequence[float]) -> np.ndarray:
-        """(8, 4, 4) frames of one configuration (the fast path of `frames`)."""
-        out = np.empty((8, 4, 4))
-        T = np.eye(4)
-        for i, O in enumerate(self.origins):
-            c, s = math.cos(q[i]), math.sin(q[i])
-            A = O.copy()
-            A[:, 0] = c * O[:, 0] + s * O[:, 1]
-            A[:, 1] = c * O[:, 1] - s * O[:, 0]
-            T = T @ A
-            out[i] = T
-        out[6] = T @ self.ee
-        out[7] = out[6] @ self.tcp
-        return out
-
-    def frames(self, q: np.ndarray) -> np.ndarray:
-        """(N, 8, 4, 4): link 1..6, end effector and TCP frames in the base frame for configurations q (N, 6)."""
-        q = np.atleast_2d(np.asarray(q, float))
-        n = len(q)
-        if n == 1:
-            return self.frames1(q[0])[None]
-        out = np.empty((n, 8, 4, 4))
-        T = None
-        c, s = np.cos(q), np.sin(q)
-        for i, O in enumerate(self.origins):
-            A = np.broadcast_to(O, (n, 4, 4)).copy()
-            A[:, :, 0] = c[:, i, None] * O[:, 0] + s[:, i, None] * O[:, 1]
-            A[:, :, 1] = c[:, i, None] * O[:, 1] - s[:, i, None] * O[:, 0]
-            T = A if T is None else T @ A
-            out[:, i] = T
-        out[:, 6] = T @ self.ee
-        out[:, 7] = out[:, 6] @ self.tcp
-        return out
-
-    def link(self, name: Optional[str]) -> int:
-        if name is None or name == TCP_LINK:
-            return 7
-        if name == "mico_end_effector":
-            return 6
-        return self.index[name]
-
-    def jacobian(self, F: np.ndarray) -> np.ndarray:
-        """(N, 6, 6) geometric Jacobians of the TCP from frames F (N, 8, 4, 4)."""
-        p = F[:, 7, :3, 3]
-        z = F[:, :6, :3, 2]
-        d = p[:, None, :] - F[:, :6, :3, 3]
-        lin = np.stack([z[..., 1] * d[..., 2] - z[..., 2] * d[..., 1], z[..., 2] * d[..., 0] - z[..., 0] * d[..., 2],
-                        z[..., 0] * d[..., 1] - z[..., 1] * d[..., 0]], axis=-1)
-        return np.concatenate([lin, z], axis=2).transpose(0, 2, 1)
-
-
-CHAIN = Chain()
 
 
 @dataclass

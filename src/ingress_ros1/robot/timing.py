@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
 from . import kinematics as K
+from .chain import CHAIN
 from . import urdf_gen as U
 from .trajectory import Trajectory
 
@@ -118,7 +119,8 @@ def plan(waypoints: np.ndarray, lim: Limits, cfg: Dict[str, Any], kin: Optional[
     raise AssertionError("unreachable")
 
 
-def time_parameterise(waypoints: np.ndarray, lim: Limits, cfg: Dict[str, Any], margin: Optional[float] = None) -> Trajectory:
+def time_parameterise(waypoints: np.ndarray, lim: Limits, cfg: Dict[str, Any],
+                      margin: Optional[float] = None) -> Trajectory:
     """A time-optimal trajectory through `waypoints` (N, 6), starting and ending at rest, sampled at sample_rate_hz."""
     wp = np.asarray(waypoints, float)
     wp = wp[np.r_[True, np.linalg.norm(np.diff(wp, axis=0), axis=1) > 1e-6]]  # drop repeated points
@@ -162,7 +164,8 @@ def check(traj: Trajectory, lim: Limits, cfg: Dict[str, Any], kin: Optional[K.Ki
         over = np.abs(val) > bound * (1 + 1e-6)
         if over.any():
             i, j = np.argwhere(over)[0]
-            raise PlanningError(f"joint {j + 1} {name} {val[i, j]:.3f} exceeds its limit {bound[j]:.3f} at t={ts[i]:.3f} s")
+            raise PlanningError(f"joint {j + 1} {name} {val[i, j]:.3f} exceeds its limit {bound[j]:.3f} "
+                                f"at t={ts[i]:.3f} s")
     lim_ok = np.all((q[:, 1:3] >= K.LOWER[1:3]) & (q[:, 1:3] <= K.UPPER[1:3]), axis=1)
     if not lim_ok.all():
         raise PlanningError(f"joint 2 or 3 leaves its range at t={ts[np.argmin(lim_ok)]:.3f} s")
@@ -171,7 +174,8 @@ def check(traj: Trajectory, lim: Limits, cfg: Dict[str, Any], kin: Optional[K.Ki
         check_table(np.r_[q[::step], q[-1:]], kin, cfg, tcp_floor)
 
 
-def check_table(qs: Sequence[np.ndarray], kin: K.Kinematics, cfg: Dict[str, Any], tcp_floor: Optional[float] = None) -> None:
+def check_table(qs: Sequence[np.ndarray], kin: K.Kinematics, cfg: Dict[str, Any],
+                tcp_floor: Optional[float] = None) -> None:
     """Every configuration keeps its links `table_margin` and its TCP `tcp_floor` (default `min_tcp_height`: the
     lowest fingertip of any hand shape then clears the table) above the table (base z = 0)."""
     margin = float(cfg["table_margin"])
@@ -179,16 +183,17 @@ def check_table(qs: Sequence[np.ndarray], kin: K.Kinematics, cfg: Dict[str, Any]
     qs = np.atleast_2d(np.asarray(qs, float))
     if not len(qs):
         return
-    F = K.CHAIN.frames(qs)  # every link frame of every configuration at once
+    F = CHAIN.frames(qs)  # every link frame of every configuration at once
     for link, r in TABLE_LINKS.items():
-        z = F[:, K.CHAIN.link(link), 2, 3]
+        z = F[:, CHAIN.link(link), 2, 3]
         if np.any(z - r < margin):
             raise PlanningError(f"{link} would come within {max(float(z.min()) - r, 0) * 1000:.0f} mm of the table")
-    ee = F[:, K.CHAIN.link("mico_end_effector")]
+    ee = F[:, CHAIN.link("mico_end_effector")]
     palm = ee[:, 2, 3] - ee[:, 2, 2] * PALM_END
     if np.any(palm - PALM_RADIUS < margin):
-        raise PlanningError(f"the palm would come within {max(float(palm.min()) - PALM_RADIUS, 0) * 1000:.0f} mm of the table")
-    z = F[:, K.CHAIN.link(None), 2, 3]
+        gap = max(float(palm.min()) - PALM_RADIUS, 0)
+        raise PlanningError(f"the palm would come within {gap * 1000:.0f} mm of the table")
+    z = F[:, CHAIN.link(None), 2, 3]
     if np.any(z < floor):
         raise PlanningError(f"the fingertips would touch the table (TCP {float(z.min()) * 1000:.0f} mm above it)")
 
