@@ -25,7 +25,8 @@ class Intrinsics:
         return np.array([[self.fx, 0, self.cx], [0, self.fy, self.cy], [0, 0, 1.0]])
 
 
-def look_at(eye: Sequence[float], target: Sequence[float], up: Sequence[float] = (0, 0, 1)) -> Tuple[np.ndarray, np.ndarray]:
+def look_at(eye: Sequence[float], target: Sequence[float],
+            up: Sequence[float] = (0, 0, 1)) -> Tuple[np.ndarray, np.ndarray]:
     """(R, t) of an optical frame (z forward, x right, y down) at `eye` looking at `target`, in the parent frame."""
     eye, target = np.asarray(eye, float), np.asarray(target, float)
     z = target - eye

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from ingress_ros1 import config
-from ingress_ros1.robot import grasp as G
+from ingress_ros1.robot import estimate as E, failures as F, grasp as G, hand as H
 from ingress_ros1.robot.executor import PickGoal
 from ingress_ros1.robot.scenario import Scenario
 
@@ -58,11 +58,11 @@ def test_an_object_wider_than_the_hand_is_refused_before_the_arm_moves(sc):
 
 def test_flat_boxes_are_not_round_and_the_size_check_knows_a_rim():
     cfg = config.load("mico")
-    book = G.ObjectEstimate(np.array([0.4, 0.0, 0.0125]), np.array([0.145, 0.112, 0.025]), 0.2, 0.025, 3000, fill=0.95)
-    plate = G.ObjectEstimate(np.array([0.4, 0.0, 0.011]), np.array([0.25, 0.24, 0.022]), 0.2, 0.022, 3000, fill=0.79)
-    assert not G.is_round(book, cfg) and G.is_round(plate, cfg)
+    book = E.ObjectEstimate(np.array([0.4, 0.0, 0.0125]), np.array([0.145, 0.112, 0.025]), 0.2, 0.025, 3000, fill=0.95)
+    plate = E.ObjectEstimate(np.array([0.4, 0.0, 0.011]), np.array([0.25, 0.24, 0.022]), 0.2, 0.022, 3000, fill=0.79)
+    assert not E.is_round(book, cfg) and E.is_round(plate, cfg)
     G.check_size(plate, cfg)  # wider than the hand, but it has a rim
-    wide_book = G.ObjectEstimate(book.centroid, np.array([0.22, 0.19, 0.025]), 0.2, 0.025, 3000, fill=0.95)
-    with pytest.raises(G.TooLarge):
+    wide_book = E.ObjectEstimate(book.centroid, np.array([0.22, 0.19, 0.025]), 0.2, 0.025, 3000, fill=0.95)
+    with pytest.raises(F.TooLarge):
         G.check_size(wide_book, cfg)
-    assert 0.15 < G.hand_span(cfg) < 0.18
+    assert 0.15 < H.hand_span(cfg) < 0.18

@@ -5,44 +5,44 @@ import numpy as np
 import pytest
 
 from ingress_ros1 import config
-from ingress_ros1.robot import grasp as G
+from ingress_ros1.robot import estimate as E, grasp as G, hand as H
 from ingress_ros1.robot import urdf_gen as U
 
 
 def test_finger_gap_open_closed_and_one_sided():
-    assert G.finger_gap(1.45, 1.45) < 0  # closed on nothing: the fingers cross
-    assert G.finger_gap(0.0, 0.0) > 0.04  # open hand
+    assert H.finger_gap(1.45, 1.45) < 0  # closed on nothing: the fingers cross
+    assert H.finger_gap(0.0, 0.0) > 0.04  # open hand
     # a 1.5 cm marker pushed off-centre: one finger nearly closed, the other stalled early -> still a gap
-    assert G.finger_gap(1.40, 1.0) > 0.005
+    assert H.finger_gap(1.40, 1.0) > 0.005
     # symmetric pads on a 6 cm object
-    q, tip = G.pad_shape(0.03)
-    assert G.finger_gap(q, q, tip, tip) == pytest.approx(0.06, abs=2e-3)
+    q, tip = H.pad_shape(0.03)
+    assert H.finger_gap(q, q, tip, tip) == pytest.approx(0.06, abs=2e-3)
 
 
 @pytest.mark.parametrize("hw", [0.025, 0.035, 0.05, 0.06])
 def test_pad_shape_stands_the_tips_upright_at_the_width(hw):
-    q, tip = G.pad_shape(hw)
-    face = G.finger_face(q, tip)
+    q, tip = H.pad_shape(hw)
+    face = H.finger_face(q, tip)
     distal = face[len(face) // 2:]  # the tip segment's inner face
     assert np.allclose(distal[:, 0], hw, atol=1e-6)  # upright, hw from the centre line
-    q_open = G.pad_open_angle(hw + 0.015, tip)
+    q_open = H.pad_open_angle(hw + 0.015, tip)
     widest = U.FINGER_PIVOT[1] + U.PROX_LEN * math.sin(U.FINGER_OPEN_ANGLE) - U.FINGER_T / 2  # knuckles, hand fully open
-    clear = G.finger_face(q_open, tip)[len(face) // 2:, 0].min() - hw
+    clear = H.finger_face(q_open, tip)[len(face) // 2:, 0].min() - hw
     assert q_open < q and clear >= min(0.015, widest - hw) - 1e-6
 
 
 def test_pad_shape_rejects_what_pads_cannot_span():
-    assert G.pad_shape(0.01) is None  # thinner than the knuckles can meet
-    assert G.pad_shape(0.09) is None  # wider than the proximal links reach
+    assert H.pad_shape(0.01) is None  # thinner than the knuckles can meet
+    assert H.pad_shape(0.09) is None  # wider than the proximal links reach
 
 
 def test_pad_grasp_keeps_the_fingertips_off_the_table():
     cfg = config.load("mico")
-    est = G.ObjectEstimate(np.array([0.35, 0.0, 0.0125]), np.array([0.15, 0.11, 0.025]), 0.0, 0.025, 500)
+    est = E.ObjectEstimate(np.array([0.35, 0.0, 0.0125]), np.array([0.15, 0.11, 0.025]), 0.0, 0.025, 500)
     cands = G.candidates(est, cfg)
     assert cands and cands[0].kind == "pad"
     g = cands[0]
-    low = g.position[2] - G.pad_below_tcp(g.open_angle, g.tip_angle)
+    low = g.position[2] - H.pad_below_tcp(g.open_angle, g.tip_angle)
     assert low >= cfg["finger_table_clearance"] - 1e-6  # preshaped hand at the grasp pose
     assert g.position[2] >= g.tcp_floor - 1e-6
     assert abs(g.closing @ np.array([0.0, 1.0, 0.0])) > 0.99  # across the book's narrow side
@@ -50,20 +50,20 @@ def test_pad_grasp_keeps_the_fingertips_off_the_table():
 
 def test_wide_object_gets_a_tip_pinch_that_opens_round_it():
     cfg = config.load("mico")
-    est = G.ObjectEstimate(np.array([0.32, 0.05, 0.025]), np.array([0.14, 0.138, 0.05]), 0.3, 0.05, 5000, wide_z=0.048)
+    est = E.ObjectEstimate(np.array([0.32, 0.05, 0.025]), np.array([0.14, 0.138, 0.05]), 0.3, 0.05, 5000, wide_z=0.048)
     g = G.candidates(est, cfg)[0]
     assert g.kind == "tip pinch" and g.close_tip > g.tip_angle
-    face = G.finger_face(g.open_angle, g.tip_angle)
+    face = H.finger_face(g.open_angle, g.tip_angle)
     n = len(face) // 2
     assert face[n + 3 * n // 4, 0] >= 0.07 + cfg["tip_pinch_margin"] - 1e-6  # the opened tips pass outside the rim
     knuckle_height = g.position[2] + (U.TCP_Z - face[n, 1])
     assert knuckle_height > est.top  # the knuckles stay above the bowl; only the tip links reach down beside it
-    assert g.position[2] - G.pad_below_tcp(g.open_angle, g.tip_angle) >= cfg["finger_table_clearance"] - 1e-6
+    assert g.position[2] - H.pad_below_tcp(g.open_angle, g.tip_angle) >= cfg["finger_table_clearance"] - 1e-6
 
 
 def test_plate_is_too_flat_for_a_tip_pinch():
     cfg = config.load("mico")
-    est = G.ObjectEstimate(np.array([0.32, 0.05, 0.01]), np.array([0.155, 0.154, 0.02]), 0.3, 0.02, 5000)
+    est = E.ObjectEstimate(np.array([0.32, 0.05, 0.01]), np.array([0.155, 0.154, 0.02]), 0.3, 0.02, 5000)
     assert all(g.kind != "tip pinch" for g in G.candidates(est, cfg))
 
 
@@ -73,8 +73,8 @@ def test_far_round_object_also_gets_pads_closing_across_the_radial_direction():
     cfg = config.load("mico")
     c = np.array([0.52, 0.12, 0.027])
     radial = c[:2] / np.linalg.norm(c[:2])
-    est = G.ObjectEstimate(c, np.array([0.051, 0.035, 0.053]), math.atan2(radial[1], radial[0]) + math.pi / 2, 0.053, 700)
+    est = E.ObjectEstimate(c, np.array([0.051, 0.035, 0.053]), math.atan2(radial[1], radial[0]) + math.pi / 2, 0.053, 700)
     across = [g for g in G.candidates(est, cfg) if g.kind == "pad" and abs(g.closing[:2] @ radial) < 1e-6]
     assert across and any(g.approach[:2] @ radial > 0.3 for g in across)  # leaning away from the robot
-    near = G.ObjectEstimate(c * 0.6, est.extents, est.yaw, est.top, 700)
+    near = E.ObjectEstimate(c * 0.6, est.extents, est.yaw, est.top, 700)
     assert not [g for g in G.candidates(near, cfg) if g.kind == "pad"]  # near: only the usual fingertip grasps

@@ -2,7 +2,7 @@
 import numpy as np
 
 from ingress_ros1 import config
-from ingress_ros1.robot.grasp import estimate
+from ingress_ros1.robot.estimate import estimate
 from ingress_ros1.robot.round_footprint import complete_round, fit_round
 
 CAM = np.array([-0.4, 0.3, 0.6])  # camera above and to one side, as in the scenes

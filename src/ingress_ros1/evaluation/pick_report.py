@@ -66,11 +66,11 @@ def hand_sizes() -> str:
     """What the simulated hand's opening takes, from its geometry and config/mico.yaml."""
     import math
     from .. import config
-    from ..robot import grasp as G, urdf_gen as U
+    from ..robot import hand as H, urdf_gen as U
     cfg = config.load("mico")
     pads = 2 * (U.FINGER_PIVOT[1] + U.PROX_LEN * math.sin(U.FINGER_OPEN_ANGLE) - U.FINGER_T / 2)
     return (f"What the two-finger hand can take: upright pads span objects up to {100 * pads:.1f} cm across; the "
-            f"fully opened tips pass round objects up to {100 * G.hand_span(cfg):.1f} cm across their narrow side "
+            f"fully opened tips pass round objects up to {100 * H.hand_span(cfg):.1f} cm across their narrow side "
             f"({100 * cfg['tip_pinch_margin']:.1f} cm to spare each side) and pinch them if at least "
             f"{100 * cfg['tip_pinch_min_height']:.1f} cm tall (a large book, 13.75 cm across). Round objects wider "
             "than that (large bowls, plates) are held by their rim. Anything else wider across its narrow side is "

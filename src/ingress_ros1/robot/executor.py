@@ -17,8 +17,11 @@ from scipy.spatial.transform import Rotation
 from . import kinematics as K
 from . import timing as TR
 from . import urdf_gen as U
-from .grasp import (Grasp, GoalError, ObjectEstimate, TooLarge, tilted, candidates, estimate, finger_gap, held_offset,
-                    segment_with_surroundings)
+from .estimate import ObjectEstimate, estimate
+from .failures import GoalError, TooLarge
+from .grasp import Grasp, candidates, tilted
+from .hand import finger_gap, held_offset
+from .segmentation import segment_with_surroundings
 from .place_check import find_placed
 from .round_footprint import complete_round
 from .safety import check_goal_point

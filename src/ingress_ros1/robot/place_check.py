@@ -11,7 +11,9 @@ import cv2
 import numpy as np
 
 from ..geometry import Intrinsics
-from .grasp import GoalError, ObjectEstimate, estimate, segment_with_surroundings
+from .estimate import ObjectEstimate, estimate
+from .failures import GoalError
+from .segmentation import segment_with_surroundings
 from .round_footprint import complete_round
 
 

@@ -16,7 +16,7 @@ from typing import Any, Dict, Optional, Tuple
 import cv2
 import numpy as np
 
-from .grasp import ObjectEstimate
+from .estimate import ObjectEstimate
 
 
 def fit_round(p: np.ndarray) -> Tuple[np.ndarray, float, float]:

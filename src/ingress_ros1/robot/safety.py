@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import InputError
 from . import kinematics as K
-from .grasp import GoalError
+from .failures import GoalError
 from .urdf_gen import FINGER_MAX, TIP_MAX
 
 # joint name -> (lower, upper) in rad; continuous joints get a plausibility bound (+-continuous_bound)

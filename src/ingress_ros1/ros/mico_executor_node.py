@@ -22,7 +22,7 @@ from .. import config
 from ..errors import InputError
 from ..robot import kinematics as K
 from ..robot.executor import ArmInterface, Executor, ImageTarget, PickGoal, PointGoal, PutGoal, Result
-from ..robot.grasp import GoalError
+from ..robot.failures import GoalError
 from ..robot.trajectory import Trajectory
 from ..robot.safety import TrajectoryRejected, check_trajectory
 from .image_msgs import depth_from_msg, intrinsics_from_msg
