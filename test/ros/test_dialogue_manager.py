@@ -14,6 +14,7 @@ import rostest
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header, String
 
+from ingress_ros1.dialogue import phrases
 from ingress_ros1.srv import Ground, GroundResponse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -105,7 +106,7 @@ class DialogueRos(unittest.TestCase):
         self.pub.publish(String("stop"))
         self.wait(lambda: "/mico/pick_up" in self.fakes.preempted, timeout=5, what="the pick preempted")
         self.assertLess(time.monotonic() - t0, 5.0)
-        self.wait(lambda: self.states[-1] == "idle" and "OK, I stopped." in self.said[n:], what="idle")
+        self.wait(lambda: self.states[-1] == "idle" and phrases.STOPPED in self.said[n:], what="idle")
 
     def test_2_ambiguous_command_solved_with_one_correction(self):
         g0 = len(self.fakes.ground_reqs)
@@ -123,9 +124,9 @@ class DialogueRos(unittest.TestCase):
         self.assertEqual(second.image.header.stamp, first.image.header.stamp)
         self.assertEqual(first.depth.encoding, "32FC1")
         self.wait(lambda: self.states[-1] == "done", what="done")
-        self.assertIn("OK, picking up the cup on the left.", self.said)
+        self.assertIn(phrases.picking("the cup on the left"), self.said)
         self.assertEqual(len(self.fakes.ground_reqs), g0 + 2)
-        self.wait(lambda: "I have the cup on the left. Where should I put it?" in self.said, what="the pick report")
+        self.wait(lambda: phrases.have_where("the cup on the left") in self.said, what="the pick report")
 
     def test_3_alexa_request_through_the_bridge(self):
         def post(text):
@@ -147,7 +148,7 @@ class DialogueRos(unittest.TestCase):
         status, reply = post("put it on the plate")  # holding the cup from test 2: a put through the fakes
         self.assertEqual(status, 200, reply)
         text = reply["response"]["outputSpeech"]["text"]
-        self.assertTrue(text.startswith("OK, putting the cup on the left on the plate."), text)  # not typed lines
+        self.assertTrue(text.startswith(phrases.putting("the cup on the left", "on", "the plate")), text)  # not typed
         self.wait(lambda: ("/mico/put_it", BOXES[0]) in self.fakes.goals, what="the put goal")
 
     def test_4_cli_say_and_chat_use_the_topics(self):
@@ -155,11 +156,11 @@ class DialogueRos(unittest.TestCase):
         cli = [sys.executable, "-m", "ingress_ros1.cli"]
         out = subprocess.run(cli + ["say", "start", "over"], cwd=root, capture_output=True, text=True, timeout=40)
         self.assertEqual(out.returncode, 0, out.stderr)
-        self.assertIn("robot: OK, let's start over. What should I do?", out.stdout)
+        self.assertIn(f"robot: {phrases.START_OVER}", out.stdout)
         out = subprocess.run(cli + ["chat", "--states", "--linger", "1.5"], cwd=root, input="blah blah\n",
                              capture_output=True, text=True, timeout=40)
         self.assertEqual(out.returncode, 0, out.stderr)
-        self.assertIn('robot: Sorry, I did not understand "blah blah"', out.stdout)
+        self.assertIn(f"robot: {phrases.not_understood('blah blah')}", out.stdout)
 
 
 if __name__ == "__main__":

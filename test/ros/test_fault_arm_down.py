@@ -12,6 +12,7 @@ import rostest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ros_fakes import BagCamera, FakeArm, Listener  # noqa: E402
 
+from ingress_ros1.dialogue import phrases  # noqa: E402
 from ingress_ros1.srv import Ground, GroundResponse  # noqa: E402
 
 BOXES = [100.0, 100.0, 200.0, 220.0, 300.0, 100.0, 400.0, 220.0]
@@ -31,22 +32,22 @@ class ArmDown(unittest.TestCase):
         cam.start()
         ears.wait_connected()
         time.sleep(1.0)  # a frame has reached the dialogue
-        sorry = "Sorry, I could not pick up the cup: the arm's pick action is not available."
+        sorry = phrases.pick_failed("the cup", phrases.arm_action_down("pick"))
         ears.say("pick up the cup")
         ears.wait(lambda: sorry in ears.said, 30, "the missing-arm report")
         ears.wait(lambda: ears.states[-1] in ("idle", "done", "error"), 10, "a resting state")
         n = len(ears.said)
         ears.say("pick up the plate")  # the next command is grounded and answered as usual
         ears.wait(lambda: len(ears.said) > n and ears.states[-1] in ("idle", "done", "error") and
-                  "Sorry, I could not pick up the plate: the arm's pick action is not available." in ears.said,
+                  phrases.pick_failed("the plate", phrases.arm_action_down("pick")) in ears.said,
                   30, "the second command answered")
         self.assertEqual(asked, ["the cup", "the plate"])
-        self.assertIn("OK, picking up the plate.", ears.said[n:])
+        self.assertIn(phrases.picking("the plate"), ears.said[n:])
         arm = FakeArm()  # the arm comes back
         time.sleep(1.0)
         ears.say("pick up the plate")
         ears.wait(lambda: ("/mico/pick_up", [300, 100, 400, 220]) in arm.goals, 30, "the pick goal")
-        ears.wait(lambda: "I have the plate. Where should I put it?" in ears.said, 30, "the pick report")
+        ears.wait(lambda: phrases.have_where("the plate") in ears.said, 30, "the pick report")
         cam.stop()
 
 

@@ -14,6 +14,8 @@ import rostest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ros_fakes import BagCamera, FakeArm, Listener  # noqa: E402
 
+from ingress_ros1.dialogue import phrases  # noqa: E402
+
 
 def service_up(name):
     try:
@@ -38,7 +40,7 @@ class GroundingKilled(unittest.TestCase):
         self.assertFalse(service_up("/ingress/ground"), "the killed server still offers /ingress/ground")
         t0 = time.monotonic()
         ears.say("pick up the cup")
-        ears.wait(lambda: "Let me try again." in ears.said, 30, "Let me try again.")
+        ears.wait(lambda: phrases.RETRYING in ears.said, 30, phrases.RETRYING)
         ears.wait(lambda: ears.results, 240, "a grounding result from the respawned server")
         print(f"respawned server answered {time.monotonic() - t0:.1f} s after the command")
         ears.wait_quiet(1.0, 60)
@@ -46,7 +48,7 @@ class GroundingKilled(unittest.TestCase):
             ears.say("yes")
         ears.wait(lambda: any(g[0] == "/mico/pick_up" for g in arm.goals), 120, "the pick goal")
         ears.wait(lambda: ears.states[-1] == "done", 60, "done")
-        self.assertEqual(ears.said.count("Let me try again."), 1, ears.said)
+        self.assertEqual(ears.said.count(phrases.RETRYING), 1, ears.said)
         cam.stop()
 
 

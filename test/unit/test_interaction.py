@@ -8,6 +8,7 @@ import pytest
 from ingress_ros1 import config
 from ingress_ros1.corpus.attributes import Desc
 from ingress_ros1.corpus.reading import read
+from ingress_ros1.dialogue import phrases
 from ingress_ros1.dialogue.manager import DialogueManager
 from ingress_ros1.dialogue.types import DialogueIO, GroundAnswer, Outcome
 from ingress_ros1.grounding import calibration, listener
@@ -125,7 +126,7 @@ def test_a_correction_that_fits_one_object_leads_to_acting(grounder, demo):
     else:
         m.post_utterance("no, the red cup on the left")
     m.pump()
-    questions = [s for s in said if s.endswith("?") and "Where should I put it" not in s]
+    questions = [s for s in said if s.endswith("?") and not s.endswith(phrases.WHERE_TO_PUT)]
     assert len(questions) == 1, said
     assert arm[-1][0] == "pick" and arm[-1][1] == [float(v) for v in boxes[left_red]]
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import paths
+from ..dialogue import phrases
 
 ROOT = paths.ROOT
 
@@ -163,8 +164,8 @@ def run(args: argparse.Namespace) -> int:
         def answer_questions(goal_box, correction: str, proceed: tuple) -> None:
             """Answers each "Do you mean ...?" about the box it shows: yes when it is the goal, else the correction."""
             for _ in range(4):
-                line = f.until(lambda s: s.endswith("?") or s.startswith(proceed + ("Sorry",)), remaining())
-                if not line.endswith("?") or "Where should I put it" in line:
+                line = f.until(lambda s: s.endswith("?") or s.startswith(proceed + (phrases.SORRY,)), remaining())
+                if not line.endswith("?") or line.endswith(phrases.WHERE_TO_PUT):
                     return
                 res = f.result_after(seen[0], 10.0)  # the question's grounding result comes on its own topic
                 seen[0] = len(f.results)
@@ -176,16 +177,16 @@ def run(args: argparse.Namespace) -> int:
 
         seen, pointed = [len(f.results)], [f.points_done]
         f.say("pick up the cup")
-        answer_questions(before[target]["box"], "no, the red cup on the left", ("OK, picking",))
-        line = f.until(lambda s: s.startswith(("I have", "Here is", "Sorry")), remaining())
+        answer_questions(before[target]["box"], "no, the red cup on the left", (phrases.PICKING,))
+        line = f.until(lambda s: s.startswith((phrases.HAVE, phrases.HERE_IS, phrases.SORRY)), remaining())
         held = _objects()
         lifted = held[target]["position"][2] - table_z
         print(f"[demo] the red cup on the left is {100 * lifted:.1f} cm above the table", flush=True)
-        if line.startswith("I have"):
+        if line.startswith(phrases.HAVE):
             seen[0] = len(f.results)
             f.say("put it on the plate")
-            answer_questions(before[plate]["box"], "no, the plate", ("OK, putting",))
-            f.until(lambda s: s.startswith(("Done", "Sorry")), remaining())
+            answer_questions(before[plate]["box"], "no, the plate", (phrases.PUTTING,))
+            f.until(lambda s: s.startswith((phrases.PLACED, phrases.SORRY)), remaining())
         time.sleep(2.0)
         after = _objects()
         frame = rospy.wait_for_message("/kinect2/qhd/image_color_rect", Image, 30)
