@@ -17,8 +17,11 @@ from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.hazmat.primitives.asymmetric import padding, rsa
 from cryptography.x509.oid import NameOID
 
-from ingress_ros1.dialogue.alexa import RequestVerifier, VerificationError, VerifierSettings, check_cert_url
-from ingress_ros1.dialogue.alexa_server import AlexaEndpoint, BridgeServer, BridgeSettings, ReplyBox
+from ingress_ros1.dialogue import phrases
+from ingress_ros1.dialogue.alexa import VerificationError
+from ingress_ros1.dialogue.alexa_endpoint import AlexaEndpoint, BridgeSettings, ReplyBox
+from ingress_ros1.dialogue.alexa_server import BridgeServer
+from ingress_ros1.dialogue.alexa_verify import RequestVerifier, VerifierSettings, check_cert_url
 
 APP = "amzn1.ask.skill.test-0001"
 URL = "https://s3.amazonaws.com/echo.api/{}.pem"
@@ -231,7 +234,7 @@ def test_cert_url_rules():
 
 
 def test_slow_robot_gets_one_moment_then_the_answer_next_turn(pki, cert_server):
-    b = Bridge(pki, cert_server, reply="I have the red cup. Where should I put it?", delay=1.0, reply_timeout_s=0.3)
+    b = Bridge(pki, cert_server, reply=phrases.have_where("the red cup"), delay=1.0, reply_timeout_s=0.3)
     try:
         body = envelope()
         status, reply = b.post(body, signed(pki, body))
@@ -241,14 +244,14 @@ def test_slow_robot_gets_one_moment_then_the_answer_next_turn(pki, cert_server):
         body = envelope("put it on the plate")
         status, reply = b.post(body, signed(pki, body))
         text = reply["response"]["outputSpeech"]["text"]
-        assert text.startswith("I have the red cup. Where should I put it?"), text
+        assert text.startswith(phrases.have_where("the red cup")), text
         assert b.published == ["pick up the red cup", "put it on the plate"]
     finally:
         b.server.stop()
 
 
 def test_stop_ends_the_session_and_launch_and_session_end_publish_nothing(pki, cert_server):
-    b = Bridge(pki, cert_server, reply="OK, I stopped.")
+    b = Bridge(pki, cert_server, reply=phrases.STOPPED)
     try:
         body = envelope(intent="AMAZON.StopIntent")
         status, reply = b.post(body, signed(pki, body))

@@ -17,7 +17,8 @@ from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.hazmat.primitives.asymmetric import padding
 from cryptography.x509.oid import NameOID
 
-from ingress_ros1.dialogue.alexa import RequestVerifier, VerifierSettings, json_depth, normalise_cert_url
+from ingress_ros1.dialogue.alexa import json_depth
+from ingress_ros1.dialogue.alexa_verify import RequestVerifier, VerifierSettings, normalise_cert_url
 from test_alexa_bridge import APP, NOW, URL, Bridge, Pki, _key, _pem, cert_server, envelope, pki, signed  # noqa: F401
 
 

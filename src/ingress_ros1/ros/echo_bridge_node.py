@@ -1,4 +1,4 @@
-"""echo_bridge node: the Alexa custom-skill endpoint (see ingress_ros1.dialogue.alexa_server) on ROS topics:
+"""echo_bridge node: the Alexa custom-skill endpoint (see ingress_ros1.dialogue.alexa_endpoint) on ROS topics:
 the user's words go to /ingress/utterance, the robot's /ingress/say lines come back as outputSpeech."""
 from __future__ import annotations
 
@@ -9,8 +9,9 @@ from std_msgs.msg import String
 
 from .. import config
 from ..errors import InputError
-from ..dialogue.alexa import RequestVerifier, VerifierSettings
-from ..dialogue.alexa_server import AlexaEndpoint, BridgeServer, BridgeSettings, ReplyBox
+from ..dialogue.alexa_endpoint import AlexaEndpoint, BridgeSettings, ReplyBox
+from ..dialogue.alexa_server import BridgeServer
+from ..dialogue.alexa_verify import RequestVerifier, VerifierSettings
 
 
 class _RosLogHandler(logging.Handler):
