@@ -1,18 +1,24 @@
-"""Loads the tunables in config/*.yaml (the single place they live); nodes load the same files as ROS params."""
+"""Loads the tunables in config/*.yaml (the single place they live); nodes load the same files as ROS params.
+
+Every file is checked against its dataclasses in ingress_ros1.settings when it is first read, and so is every
+override (a node's private ROS parameters): a missing or unknown key, or a value of the wrong type, is a
+settings.ConfigError (an InputError) naming the file and the key. load() gives plain dicts; settings() the
+dataclasses, for new code."""
 from __future__ import annotations
 
 import copy
 import os
 from pathlib import Path
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Mapping, Optional
 
 import yaml
 
-from . import paths
+from . import paths, settings as schemas
 from .errors import InputError
 
 CONFIG_DIR = Path(os.environ.get("INGRESS_CONFIG_DIR", paths.data("config")))
 _cache: Dict[str, Dict[str, Any]] = {}
+_typed: Dict[str, Any] = {}
 
 
 class _StrictLoader(yaml.SafeLoader):
@@ -36,19 +42,49 @@ def strict_bool(value: Any, name: str) -> bool:
     raise InputError(f"parameter {name} must be true or false, got {value!r}")
 
 
-def load(name: str, overrides: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
-    """config/<name>.yaml as a dict (a fresh copy), with `overrides` merged in recursively. Every key whose value in
-    the file is a boolean must stay a boolean (strict_bool); a bare yes / no / on / off in the file is an error."""
+def load(name: str, overrides: Optional[Mapping[str, Any]] = None) -> Dict[str, Any]:
+    """config/<name>.yaml as a dict (a fresh copy), with `overrides` merged in recursively. Each override must be a
+    key of the file (or a parameter of its node, settings.node_params) with a value of its type; a boolean may be
+    given as the text true / false (strict_bool). A bare yes / no / on / off in the file is an error."""
     if name not in _cache:
-        with open(CONFIG_DIR / f"{name}.yaml") as f:
+        path = CONFIG_DIR / f"{name}.yaml"
+        with open(path) as f:
             raw = yaml.load(f, Loader=_StrictLoader) or {}
         _check_loose(raw, name)
+        _typed[name] = schemas.build(schemas.schema_of(name), raw, _shown(path))
         _cache[name] = raw
     cfg = copy.deepcopy(_cache[name])
     if overrides:
-        _merge(cfg, overrides)
-        _check_bools(cfg, _cache[name], name)
+        extra = schemas.node_params(name)
+        ov = copy.deepcopy(dict(overrides))
+        _check_bools(ov, _cache[name], name)
+        for k, tp in extra.items():
+            if tp is bool and k in ov:
+                ov[k] = strict_bool(ov[k], f"~{k}")
+        schemas.check_partial(schemas.schema_of(name), ov, f"overrides of {_shown(CONFIG_DIR / f'{name}.yaml')}",
+                              extra=extra)
+        _merge(cfg, ov)
     return cfg
+
+
+def settings(name: str, overrides: Optional[Mapping[str, Any]] = None) -> Any:
+    """config/<name>.yaml (with `overrides`, checked as by load) as its settings dataclass, e.g.
+    settings("corpus").relations.near_gap_m; a node's own parameters (settings.node_params) are not in it."""
+    if not overrides:
+        load(name)
+        return _typed[name]
+    cfg = load(name, overrides)
+    for k in schemas.node_params(name):
+        cfg.pop(k, None)
+    return schemas.build(schemas.schema_of(name), cfg, f"config/{name}.yaml with overrides")
+
+
+def _shown(path: Path) -> str:
+    """A config file's name in messages: config/x.yaml for the package's own, else the full path."""
+    try:
+        return str(Path(path).resolve().relative_to(Path(paths.data("config")).resolve().parent))
+    except ValueError:
+        return str(path)
 
 
 def _check_loose(d: Dict[str, Any], path: str) -> None:

@@ -1,6 +1,7 @@
 """Camera-view facts from a real render: image-left is lateral-negative, nearer the camera is depth-smaller."""
+from ingress_ros1 import config
 from ingress_ros1.corpus.facts import facts_from_spec, facts_from_truth
-from ingress_ros1.corpus.relations import RelCfg, behind, in_front_of, left_of, right_of
+from ingress_ros1.corpus.relations import behind, in_front_of, left_of, right_of
 from ingress_ros1.world.scene import ObjectSpec, SceneSpec
 from ingress_ros1.world.scene_io import render_scene
 from ingress_ros1.world.sim_world import SimWorld
@@ -17,7 +18,7 @@ def test_rendered_layout_matches_the_words(world_cfg):
     finally:
         world.close()
     red, blue, green, yellow = facts_from_truth(truth, frame.R, frame.t)
-    cfg = RelCfg()
+    cfg = config.settings("corpus").relations
     assert red.u < blue.u and red.lateral < blue.lateral
     assert left_of(red, blue, cfg) is True and right_of(blue, red, cfg) is True and left_of(blue, red, cfg) is False
     assert yellow.depth < green.depth and truth[3].box[3] > truth[2].box[3]  # nearer = lower in the image

@@ -1,8 +1,9 @@
 """Geometric predicates and superlatives on hand-made layouts (camera view: lateral right +, depth away +)."""
+from ingress_ros1 import config
 from ingress_ros1.corpus import relations as R
 from corpus_helpers import scene
 
-CFG = R.RelCfg()
+CFG = config.settings("corpus").relations  # the shipped thresholds
 
 
 def test_left_right_front_behind_on_a_cross():

@@ -1,10 +1,10 @@
 """The uniqueness check: an expression's meaning must be clearly true of its target and clearly false of the rest."""
+from ingress_ros1 import config
 from ingress_ros1.corpus.attributes import Desc, size_word
-from ingress_ros1.corpus.relations import RelCfg
 from ingress_ros1.corpus.uniqueness import Meaning, is_unique, resolve
 from corpus_helpers import scene
 
-CFG = RelCfg()
+CFG = config.settings("corpus").relations  # the shipped thresholds
 TWO_CUPS = scene(("cup", "red", -0.2, 0.6), ("cup", "blue", 0.2, 0.6), ("bowl", "green", 0.0, 0.6))
 
 

@@ -1,8 +1,12 @@
 """Strict booleans: a boolean parameter or YAML value is true or false, anything else is an error that names it;
 the bridge's verification switch is off only for `true`."""
+import dataclasses
+import types
+from typing import Tuple
+
 import pytest
 
-from ingress_ros1 import config
+from ingress_ros1 import config, settings
 from ingress_ros1.errors import InputError
 
 
@@ -34,6 +38,13 @@ def test_yaml_reads_only_true_and_false_as_booleans(tmp_path, monkeypatch):
     (tmp_path / "bad.yaml").write_text("sub:\n  flag: no   # meant false\n")
     monkeypatch.setattr(config, "CONFIG_DIR", tmp_path)
     monkeypatch.setattr(config, "_cache", {})
+
+    @dataclasses.dataclass(frozen=True)
+    class X:
+        a: bool
+        b: bool
+        words: Tuple[str, ...]
+    monkeypatch.setitem(settings.MODULES, "x", types.SimpleNamespace(SCHEMA=X))
     assert config.load("x") == {"a": True, "b": False, "words": ["on", "off", "no"]}
     with pytest.raises(InputError, match="bad/sub/flag"):
         config.load("bad")

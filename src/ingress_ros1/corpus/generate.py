@@ -17,17 +17,19 @@ from .uniqueness import Meaning, is_unique
 @dataclass(frozen=True)
 class GenCfg:
     """How many expressions to write per target and how to weigh the choices (config/corpus.yaml)."""
-    self_per_object: int = 2
-    relational_per_object: int = 2
-    target_min_pixels: int = 250
-    colour_weight: float = 3.0
-    generic_weight: float = 0.3
-    relations: rel.RelCfg = rel.RelCfg()
+    self_per_object: int
+    relational_per_object: int
+    target_min_pixels: int
+    colour_weight: float
+    generic_weight: float
+    relations: rel.RelCfg
 
     @staticmethod
     def from_dict(d: Dict) -> "GenCfg":
+        """From config.load("corpus") (or a changed copy of it); the relations are checked like the file's."""
         return GenCfg(int(d["self_per_object"]), int(d["relational_per_object"]), int(d["target_min_pixels"]),
-                      float(d["colour_weight"]), float(d["generic_weight"]), rel.RelCfg.from_dict(d["relations"]))
+                      float(d["colour_weight"]), float(d["generic_weight"]),
+                      rel.RelCfg.from_dict(d["relations"]))
 
 
 @dataclass(frozen=True)

@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any, Dict, Optional, Sequence
+from typing import Optional, Sequence
 
+from ..settings.corpus import Relations as RelCfg  # the predicates' thresholds: config/corpus.yaml, relations
 from .facts import ObjFact
 
 Truth = Optional[bool]
@@ -14,21 +14,6 @@ RELATIVE_SUPERLATIVE = ("closest_to", "farthest_from")
 SET_SUPERLATIVE = ("leftmost", "rightmost", "frontmost", "backmost", "middle", "second_left", "second_right", "third_left",
                    "third_right", "fourth_left", "fourth_right")
 
-
-@dataclass(frozen=True)
-class RelCfg:
-    """Thresholds of the predicates (config/corpus.yaml, relations)."""
-    axis_margin_m: float = 0.04
-    axis_pixels: float = 15.0
-    dominance: float = 1.5
-    near_gap_m: float = 0.07
-    far_gap_m: float = 0.16
-    between_perp_m: float = 0.07
-    superlative_margin_m: float = 0.04
-
-    @staticmethod
-    def from_dict(d: Dict[str, Any]) -> "RelCfg":
-        return RelCfg(**{k: float(v) for k, v in d.items()})
 
 
 def _directional(along: float, across: float, pixels: Optional[float], cfg: RelCfg) -> Truth:

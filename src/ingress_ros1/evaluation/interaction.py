@@ -125,7 +125,7 @@ def study(g, dataset: str, shares=(0.79, 0.0), limit: Optional[int] = None, seed
     for r in records:
         by_image[r.image].append(r)
     store, wc = ImageStore(root), config.load("world")
-    rel = RelCfg.from_dict(config.load("corpus")["relations"])
+    rel = config.settings("corpus").relations
     scenes = {im: Scene(root, recs, wc) for im, recs in by_image.items()}
     plain = spread([r for r in records if r.kind != "ambiguous"], limit)
     amb = spread([r for r in records if r.kind == "ambiguous"], limit)

@@ -154,21 +154,21 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     feats, whole = region_features(slstm, train_rs)
     vfeats, vwhole = region_features(slstm, val_rs)
     vocab = Vocab.build([r.expression for _, r in items])
-    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg.get("spatial_hidden", 0),
-                  cfg.get("landmark_prior", 0.0), cfg.get("landmark_markers", ()), cfg.get("landmark_max_loss", 0.0),
-                  cfg.get("landmark_none_penalty", 0.0), bool(cfg.get("cond_skip", False)))
+    model = RLSTM(vocab, slstm.encoder.feat_dim, cfg["cond_dim"], cfg["hidden"], cfg["spatial_hidden"],
+                  cfg["landmark_prior"], cfg["landmark_markers"], cfg["landmark_max_loss"],
+                  cfg["landmark_none_penalty"], bool(cfg["cond_skip"]))
     if cfg["optimizer"] == "sgd":  # the paper's choice
         opt = torch.optim.SGD(model.parameters(), lr=cfg["sgd_lr"], momentum=cfg["momentum"])
     else:
         opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"])
     state, fingerprint, start, history = loop.start_run(out, fresh, model, opt, vocab, cfg, seed, data_dir)
     n_epochs = epochs or cfg["epochs"]
-    weights = sampling_weights(train_rs, items, cfg.get("relation_balance", 0.0))
+    weights = sampling_weights(train_rs, items, cfg["relation_balance"])
     t_start = time.time()
     train_cache, val_cache = {}, {}
     for ep in range(start, n_epochs):
         loop.set_lr(opt, cfg["sgd_lr"] if cfg["optimizer"] == "sgd" else cfg["lr"], ep, n_epochs,
-                    cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
+                    cfg["lr_final_factor"], cfg["lr_final_epochs"])
         t_ep = time.time()
         use = slstm if model.landmark_prior > 0 else None
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}",
@@ -180,7 +180,7 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
-                      "spatial_hidden": cfg.get("spatial_hidden", 0), "landmark_prior": float(model.landmark_prior),
+                      "spatial_hidden": cfg["spatial_hidden"], "landmark_prior": float(model.landmark_prior),
                       "landmark_markers": list(model.landmark_markers), "landmark_max_loss": float(model.landmark_max_loss),
                       "landmark_none_penalty": float(model.landmark_none_penalty),
                       "cond_skip": model.lm.skip is not None},

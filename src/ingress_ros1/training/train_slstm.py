@@ -83,7 +83,7 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
     t_start = time.time()
     for ep in range(start, n_epochs):
         ex = examples(train_rs, rng, cfg["variants_per_region"])  # fresh paraphrases each epoch
-        loop.set_lr(opt, cfg["lr"], ep, n_epochs, cfg.get("lr_final_factor", 1.0), cfg.get("lr_final_epochs", 0))
+        loop.set_lr(opt, cfg["lr"], ep, n_epochs, cfg["lr_final_factor"], cfg["lr_final_epochs"])
         t_ep = time.time()
         tl = _epoch_loss(model, train_rs, ex, cfg, rng, opt, progress, f"S-LSTM epoch {ep + 1}/{n_epochs}")
         vl = _epoch_loss(model, val_rs, val_ex, cfg, rng, None, progress, "validation") if val_ex else float("nan")

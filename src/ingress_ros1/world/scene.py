@@ -132,7 +132,7 @@ def _place(obj: ObjectSpec, placed: List[ObjectSpec], cfg: Dict[str, Any], rng: 
 
 
 def _randomise(spec: SceneSpec, knobs: Dict[str, float], rng: np.random.Generator) -> None:
-    lj, cj, tt = knobs.get("light_jitter", 0.0), knobs.get("camera_jitter_m", 0.0), knobs.get("table_tint", 0.0)
+    lj, cj, tt = knobs["light_jitter"], knobs["camera_jitter_m"], knobs["table_tint"]
     spec.light_direction = [float(a + rng.uniform(-lj, lj)) for a in spec.light_direction]
     spec.camera_offset = [float(rng.uniform(-cj, cj)) for _ in range(6)]
     spec.table_rgb = [float(np.clip(a + rng.uniform(-tt, tt), 0, 1)) for a in spec.table_rgb]

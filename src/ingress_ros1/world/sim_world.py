@@ -55,7 +55,7 @@ class SimWorld:
         pb.setAdditionalSearchPath(pybullet_data.getDataPath(), physicsClientId=self.client)
         pb.setGravity(0, 0, -9.81, physicsClientId=self.client)
         pb.setTimeStep(1.0 / cfg["physics_hz"], physicsClientId=self.client)
-        self.renderer = self._pick_renderer(cfg.get("renderer", "tiny"))
+        self.renderer = self._pick_renderer(cfg["renderer"])
         self.plane = pb.loadURDF("plane.urdf", physicsClientId=self.client)
         self.table = pb.loadURDF(cfg["table_urdf"], [0, 0, 0], physicsClientId=self.client)
         self.bodies: List[int] = []
@@ -209,7 +209,7 @@ class SimWorld:
             renderer=self.renderer, physicsClientId=self.client, **lit)
         rgb = looks.sensor(np.asarray(rgba, np.uint8).reshape(K.height, K.width, 4)[:, :, :3].copy(), look)
         depth = C.depth_buffer_to_metres(np.asarray(dbuf, np.float32).reshape(K.height, K.width), cam["near"], cam["far"])
-        noise = float(cam.get("depth_noise_m", 0.0))
+        noise = float(cam["depth_noise_m"])
         if noise > 0:
             depth = depth + (rng or np.random.default_rng()).normal(0, noise, depth.shape).astype(np.float32)
         return Frame(rgb, depth, np.asarray(seg, np.int32).reshape(K.height, K.width), K, R, t)
