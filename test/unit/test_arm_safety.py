@@ -7,7 +7,7 @@ import pytest
 
 from ingress_ros1 import config
 from ingress_ros1.robot import kinematics as K
-from ingress_ros1.robot.executor import PickGoal, PointGoal, PutGoal
+from ingress_ros1.robot.goals import PickGoal, PointGoal, PutGoal
 from ingress_ros1.robot.trajectory import Trajectory
 from ingress_ros1.robot.safety import TrajectoryRejected, WorkspaceError, check_goal_point, check_points, \
     check_joint_names

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from ingress_ros1.robot.executor import ImageTarget, PickGoal, PointGoal, PutGoal
+from ingress_ros1.robot.goals import ImageTarget, PickGoal, PointGoal, PutGoal
 from ingress_ros1.robot.scenario import Scenario
 
 CAN = 2  # seed 3 with 3 objects: a medium green can, in reach
@@ -179,12 +179,12 @@ def test_a_blocked_move_out_of_the_view_leaves_the_placement_standing(sc, monkey
     i = 11 % len(sc.truth)
     start = sc.T_base_world @ np.r_[sc.position(sc.truth[i].body_id), 1]
     assert sc.pick(i).held
-    monkeypatch.setattr(sc.executor, "_clear_view", lambda f, c: "mico_joint_2 stopped 0.1 rad short of the goal: the arm is blocked")
+    monkeypatch.setattr(sc.executor, "clear_view", lambda f, c: "mico_joint_2 stopped 0.1 rad short of the goal: the arm is blocked")
     res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
     assert res.success and "moving out of the view was stopped" in res.message and not res.place_errors
     sc.load_seed(11)
     assert sc.pick(i).held
-    monkeypatch.setattr(sc.executor, "_clear_view", lambda f, c: "cancelled")
+    monkeypatch.setattr(sc.executor, "clear_view", lambda f, c: "cancelled")
     res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
     assert not res.success and res.message == "cancelled"
 

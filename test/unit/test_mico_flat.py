@@ -7,7 +7,7 @@ import pytest
 
 from ingress_ros1 import config
 from ingress_ros1.robot import estimate as E, failures as F, grasp as G, hand as H
-from ingress_ros1.robot.executor import PickGoal
+from ingress_ros1.robot.goals import PickGoal
 from ingress_ros1.robot.scenario import Scenario
 
 BOOK, PLATE = 7286, 7316  # a medium book whose footprint reads 1.3 long (once taken for round); a large plate 26 cm from the base

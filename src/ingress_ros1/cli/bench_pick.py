@@ -52,7 +52,7 @@ def _read(path: str) -> dict:
 
 def pick_scene(sc, seed: int, put_back: bool = True) -> dict:
     """One bench scene in a fresh physics client: pick object (seed mod count), then put it back where it was."""
-    from ..robot.executor import PutGoal
+    from ..robot.goals import PutGoal
     sc.load_seed(seed, fresh=True)
     i = seed % len(sc.truth)
     o = sc.truth[i]

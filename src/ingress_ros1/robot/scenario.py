@@ -14,7 +14,8 @@ from .. import config
 from ..world.bullet import pb
 from ..world.scene import SceneSpec, sample_scene
 from ..world.sim_world import Frame, ObjectTruth, SimWorld
-from .executor import Executor, ImageTarget, PickGoal, Result
+from .executor import Executor
+from .goals import ImageTarget, PickGoal, Result
 from .kinematics import Kinematics
 from .mico_sim import MicoSim
 from .sim_arm import SimArm

@@ -5,7 +5,7 @@ from typing import Any, Dict
 
 import numpy as np
 
-from .executor import ArmInterface, Cancelled
+from .arm import ArmInterface, Cancelled
 from .mico_sim import MicoSim
 from .trajectory import Trajectory
 from .safety import TrajectoryRejected

@@ -21,7 +21,9 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from .. import config
 from ..errors import InputError
 from ..robot import kinematics as K
-from ..robot.executor import ArmInterface, Executor, ImageTarget, PickGoal, PointGoal, PutGoal, Result
+from ..robot.arm import ArmInterface
+from ..robot.executor import Executor
+from ..robot.goals import ImageTarget, PickGoal, PointGoal, PutGoal, Result
 from ..robot.failures import GoalError
 from ..robot.trajectory import Trajectory
 from ..robot.safety import TrajectoryRejected, check_trajectory

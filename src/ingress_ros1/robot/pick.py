@@ -1,0 +1,188 @@
+"""PickUp: plan the first grasp candidate whose whole motion plans, run it, check the fingers hold something, and
+try once more after a fresh look if they closed on nothing."""
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+from . import motion as M
+from . import timing as TR
+from .arm import Cancelled, Feedback
+from .estimate import ObjectEstimate
+from .failures import GoalError, TooLarge
+from .goals import ImageTarget, PickGoal, Result
+from .grasp import Grasp, candidates
+from .hand import finger_gap, held_offset
+from .motion import Plan
+
+if TYPE_CHECKING:
+    from .executor import Executor
+
+MISSED = "the fingers closed on nothing: the grasp missed or the object slipped"
+
+
+def pick_up(ex: "Executor", goal: PickGoal, feedback: Feedback = lambda s: None,
+            cancelled: Cancelled = lambda: False) -> Result:
+    """Perceive, plan pre-grasp -> approach -> close -> lift, execute; success if the fingers hold something.
+    If they closed on nothing and a fresh view is available, the object is looked at again from clear of the view
+    and the pick tried once more with the hand opened wider (pick_retry_preshape_margin)."""
+    t0 = (time.perf_counter(), time.thread_time())
+    feedback("planning")
+    est = None
+    try:
+        est = ex.perceive(goal)
+        if ex.held is not None:
+            raise GoalError("the hand already holds an object: put it down first")
+        g, approach, lift = plan_pick(ex, est)
+    except (GoalError, TR.PlanningError) as e:
+        return Result(False, str(e), estimate=est, planning_time=time.perf_counter() - t0[0],
+                      refused=isinstance(e, TooLarge), planning_cpu_time=time.thread_time() - t0[1])
+    res = attempt(ex, est, g, approach, lift, t0, feedback, cancelled)
+    if res.success or not res.message.startswith(MISSED) or goal.image is None or ex.view is None \
+            or not ex.cfg["pick_retry"]:
+        return res
+    again = retry(ex, goal.image, feedback, cancelled)
+    return again if again is not None else res
+
+
+def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]] = None) -> Tuple[Grasp, Plan, Plan]:
+    """The first grasp candidate (under `cfg`, default ex.cfg) whose whole motion plans: (grasp, approach plan,
+    lift plan)."""
+    q0 = np.asarray(ex.arm.arm_positions(), float)
+    reasons = []
+    for g in by_reach(ex, candidates(est, cfg or ex.cfg), q0):
+        try:
+            R = g.rotation()
+            pre = M.ik(ex, g.pregrasp, R, [q0])
+            if pre.q is None:  # far objects: a shorter straight approach may still be in reach
+                short = g.position + (g.pregrasp - g.position) * float(ex.cfg["short_approach_ratio"])
+                pre2 = M.ik(ex, short, R, [q0])
+                if pre2.q is None:
+                    raise TR.PlanningError(f"pre-grasp: {pre.reason}")
+                pre, g.pregrasp = pre2, short
+            line = approach_line(ex, pre.q, q0, g, R)
+            approach = Plan()
+            M.transit(ex, approach, "moving to pre-grasp", q0, line[0], g.tcp_floor)
+            M.timed(ex, approach, "approaching", line, g.tcp_floor)
+            lift = Plan()
+            M.timed(ex, lift, "lifting", lift_line(ex, line[-1], g, R), g.tcp_floor)
+            ex.held_qs = [line[-1], line[0]]
+            return g, approach, lift
+        except TR.PlanningError as e:
+            reasons.append(f"{g.kind} grasp: {e}")
+    raise TR.PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
+
+
+def by_reach(ex: "Executor", cands: List[Grasp], q0: np.ndarray) -> List[Grasp]:
+    """The candidates whose grasp pose a few batched IK steps reach first, each group in its own order: a scene
+    whose preferred grasps are out of reach no longer plans every one of them in full before one that works."""
+    if len(cands) < 2:
+        return cands
+    err = ex.kin.reach_errors([(g.position, g.rotation()) for g in cands], [q0, ex.home] + ex.ik_seeds,
+                                int(ex.cfg["reach_iterations"]))
+    near = err <= float(ex.cfg["reach_tolerance"])
+    return [g for g, ok in zip(cands, near) if ok] + [g for g, ok in zip(cands, near) if not ok]
+
+
+def approach_line(ex: "Executor", q_pre: np.ndarray, q0: np.ndarray, g: Grasp, R: np.ndarray) -> List[np.ndarray]:
+    """Joints from the pre-grasp down to the grasp. IK walked down from the pre-grasp can land on the other wrist
+    branch near the grasp; then the grasp is solved first and the line walked back up from it."""
+    try:
+        return M.line(ex, q_pre, g.pregrasp, g.position, R, "approach")
+    except TR.WristFlip:
+        at = M.ik(ex, g.position, R, [q_pre, q0])
+        if at.q is None:
+            raise
+        return M.line(ex, at.q, g.position, g.pregrasp, R, "approach")[::-1]
+
+
+def lift_line(ex: "Executor", q: np.ndarray, g: Grasp, R: np.ndarray) -> List[np.ndarray]:
+    """Joints of the lift: up and back towards the robot, or straight up as high where that line flips the wrist
+    (far objects, hand leaning out)."""
+    try:
+        return M.line(ex, q, g.position, g.lift, R, "lift")
+    except TR.WristFlip:
+        g.lift = g.position + [0.0, 0.0, float(g.lift[2] - g.position[2])]
+        return M.line(ex, q, g.position, g.lift, R, "lift")
+
+
+def attempt(ex: "Executor", est: ObjectEstimate, g: Grasp, approach: Plan, lift: Plan, t0: tuple, feedback: Feedback,
+            cancelled: Cancelled) -> Result:
+    """Runs a planned pick (open, approach, close, lift) and checks the fingers hold something; records the hold."""
+    res = Result(False, "", g, est, time.perf_counter() - t0[0], approach.duration + lift.duration,
+                 approach.baseline + lift.baseline, planning_cpu_time=time.thread_time() - t0[1])
+    err = M.run_gripper(ex, False, feedback, cancelled, g.open_angle, g.tip_angle) \
+        or M.run(ex, approach, feedback, cancelled) \
+        or M.run_gripper(ex, True, feedback, cancelled, g.close_proximal, g.close_tip) \
+        or M.run(ex, lift, feedback, cancelled)
+    if err:
+        res.message = err
+        return res
+    if not ex.holding(g):
+        res.message = MISSED
+        return res
+    ex.held = g
+    # where the object's centre is in the hand frame: the grasp point's offset from the estimated centre (a rim
+    # grasp holds a plate by its edge) plus how far off-centre the fingers hold it (from their angles, read again
+    # when it is put down: a held object can slide between the fingers while the arm moves)
+    d = np.array([est.centroid[0], est.centroid[1], g.position[2]]) - g.position
+    ex.grasp_offset = g.rotation().T @ d
+    ex.held_size = float(max(est.extents[:2]))
+    update_held_offset(ex, g)
+    res.success, res.message = True, f"picked with a {g.kind} grasp"
+    feedback("done")
+    return res
+
+
+def retry(ex: "Executor", image: ImageTarget, feedback: Feedback, cancelled: Cancelled) -> Optional[Result]:
+    """The second try after a missed grasp: open, move clear of the view, segment the same box in a fresh depth
+    frame, plan with the wider pre-shape and run. None if it cannot be tried (then the first result stands)."""
+    try:
+        if M.run_gripper(ex, False, feedback, cancelled) or ex.clear_view(feedback, cancelled):
+            return None
+    except TR.PlanningError:
+        return None
+    t0 = (time.perf_counter(), time.thread_time())  # planning: from the fresh look on (not the moves before it)
+    v = ex.view()
+    if v is None:
+        return None
+    try:
+        est = ex.perceive(PickGoal(image=ImageTarget(image.box, v.depth, v.K, v.T_base_cam)))
+        g, approach, lift = plan_pick(ex, est, dict(ex.cfg, preshape_margin=ex.cfg["pick_retry_preshape_margin"]))
+    except (GoalError, TR.PlanningError):
+        return None
+    feedback("trying again")
+    res = attempt(ex, est, g, approach, lift, t0, feedback, cancelled)
+    if res.success:
+        res.message += " at the second try"
+    return res
+
+
+def update_held_offset(ex: "Executor", g: Grasp) -> None:
+    """Where the held object's centre is from the TCP (hand frame), read again from the fingers' angles."""
+    ex.held_offset = ex.grasp_offset.copy()
+    if ex.cfg.get("place_in_hand_offset", True):
+        f, t = np.asarray(ex.arm.finger_positions(), float), tips(ex, g)
+        ex.held_offset[1] += held_offset(f[0], f[1], t[0], t[1])
+
+
+def tips(ex: "Executor", g: Grasp) -> np.ndarray:
+    """The finger-tip angles: read from the arm, else the ones the grasp commanded."""
+    t = ex.arm.tip_positions()
+    if t is not None:
+        return np.asarray(t, float)
+    return np.full(2, g.close_tip if g.close_tip is not None else g.tip_angle)
+
+
+def holding(ex: "Executor", g: Grasp) -> bool:
+    """Something is between the fingers if the closing joints stalled short of their targets with a gap left
+    between the tips' inner faces (a thin object pushed off-centre may let one finger travel almost to its
+    closed angle while the other stops early)."""
+    f, t = np.asarray(ex.arm.finger_positions(), float), tips(ex, g)
+    prox = float(ex.cfg["finger_closed"]) if g.close_proximal is None else g.close_proximal
+    tip = g.tip_angle if g.close_tip is None else g.close_tip
+    stall = float(ex.cfg["hold_stall"])
+    stalled = np.any(prox - f > stall) or (g.close_tip is not None and np.any(tip - t > stall))
+    return bool(stalled) and finger_gap(f[0], f[1], t[0], t[1]) > float(ex.cfg["hold_min_gap"])
