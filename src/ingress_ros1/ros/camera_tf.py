@@ -8,6 +8,7 @@ import tf2_ros
 
 from ..errors import InputError
 from ..geometry import look_at
+from .node_util import run_node
 from .tf_frames import transform
 
 
@@ -35,15 +36,19 @@ def camera_transform(parent: str, child: str, xyz, target, stamp=None):
     return transform(parent, child, R, t, stamp)
 
 
-def main() -> None:
-    rospy.init_node("camera_tf")
+def _publish() -> tf2_ros.StaticTransformBroadcaster:
+    """The camera's static transform from the node's parameters, sent; a missing or bad one is an InputError."""
     try:
-        tf = camera_transform(rospy.get_param("~parent", "mico_base"), rospy.get_param("~child", "kinect2_rgb_optical_frame"),
-                              rospy.get_param("~xyz"), rospy.get_param("~target"))
-    except (InputError, KeyError) as e:
-        rospy.logfatal("camera_tf: %s", e if isinstance(e, InputError) else f"parameter {e} is not set")
-        raise SystemExit(2)
+        xyz, target = rospy.get_param("~xyz"), rospy.get_param("~target")
+    except KeyError as e:
+        raise InputError(f"parameter {e} is not set") from None
+    tf = camera_transform(rospy.get_param("~parent", "mico_base"), rospy.get_param("~child", "kinect2_rgb_optical_frame"),
+                          xyz, target)
     broadcaster = tf2_ros.StaticTransformBroadcaster()
     broadcaster.sendTransform(tf)
     rospy.loginfo("camera_tf: %s -> %s published", tf.header.frame_id, tf.child_frame_id)
-    rospy.spin()
+    return broadcaster
+
+
+def main() -> None:
+    run_node("camera_tf", _publish)

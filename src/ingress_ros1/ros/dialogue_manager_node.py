@@ -6,7 +6,7 @@ import logging
 import threading
 import time
 from dataclasses import dataclass
-from typing import Callable, Dict, Optional
+from typing import Callable, Optional
 
 import actionlib
 import rospy
@@ -14,11 +14,11 @@ from actionlib_msgs.msg import GoalStatus
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 
-from .. import config
 from ..dialogue import phrases
 from ..dialogue.manager import DialogueManager
 from ..dialogue.types import ArmTarget, DialogueIO, GroundAnswer, GroundQuery, Outcome, Settings
 from ..errors import InputError
+from .node_util import Latest, node_config, publish, route_log, run_node
 
 
 @dataclass
@@ -29,14 +29,9 @@ class Scene:
     info: Optional[CameraInfo]
 
 
-class _RosLogHandler(logging.Handler):
-    def emit(self, record):
-        (rospy.logwarn if record.levelno >= logging.WARNING else rospy.loginfo)("%s", self.format(record))
-
-
 class DialogueNode:
     def __init__(self):
-        self.cfg = config.load("dialogue", overrides=rospy.get_param("~", {}))
+        self.cfg = node_config("dialogue")
         t, m = self.cfg["topics"], self.cfg["manager"]
         self.wait_s, self.max_age = float(m["server_wait_s"]), float(m["max_frame_age_s"])
         self.retry_wait_s = float(m["ground_retry_wait_s"])
@@ -44,11 +39,10 @@ class DialogueNode:
         self.fresh_wait_s = float(m["fresh_frame_wait_s"])
         self.arm_done = 0.0  # when the last arm action ended (ROS time, s): frames from before may show it moving
         self.method = str(m.get("method") or "")
-        self.lock = threading.Lock()
-        self.latest: Dict[str, object] = {"image": None, "depth": None, "info": None}
+        self.latest = Latest()
         for key, topic, typ in (("image", t["image"], Image), ("depth", t["depth"], Image),
                                 ("info", t["camera_info"], CameraInfo)):
-            rospy.Subscriber(topic, typ, self._keep(key), queue_size=1, buff_size=2 ** 24)
+            self.latest.subscribe(key, topic, typ, buff_size=2 ** 24)
         self.pub_say = rospy.Publisher(t["say"], String, queue_size=20)
         self.pub_state = rospy.Publisher(t["state"], String, queue_size=5, latch=True)
         from ingress_ros1.msg import PickUpAction, PointAtAction, PutItAction
@@ -57,7 +51,7 @@ class DialogueNode:
         self.clients = {"point": actionlib.SimpleActionClient("mico/point_at", PointAtAction),
                         "pick": actionlib.SimpleActionClient("mico/pick_up", PickUpAction),
                         "put": actionlib.SimpleActionClient("mico/put_it", PutItAction)}
-        io = DialogueIO(say=self._say, publish_state=lambda s: self._publish(self.pub_state, s),
+        io = DialogueIO(say=self._say, publish_state=lambda s: publish(self.pub_state, String(s)),
                         snapshot=self._snapshot, ground=self._ground, point=self._arm("point"),
                         pick=self._arm("pick"), put=self._arm("put"), cancel_arm=self._cancel,
                         now=lambda: rospy.get_time())
@@ -67,28 +61,14 @@ class DialogueNode:
         self.tick_s = float(m["tick_s"])
         rospy.loginfo("dialogue_manager: listening on %s", t["utterance"])
 
-    def _keep(self, key):
-        def cb(msg):
-            with self.lock:
-                self.latest[key] = msg
-        return cb
-
     def _say(self, text: str) -> None:
         rospy.loginfo("robot says: %s", text)
-        self._publish(self.pub_say, text)
-
-    @staticmethod
-    def _publish(pub, text: str) -> None:
-        try:
-            pub.publish(String(text))
-        except rospy.ROSException:  # shutting down: the topic is closed
-            pass
+        publish(self.pub_say, String(text))
 
     def _snapshot(self) -> Scene:
         end = time.monotonic() + self.fresh_wait_s
         while True:  # a frame taken after the arm last stopped: one from before may show it moving over the table
-            with self.lock:
-                img, depth, info = self.latest["image"], self.latest["depth"], self.latest["info"]
+            img, depth, info = self.latest.get("image", "depth", "info")
             if (img is not None and img.header.stamp.to_sec() >= self.arm_done) or time.monotonic() >= end \
                     or rospy.is_shutdown():
                 break
@@ -174,13 +154,10 @@ class DialogueNode:
         self.manager.run(rospy.is_shutdown, self.tick_s)
 
 
+def _build() -> "DialogueNode":
+    route_log("ingress.dialogue", level=logging.INFO)
+    return DialogueNode()
+
+
 def main() -> None:
-    rospy.init_node("dialogue_manager")
-    logging.getLogger("ingress.dialogue").addHandler(_RosLogHandler())
-    logging.getLogger("ingress.dialogue").setLevel(logging.INFO)
-    try:
-        node = DialogueNode()
-    except InputError as e:  # a bad parameter (e.g. a boolean that is not true or false)
-        rospy.logfatal("dialogue_manager: %s", e)
-        raise SystemExit(2)
-    node.spin()
+    run_node("dialogue_manager", _build, spin=DialogueNode.spin)

@@ -2,8 +2,6 @@
 the user's words go to /ingress/utterance, the robot's /ingress/say lines come back as outputSpeech."""
 from __future__ import annotations
 
-import logging
-
 import rospy
 from std_msgs.msg import String
 
@@ -12,11 +10,7 @@ from ..errors import InputError
 from ..dialogue.alexa_endpoint import AlexaEndpoint, BridgeSettings, ReplyBox
 from ..dialogue.alexa_server import BridgeServer
 from ..dialogue.alexa_verify import RequestVerifier, VerifierSettings
-
-
-class _RosLogHandler(logging.Handler):
-    def emit(self, record):
-        (rospy.logwarn if record.levelno >= logging.WARNING else rospy.logdebug)("%s", self.format(record))
+from .node_util import node_config, publish, route_log, run_node
 
 
 def _verifier(cfg: dict):
@@ -32,36 +26,28 @@ def _verifier(cfg: dict):
     return RequestVerifier(v)
 
 
-def _publisher(pub):
-    def publish(text: str) -> None:
-        try:
-            pub.publish(String(text))
-        except rospy.ROSException:  # shutting down: the topic is closed
-            pass
-    return publish
-
-
-def main() -> None:
-    rospy.init_node("echo_bridge")
-    logging.getLogger("ingress.echo_bridge").addHandler(_RosLogHandler())
-    try:
-        cfg = config.load("dialogue", overrides=rospy.get_param("~", {}))
-        topics, b = cfg["topics"], cfg["bridge"]
-        settings = BridgeSettings.from_config(b)
-        verifier = _verifier(b)
-    except (InputError, OSError) as e:  # a bad parameter or CA file: named, and the bridge does not start
-        rospy.logfatal("echo_bridge: %s", e)
-        raise SystemExit(2)
+def _build() -> BridgeServer:
+    """The started server; a bad parameter, CA file or address is an InputError (OSError: the CA file)."""
+    route_log("ingress.echo_bridge", info=rospy.logdebug)
+    cfg = node_config("dialogue")
+    topics, b = cfg["topics"], cfg["bridge"]
+    settings = BridgeSettings.from_config(b)
+    verifier = _verifier(b)
     replies = ReplyBox()
     pub = rospy.Publisher(topics["utterance"], String, queue_size=10)
     rospy.Subscriber(topics["say"], String, lambda m: replies.push(m.data), queue_size=20)
     rospy.Subscriber(topics["state"], String, lambda m: replies.set_state(m.data), queue_size=5)
     try:
-        server = BridgeServer(settings, AlexaEndpoint(settings, verifier, _publisher(pub), replies))
+        server = BridgeServer(settings, AlexaEndpoint(settings, verifier, lambda text: publish(pub, String(text)),
+                                                      replies))
     except (OSError, ValueError) as e:
-        rospy.logfatal("echo_bridge: cannot serve on %s:%s: %s", settings.host, settings.port, e)
-        raise SystemExit(2)
+        raise InputError(f"cannot serve on {settings.host}:{settings.port}: {e}") from None
     server.start()
     rospy.loginfo("echo_bridge: Alexa endpoint at %s", server.url)
     rospy.on_shutdown(server.stop)
-    rospy.spin()
+    return server
+
+
+def main() -> None:
+    # a bad parameter, CA file or address: named, and the bridge does not start
+    run_node("echo_bridge", _build, fatal=(InputError, OSError))

@@ -20,7 +20,6 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header, String
 from visualization_msgs.msg import Marker, MarkerArray
 
-from .. import config
 from ..errors import InputError
 from ..grounding import perspective
 from ..grounding.pipeline import Grounder
@@ -30,12 +29,13 @@ from ..grounding.visualise import annotate
 from ..grounding.validation import clean_expression
 from ..grounding.words import strip_commands
 from .image_msgs import depth_from_msg, intrinsics_from_msg, rgb_from_msg, to_image_msg
+from .node_util import Latest, node_config, publish, run_node
 from .tf_frames import matrix_from_transform
 
 
 class GroundingServer:
     def __init__(self):
-        self.cfg = config.load("grounding", overrides=rospy.get_param("~", {}))
+        self.cfg = node_config("grounding")
         self.ros = self.cfg["ros"]
         t0 = time.time()
         # every torch call of the node runs on this one thread: torch's OpenMP pool belongs to the thread that made
@@ -43,16 +43,16 @@ class GroundingServer:
         self.torch_thread = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="grounding_torch")
         self.grounder = self.torch_thread.submit(Grounder, self.cfg).result()
         rospy.loginfo("grounding_server: models loaded in %.1f s", time.time() - t0)
-        self.lock = threading.Lock()
-        self.latest: Dict[str, Optional[object]] = {"image": None, "info": None}
+        self.lock = threading.Lock()  # guards the depth frames
+        self.latest = Latest()
         # the last few depth frames: the colour frame of a moment can arrive before its depth frame
         self.depths: Deque[Image] = collections.deque(maxlen=int(self.ros["depth_frames_kept"]))
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self._warned_self_filter = False
-        rospy.Subscriber(self.ros["image_topic"], Image, self._keep("image"), queue_size=1, buff_size=2 ** 24)
+        self.latest.subscribe("image", self.ros["image_topic"], Image, buff_size=2 ** 24)
         rospy.Subscriber(self.ros["depth_topic"], Image, self._keep_depth, queue_size=1, buff_size=2 ** 24)
-        rospy.Subscriber(self.ros["info_topic"], CameraInfo, self._keep("info"), queue_size=1)
+        self.latest.subscribe("info", self.ros["info_topic"], CameraInfo)
         self.pub_img = rospy.Publisher("ingress/grounding_image", Image, queue_size=1, latch=True)
         self.pub_markers = rospy.Publisher("ingress/grounding_markers", MarkerArray, queue_size=1, latch=True)
         self.pub_result = rospy.Publisher("ingress/grounding_result", String, queue_size=10)
@@ -65,12 +65,6 @@ class GroundingServer:
             threading.Thread(target=self._trim_heap, name="grounding_trim", daemon=True).start()
         rospy.Service("ingress/ground", Ground, self.on_ground)
         rospy.loginfo("grounding_server: /ingress/ground ready")
-
-    def _keep(self, key):
-        def cb(msg):
-            with self.lock:
-                self.latest[key] = msg
-        return cb
 
     def _keep_depth(self, msg: Image) -> None:
         with self.lock:
@@ -93,8 +87,7 @@ class GroundingServer:
         """The core's request and the image's frame id. Everything of one call stays in its locals: rospy serves
         calls on several threads at once."""
         if req.image.width == 0:
-            with self.lock:
-                img, info = self.latest["image"], self.latest["info"]
+            img, info = self.latest.get("image", "info")
             if img is None:
                 raise InputError(f"no image was given and none has arrived on {rospy.resolve_name(self.ros['image_topic'])}")
             age = (rospy.Time.now() - img.header.stamp).to_sec()
@@ -191,9 +184,7 @@ class GroundingServer:
                     self.picture_cv.wait(0.5)
                     continue
                 (g, res, header), self.picture = self.picture, None
-            try:
-                self.pub_img.publish(to_image_msg(annotate(g.rgb, res, g.expression), "rgb8", header))
-            except rospy.ROSException:  # shutting down: the topic is closed
+            if not publish(self.pub_img, to_image_msg(annotate(g.rgb, res, g.expression), "rgb8", header)):
                 return
 
     def _to_response(self, res: GroundingResult, seconds: float, frame_id: str):
@@ -214,7 +205,7 @@ class GroundingServer:
         d = res.to_dict()
         d.pop("timings")
         d["expression"] = g.expression
-        self.pub_result.publish(String(json.dumps(d)))
+        publish(self.pub_result, String(json.dumps(d)))
         markers = MarkerArray([Marker(header=header, action=Marker.DELETEALL)])
         if res.point:
             m = Marker(header=header, ns="ingress", id=1, type=Marker.SPHERE, action=Marker.ADD)
@@ -229,14 +220,8 @@ class GroundingServer:
             t.color.r = t.color.g = t.color.b = t.color.a = 1.0
             t.text = res.question or res.captions[res.referred_idx]
             markers.markers += [m, t]
-        self.pub_markers.publish(markers)
+        publish(self.pub_markers, markers)
 
 
 def main() -> None:
-    rospy.init_node("grounding_server")
-    try:
-        GroundingServer()
-    except InputError as e:
-        rospy.logfatal("grounding_server: %s", e)
-        raise SystemExit(2)
-    rospy.spin()
+    run_node("grounding_server", GroundingServer)

@@ -17,6 +17,7 @@ from ..geometry import look_at
 from ..world.scene import SceneSpec, sample_scene
 from ..world.sim_world import SimWorld
 from .image_msgs import camera_info_msg, to_image_msg
+from .node_util import node_config, publish, run_node
 from .tf_frames import transform, yaw_matrix
 
 
@@ -24,7 +25,7 @@ class Kinect2SimNode:
     """Owns the SimWorld (guarded by `lock`: the arm driver steps the same world) and its camera publishers."""
 
     def __init__(self):
-        self.cfg = config.load("world", overrides=rospy.get_param("~", {}))
+        self.cfg = node_config("world")
         self.lock = threading.RLock()
         self.world = SimWorld(self.cfg)
         self.frame_id = rospy.get_param("~camera_frame", "kinect2_rgb_optical_frame")
@@ -117,13 +118,11 @@ class Kinect2SimNode:
         depth = frame.depth
         if self.depth_encoding == "16UC1":
             depth = np.clip(np.round(depth * 1000.0), 0, 65535)
-        try:
-            self.pub_info.publish(camera_info_msg(frame.K, header))
-            self.pub_rgb.publish(to_image_msg(frame.rgb[:, :, ::-1], "bgr8", header))
-            self.pub_depth.publish(to_image_msg(depth, self.depth_encoding, header))
-        except rospy.ROSException:
-            if not rospy.core.is_shutdown_requested():  # only "publish() to a closed topic" while shutting down is expected
-                raise
+        for pub, msg in ((self.pub_info, camera_info_msg(frame.K, header)),
+                         (self.pub_rgb, to_image_msg(frame.rgb[:, :, ::-1], "bgr8", header)),
+                         (self.pub_depth, to_image_msg(depth, self.depth_encoding, header))):
+            if not publish(pub, msg):
+                return
 
     def on_reset(self, req):
         try:
@@ -153,10 +152,4 @@ class Kinect2SimNode:
 
 
 def main() -> None:
-    rospy.init_node("kinect2_sim")
-    try:
-        Kinect2SimNode()
-    except InputError as e:
-        rospy.logfatal("kinect2_sim: %s", e)
-        raise SystemExit(2)
-    rospy.spin()
+    run_node("kinect2_sim", Kinect2SimNode)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import threading
 import time
-from typing import Any, Dict, Optional
+from typing import Any, Dict
 
 import actionlib
 import numpy as np
@@ -20,6 +20,7 @@ from ..robot.mico_sim import MicoSim
 from ..robot.trajectory import Trajectory
 from ..robot.safety import TrajectoryRejected, check_joint_names, check_points
 from ..robot.sim_arm import goal_error
+from .node_util import publish
 
 
 class MicoSimDriver:
@@ -67,10 +68,8 @@ class MicoSimDriver:
                     nxt = time.monotonic()
 
     def _publish_joints(self, _event=None) -> None:
-        if rospy.is_shutdown():
-            return
         q, qd, eff = self._cache
-        self.pub.publish(JointState(header=rospy.Header(stamp=rospy.Time.now()), name=list(self.sim.names),
+        publish(self.pub, JointState(header=rospy.Header(stamp=rospy.Time.now()), name=list(self.sim.names),
                                     position=q.tolist(), velocity=qd.tolist(), effort=eff.tolist()))
 
     @staticmethod
