@@ -27,7 +27,8 @@ class _StrictLoader(yaml.SafeLoader):
 
 _StrictLoader.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
                                          for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
-_StrictLoader.add_implicit_resolver("tag:yaml.org,2002:bool", __import__("re").compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+_StrictLoader.add_implicit_resolver("tag:yaml.org,2002:bool",
+                                    __import__("re").compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
                                     list("tTfF"))
 _LOOSE = {"yes", "no", "on", "off", "y", "n"}
 
@@ -92,7 +93,8 @@ def _check_loose(d: Dict[str, Any], path: str) -> None:
         if isinstance(v, dict):
             _check_loose(v, f"{path}/{k}")
         elif isinstance(v, str) and v.lower() in _LOOSE:
-            raise InputError(f"config {path}/{k} is {v!r}: write true or false (a mapping value cannot be the word yes, no, on or off)")
+            raise InputError(f"config {path}/{k} is {v!r}: write true or false (a mapping value cannot be the word "
+                             "yes, no, on or off)")
 
 
 def _check_bools(cfg: Dict[str, Any], defaults: Dict[str, Any], path: str) -> None:

@@ -39,7 +39,8 @@ class ArmSafety(unittest.TestCase):
 
     def _send(self, names, points):
         q0 = joints()
-        self.traj.send_goal_and_wait(FollowJointTrajectoryGoal(trajectory=JointTrajectory(joint_names=names, points=points)),
+        self.traj.send_goal_and_wait(FollowJointTrajectoryGoal(trajectory=JointTrajectory(joint_names=names,
+                                                                                          points=points)),
                                      rospy.Duration(20))
         rospy.sleep(0.3)
         q1 = joints()
@@ -66,7 +67,8 @@ class ArmSafety(unittest.TestCase):
 
     def test_3_duplicate_and_missing_joints_are_invalid_joints(self):
         q = joints()
-        p = [JointTrajectoryPoint(positions=[q[0] + 0.5, q[0] + 0.5] + q[1:].tolist(), time_from_start=rospy.Duration(1.0))]
+        p = [JointTrajectoryPoint(positions=[q[0] + 0.5, q[0] + 0.5] + q[1:].tolist(),
+                                  time_from_start=rospy.Duration(1.0))]
         res = self._send(["mico_joint_1"] + ARM, p)
         self.assertEqual(res.error_code, FollowJointTrajectoryResult.INVALID_JOINTS, res.error_string)
         p = [JointTrajectoryPoint(positions=(q[:5] + 0.3).tolist(), time_from_start=rospy.Duration(1.0))]

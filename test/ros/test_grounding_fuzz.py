@@ -18,7 +18,8 @@ ROOT = Path(__file__).resolve().parents[2]
 class GroundingFuzz(unittest.TestCase):
     def test_fuzzed_requests(self):
         rospy.init_node("test_grounding_fuzz")
-        n, share, seed = rospy.get_param("~requests", 300), rospy.get_param("~good_share", 0.15), rospy.get_param("~seed", 1)
+        n, share, seed = rospy.get_param("~requests", 300), rospy.get_param("~good_share",
+                                                                            0.15), rospy.get_param("~seed", 1)
         templates = R.scene_templates()
         cases = R.schedule(templates, n, seed, share, ros=True)
         figures = RR.run(cases, templates, FuzzClient().run, rss_or_none, warmup=0)

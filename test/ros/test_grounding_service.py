@@ -108,7 +108,8 @@ class GroundingService(unittest.TestCase):
         (tmp / "camera.json").write_text(json.dumps({"fx": K[0], "fy": K[4], "cx": K[2], "cy": K[5]}))
         (tmp / "boxes.json").write_text(json.dumps([o["box"] for o in self.objects]))
         for expr in ("the " + self.objects[1]["colour"] + " " + self.objects[1]["category"], "the object on the left",
-                     "can you grab me the tiny " + self.objects[2]["category"] + " please"):  # command and unknown words
+                     # command and unknown words
+                     "can you grab me the tiny " + self.objects[2]["category"] + " please"):
             srv = self.call(expr, image=self.rgb_msg, depth=self.depth_msg, camera_info=self.info, boxes=self.boxes)
             cli = subprocess.run([str(ROOT / "ingress"), "ground", "--image", str(tmp / "rgb.png"), "--depth",
                                   str(tmp / "depth.npy"), "--camera", str(tmp / "camera.json"), "--boxes",

@@ -50,7 +50,8 @@ def ambiguous(q, candidates=(0, 1), question_idx=0, question="Do you mean the re
     cands = [c for c in (q.candidate_idxs or candidates) if c not in q.excluded_idxs]
     if len(cands) > 1 and "left" not in q.expression:
         qi = question_idx if question_idx in cands else cands[0]
-        return GroundAnswer(True, "", cands[0], True, cands, question if qi == question_idx else f"Do you mean box {qi}?",
+        return GroundAnswer(True, "", cands[0], True, cands,
+                            question if qi == question_idx else f"Do you mean box {qi}?",
                             qi, BOXES)
     if not cands:
         return GroundAnswer(True, "nothing left", -1, False, [], "", -1, BOXES)

@@ -13,7 +13,8 @@ def _write(path, rows):
 
 
 def _row(seed, picked, refused=False):
-    return {"seed": seed, "what": "large book", "picked": picked, "refused": refused, "grasp": None if refused else "tip pinch",
+    return {"seed": seed, "what": "large book", "picked": picked, "refused": refused,
+            "grasp": None if refused else "tip pinch",
             "planning_ms": 50.0, "planning_cpu_ms": 40.0, "duration": 1.0, "baseline": 2.0, "visible": True,
             "message": "refused" if refused else "picked with a tip pinch grasp"}
 

@@ -10,7 +10,8 @@ from ingress_ros1.world.sim_world import SimWorld
 def test_rendered_layout_matches_the_words(world_cfg):
     spec = SceneSpec(seed=0, objects=[ObjectSpec("block", "red", "medium", -0.2, 0.0, 0.0),   # world -x
                                       ObjectSpec("block", "blue", "medium", 0.2, 0.0, 0.0),   # world +x
-                                      ObjectSpec("block", "green", "medium", 0.0, 0.14, 0.0),  # farther from the robot/camera
+                                      # farther from the robot/camera
+                                      ObjectSpec("block", "green", "medium", 0.0, 0.14, 0.0),
                                       ObjectSpec("block", "yellow", "medium", 0.0, -0.12, 0.0)])  # nearer
     world = SimWorld(world_cfg)
     try:

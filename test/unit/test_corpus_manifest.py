@@ -8,7 +8,8 @@ from ingress_ros1.corpus.manifest import ManifestError, Record
 
 
 def _rec(**kw):
-    d = dict(id="a", image="scenes/0/rgb.png", depth="scenes/0/depth.npy", camera={"fx": 540.0, "fy": 540.0, "cx": 480.0, "cy": 270.0},
+    d = dict(id="a", image="scenes/0/rgb.png", depth="scenes/0/depth.npy",
+             camera={"fx": 540.0, "fy": 540.0, "cx": 480.0, "cy": 270.0},
              boxes=[[1, 2, 30, 40], [50, 60, 70, 80]], target=1, expression="the red mug", split="testB", kind="self")
     d.update(kw)
     return d

@@ -30,8 +30,10 @@ def refcoco(tmp_path):
                            {"sent": "right guy", "tokens": ["right", "guy"], "sent_id": 1}]},
             {"ref_id": 1, "ann_id": 11, "image_id": 1, "split": "train", "category_id": 1,
              "sentences": [{"sent": "left person", "sent_id": 2}]},
-            {"ref_id": 2, "ann_id": 21, "image_id": 2, "split": "val", "category_id": 3, "sentences": [{"sent": "car", "sent_id": 3}]},
-            {"ref_id": 3, "ann_id": 31, "image_id": 3, "split": "train", "category_id": 3, "sentences": [{"sent": "no image"}]}]
+            {"ref_id": 2, "ann_id": 21, "image_id": 2, "split": "val", "category_id": 3,
+             "sentences": [{"sent": "car", "sent_id": 3}]},
+            {"ref_id": 3, "ann_id": 31, "image_id": 3, "split": "train", "category_id": 3,
+             "sentences": [{"sent": "no image"}]}]
     with open(tmp_path / "refs(unc).p", "wb") as f:
         pickle.dump(refs, f, protocol=2)
     (tmp_path / "instances.json").write_text(json.dumps(inst))

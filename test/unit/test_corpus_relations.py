@@ -7,7 +7,8 @@ CFG = config.settings("corpus").relations  # the shipped thresholds
 
 
 def test_left_right_front_behind_on_a_cross():
-    centre, left, right, front, back = scene(("bowl", "red", 0.0, 0.6), ("cup", "red", -0.2, 0.6), ("cup", "red", 0.2, 0.6),
+    centre, left, right, front, back = scene(("bowl", "red", 0.0, 0.6), ("cup", "red", -0.2, 0.6),
+                                             ("cup", "red", 0.2, 0.6),
                                              ("cup", "red", 0.0, 0.4), ("cup", "red", 0.0, 0.8))
     assert R.left_of(left, centre, CFG) is True and R.right_of(left, centre, CFG) is False
     assert R.right_of(right, centre, CFG) is True and R.left_of(right, centre, CFG) is False
@@ -38,7 +39,8 @@ def test_between_needs_the_segment_and_not_its_ends():
 
 
 def test_leftmost_rightmost_middle_and_ordinals():
-    objs = scene(("cup", "red", 0.1, 0.6), ("cup", "red", -0.2, 0.6), ("cup", "red", 0.25, 0.6), ("cup", "red", -0.05, 0.6))
+    objs = scene(("cup", "red", 0.1, 0.6), ("cup", "red", -0.2, 0.6), ("cup", "red", 0.25, 0.6),
+                 ("cup", "red", -0.05, 0.6))
     # left to right: 1 (-0.2), 3 (-0.05), 0 (0.1), 2 (0.25)
     pick = lambda rel: R.superlative(rel, objs, CFG)[0].index
     assert pick("leftmost") == 1
@@ -57,7 +59,8 @@ def test_close_superlatives_are_not_decided():
 
 
 def test_closest_and_farthest_to_a_landmark():
-    lm, a, b, c = scene(("bowl", "red", 0.0, 0.6), ("cup", "red", 0.12, 0.6), ("cup", "red", -0.25, 0.6), ("cup", "red", 0.3, 0.8))
+    lm, a, b, c = scene(("bowl", "red", 0.0, 0.6), ("cup", "red", 0.12, 0.6), ("cup", "red", -0.25, 0.6),
+                        ("cup", "red", 0.3, 0.8))
     assert R.superlative("closest_to", [a, b, c], CFG, lm)[0] is a
     assert R.superlative("farthest_from", [a, b, c], CFG, lm)[0] is c
     assert R.superlative("frontmost", [a, b, c], CFG)[0] is None  # a and b are at the same depth

@@ -33,7 +33,8 @@ def test_landmark_must_be_unique_itself():
 
 def test_borderline_competitor_makes_it_ambiguous():
     objs = scene(("cup", "red", -0.2, 0.6), ("cup", "red", -0.08, 0.72), ("bowl", "green", 0.0, 0.6))
-    # cup 1 is diagonally behind-left of the bowl: "left of" is too close to call for it, so "the cup left of the bowl" is rejected
+    # cup 1 is diagonally behind-left of the bowl: "left of" is too close to call for it, so "the cup left of the bowl"
+    # is rejected
     m = Meaning(Desc("cup"), "left_of", (Desc("bowl"),))
     res = resolve(m, objs, CFG)
     assert res.definite == [0] and res.unclear == [1]
@@ -51,7 +52,8 @@ def test_relative_size_words():
 
 
 def test_between_two_landmarks_and_generic_nouns():
-    objs = scene(("cup", "red", 0.0, 0.6), ("bowl", "red", -0.2, 0.6), ("plate", "blue", 0.2, 0.6), ("cup", "red", 0.3, 0.9))
+    objs = scene(("cup", "red", 0.0, 0.6), ("bowl", "red", -0.2, 0.6), ("plate", "blue", 0.2, 0.6),
+                 ("cup", "red", 0.3, 0.9))
     m = Meaning(Desc("cup"), "between", (Desc("bowl"), Desc("plate")))
     assert is_unique(m, 0, objs, CFG)
     assert not is_unique(Meaning(Desc(None, colour="red")), 0, objs, CFG)  # "the red one": three red objects

@@ -52,7 +52,8 @@ def test_descriptions(text, expr):
 
 
 @pytest.mark.parametrize("text, kind", [("stop", "cancel"), ("Cancel!", "cancel"), ("never mind", "cancel"),
-                                        ("stop picking", "cancel"), ("start over", "start_over"), ("reset", "start_over")])
+                                        ("stop picking", "cancel"), ("start over", "start_over"),
+                                        ("reset", "start_over")])
 def test_controls(text, kind):
     assert parse(text) == Control(kind)
 

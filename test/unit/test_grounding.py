@@ -163,7 +163,8 @@ def test_two_means_is_never_worse_than_kmeans_with_restarts():
     sse = lambda X, lab: sum(((X[lab == j] - X[lab == j].mean(0)) ** 2).sum() for j in (0, 1) if (lab == j).any())
     for t in range(150):
         n = int(rng.integers(3, 60))
-        X = np.c_[rng.normal(3, 1, n), rng.uniform(0, 1, n)] if t % 2 else np.c_[rng.exponential(2, n), rng.beta(.5, .5, n)]
+        X = np.c_[rng.normal(3, 1, n), rng.uniform(0, 1, n)] if t % 2 else np.c_[rng.exponential(2, n),
+                                                                                 rng.beta(.5, .5, n)]
         km = KMeans(n_clusters=2, n_init=4, random_state=0).fit(X)
         assert sse(X, relevancy_clustering.two_means(X)) <= sse(X, km.labels_) + 1e-9
     X = np.r_[rng.normal([1, .8], .1, (7, 2)), rng.normal([4, .1], .3, (20, 2))]
@@ -239,7 +240,8 @@ def test_referent_phrase_is_the_words_before_the_relation():
     assert referent_phrase.head("the water bottle with the polar label next to the bowl", stops) == \
         "the water bottle with the polar label"
     assert referent_phrase.head("the second jar from the right", stops) == "the jar"  # leading relation words go
-    assert referent_phrase.head("the closest of the two paper cups", stops) == "the paper cup"  # after a count: singular
+    # after a count: singular
+    assert referent_phrase.head("the closest of the two paper cups", stops) == "the paper cup"
     assert referent_phrase.head("the middle one of the five boxes", stops) == "the box"
     for whole in ("counting from the right, the third ball", "the red cup", "the closest of the two"):
         assert referent_phrase.head(whole, stops) == whole  # no "the" first, no relation, or no words left

@@ -51,7 +51,8 @@ def test_cuda_answers_equal_the_cpu_answers():
     out = {}
     for name in ("cpu", "cuda"):
         g = Grounder(config.load("grounding", overrides={"device": name}))
-        out[name] = [g.ground(GroundingRequest(rgb, e, boxes=boxes)) for e in ("the red cup on the right", "the blue cup")]
+        out[name] = [g.ground(GroundingRequest(rgb, e, boxes=boxes)) for e in ("the red cup on the right",
+                                                                               "the blue cup")]
     for a, b in zip(out["cpu"], out["cuda"]):
         assert (a.referred_idx, a.is_ambiguous, a.captions) == (b.referred_idx, b.is_ambiguous, b.captions)
         np.testing.assert_allclose(a.cel, b.cel, atol=1e-3)

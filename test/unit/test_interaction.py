@@ -62,7 +62,8 @@ def test_the_threshold_comes_from_config_and_decides(grounder, demo):
 
 def test_distribution_and_prediction_set():
     cal = Calibration(1.0, 1.0, 1.0)
-    p = calibration.distribution(4, [0, 1, 3], np.array([2.0, 1.0, 9.0, 0.0]), [0, 1], {0: 0.0, 1: 3.0}, "relational", cal)
+    p = calibration.distribution(4, [0, 1, 3], np.array([2.0, 1.0, 9.0, 0.0]), [0, 1], {0: 0.0, 1: 3.0}, "relational",
+                                 cal)
     assert p[2] == 0 and abs(p.sum() - 1) < 1e-9 and p[1] > max(p[0], p[3])
     assert p[0] + p[1] == pytest.approx(np.exp([2, 1]).sum() / np.exp([2, 1, 0]).sum())  # R's mass is the self stage's
     assert calibration.prediction_set(np.array([0.6, 0.3, 0.1]), 0.85, 0) == [0, 1]

@@ -10,7 +10,8 @@ from ingress_ros1.robot import estimate as E, failures as F, grasp as G, hand as
 from ingress_ros1.robot.goals import PickGoal
 from ingress_ros1.robot.scenario import Scenario
 
-BOOK, PLATE = 7286, 7316  # a medium book whose footprint reads 1.3 long (once taken for round); a large plate 26 cm from the base
+# a medium book whose footprint reads 1.3 long (once taken for round); a large plate 26 cm from the base
+BOOK, PLATE = 7286, 7316
 
 
 @pytest.fixture(scope="module")

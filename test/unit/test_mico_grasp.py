@@ -26,7 +26,8 @@ def test_pad_shape_stands_the_tips_upright_at_the_width(hw):
     distal = face[len(face) // 2:]  # the tip segment's inner face
     assert np.allclose(distal[:, 0], hw, atol=1e-6)  # upright, hw from the centre line
     q_open = H.pad_open_angle(hw + 0.015, tip)
-    widest = U.FINGER_PIVOT[1] + U.PROX_LEN * math.sin(U.FINGER_OPEN_ANGLE) - U.FINGER_T / 2  # knuckles, hand fully open
+    # knuckles, hand fully open
+    widest = U.FINGER_PIVOT[1] + U.PROX_LEN * math.sin(U.FINGER_OPEN_ANGLE) - U.FINGER_T / 2
     clear = H.finger_face(q_open, tip)[len(face) // 2:, 0].min() - hw
     assert q_open < q and clear >= min(0.015, widest - hw) - 1e-6
 
@@ -73,7 +74,8 @@ def test_far_round_object_also_gets_pads_closing_across_the_radial_direction():
     cfg = config.load("mico")
     c = np.array([0.52, 0.12, 0.027])
     radial = c[:2] / np.linalg.norm(c[:2])
-    est = E.ObjectEstimate(c, np.array([0.051, 0.035, 0.053]), math.atan2(radial[1], radial[0]) + math.pi / 2, 0.053, 700)
+    est = E.ObjectEstimate(c, np.array([0.051, 0.035, 0.053]), math.atan2(radial[1], radial[0]) + math.pi / 2, 0.053,
+                           700)
     across = [g for g in G.candidates(est, cfg) if g.kind == "pad" and abs(g.closing[:2] @ radial) < 1e-6]
     assert across and any(g.approach[:2] @ radial > 0.3 for g in across)  # leaning away from the robot
     near = E.ObjectEstimate(c * 0.6, est.extents, est.yaw, est.top, 700)

@@ -104,7 +104,8 @@ def test_oracle_set_is_the_description_pool_and_pairs_stay_inside_it(tiny_models
     im = rs.images[0]
     rec = im.records[0]
     im.notes = {}  # a manifest without the corpus's notes: the target's category (truth), else every region
-    assert oracle_set(im, rec) == [i for i, o in enumerate(im.truth) if o["category"] == im.truth[rec.target]["category"]]
+    assert oracle_set(im, rec) == [i for i,
+                                   o in enumerate(im.truth) if o["category"] == im.truth[rec.target]["category"]]
     im.truth = None
     assert oracle_set(im, rec) == list(range(len(im.boxes)))
 
@@ -134,7 +135,8 @@ def test_relation_balanced_sampling_weights():
     from types import SimpleNamespace
     from ingress_ros1.training.train_rlstm import sampling_weights
     recs = [SimpleNamespace(id=str(i)) for i in range(4)]
-    notes = {"0": {"relation": "left_of"}, "1": {"relation": "left_of"}, "2": {"relation": "left_of"}, "3": {"relation": "middle"}}
+    notes = {"0": {"relation": "left_of"}, "1": {"relation": "left_of"}, "2": {"relation": "left_of"},
+             "3": {"relation": "middle"}}
     rs = SimpleNamespace(images=[SimpleNamespace(notes=notes)])
     items = [(0, r) for r in recs]
     assert np.allclose(sampling_weights(rs, items, 0.0), 0.25)  # as in the data
@@ -147,7 +149,8 @@ def test_relation_balanced_sampling_weights():
 def test_landmark_phrases_start_after_a_relation_marker():
     from ingress_ros1.models.landmark_prior import landmark_phrases
     marks = ["left of", "to", "between", "and"]
-    assert landmark_phrases("the cup to the left of the red bowl", marks) == ["the left of the red bowl", "the red bowl"]
+    assert landmark_phrases("the cup to the left of the red bowl", marks) == ["the left of the red bowl",
+                                                                              "the red bowl"]
     assert landmark_phrases("the mug between the bowl and the plate", marks) == ["the bowl and the plate", "the plate"]
     assert landmark_phrases("the mug of the acme brand", marks) == []  # a bare "of" is no marker here
     assert landmark_phrases("the red cup", marks) == landmark_phrases("the leftmost cup", marks) == []
@@ -175,7 +178,8 @@ def test_landmark_prior_scores_the_landmark_phrase_on_each_context(tiny_models, 
     assert torch.equal(landmark_prior(s, f, "the red cup", marks, 0.0), torch.zeros(4))  # no landmark: no prior
     image = torch.tensor([False, False, False, True])  # ... or, with a penalty, the whole image as the context
     assert torch.equal(landmark_prior(s, f, "the leftmost cup", marks, 0.0, image, 5.0), torch.tensor([5.0, 5, 5, 0]))
-    assert torch.equal(landmark_prior(s, f, expr, marks, float(want.min()) * 0.99, image, 5.0), torch.tensor([5.0, 5, 5, 0]))
+    assert torch.equal(landmark_prior(s, f, expr, marks, float(want.min()) * 0.99, image, 5.0),
+                       torch.tensor([5.0, 5, 5, 0]))
     ctxs = [0, 1, 1, 2, 3, 0]
     fc = f[ctxs]
     cond = r.condition(f[[1, 0, 2, 1, 0, 3]], fc, torch.zeros((6, SPATIAL_DIM)))
@@ -210,7 +214,8 @@ def test_greedy_decoding_is_the_nn_lstm_argmax_after_each_prefix(skip):
     cond = torch.randn(7, 24)
     bos, eos = 1, 2
     with torch.no_grad():
-        lm.out.bias[eos] += 1.0 if skip else 0.5  # untrained weights rarely say <eos>: rows should end at various lengths
+        # untrained weights rarely say <eos>: rows should end at various lengths
+        lm.out.bias[eos] += 1.0 if skip else 0.5
     got = lm.greedy(cond, bos, eos, max_len=8)
     for b, words in enumerate(got):  # greedy = nn.LSTM's argmax after each prefix, until <eos> or max_len + 1 steps
         seq = [bos]

@@ -51,7 +51,8 @@ def test_only_the_marked_section_is_replaced(tmp_path):
 
 def test_put_failures_are_listed_by_reason():
     rows = ROWS + [{"seed": 4, "what": "small marker", "picked": True, "placed": False,
-                    "place_message": "the object slipped out of the hand on the way to the target: nothing was put down there"},
+                    "place_message": "the object slipped out of the hand on the way to the target: nothing was put "
+                    "down there"},
                    {"seed": 5, "what": "small plate", "picked": True, "placed": False,
                     "place_message": "mico_joint_2 stopped 0.070 rad short of the goal: the arm is blocked"}]
     text = pick_report.section([_run(_figs(0.75, 0.8, 50.0), rows)])

@@ -10,7 +10,8 @@ from ingress_ros1 import config, settings
 from ingress_ros1.errors import InputError
 
 
-@pytest.mark.parametrize("value, out", [(True, True), (False, False), ("true", True), ("False", False), (" TRUE ", True)])
+@pytest.mark.parametrize("value, out",
+                         [(True, True), (False, False), ("true", True), ("False", False), (" TRUE ", True)])
 def test_true_and_false_are_booleans(value, out):
     assert config.strict_bool(value, "x") is out
 
@@ -29,8 +30,10 @@ def test_an_override_of_a_yaml_boolean_is_checked_at_load(value):
 
 def test_only_true_disables_verification():
     assert config.load("dialogue")["bridge"]["insecure_no_verify"] is False  # the default is safe
-    assert config.load("dialogue", overrides={"bridge": {"insecure_no_verify": "true"}})["bridge"]["insecure_no_verify"] is True
-    assert config.load("dialogue", overrides={"bridge": {"insecure_no_verify": "false"}})["bridge"]["insecure_no_verify"] is False
+    assert config.load("dialogue",
+                       overrides={"bridge": {"insecure_no_verify": "true"}})["bridge"]["insecure_no_verify"] is True
+    assert config.load("dialogue",
+                       overrides={"bridge": {"insecure_no_verify": "false"}})["bridge"]["insecure_no_verify"] is False
 
 
 def test_yaml_reads_only_true_and_false_as_booleans(tmp_path, monkeypatch):

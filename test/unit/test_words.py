@@ -83,7 +83,8 @@ def test_known_expressions_pass_unchanged(mapper):
 
 
 def test_mapping_is_deterministic_and_memoised(mapper, known):
-    other = WordMapper(known, config.load("words")["wordnet"], config.load("grounding")["referent_phrase"]["stop_words"])
+    other = WordMapper(known, config.load("words")["wordnet"],
+                       config.load("grounding")["referent_phrase"]["stop_words"])
     assert [_mapped(mapper, w) for w in OOV_SYNONYMS] == [_mapped(other, w) for w in OOV_SYNONYMS]
     hits = mapper._nearest.cache_info().hits
     t0 = time.perf_counter()
@@ -94,7 +95,8 @@ def test_mapping_is_deterministic_and_memoised(mapper, known):
 
 
 @pytest.mark.parametrize("text, words", [("the saucerz", ["saucerz"]), ("xyzzy plugh", ["xyzzy", "plugh"]),
-                                         ("the cup left of the xyzzy", ["xyzzy"]), ("the xyzzy on the left", ["xyzzy"])])
+                                         ("the cup left of the xyzzy", ["xyzzy"]),
+                                         ("the xyzzy on the left", ["xyzzy"])])
 def test_a_phrase_left_with_nothing_is_refused_naming_the_words(mapper, text, words):
     with pytest.raises(UnknownWordsError) as e:
         mapper.apply(text)
@@ -107,7 +109,8 @@ def test_unknown_words_beside_a_description_are_left_out_and_named(mapper):
 
 
 @pytest.mark.parametrize("text, left", [
-    ("pick up the red cup", "the red cup"), ("grab the bottle", "the bottle"), ("hand me the small ball", "the small ball"),
+    ("pick up the red cup", "the red cup"), ("grab the bottle", "the bottle"),
+    ("hand me the small ball", "the small ball"),
     ("give me the banana", "the banana"), ("I want the blue can", "the blue can"),
     ("can you get me the cup please", "the cup"), ("could you please hand me the mug", "the mug"),
     ("pick the cup up", "the cup"), ("the red cup", "the red cup"), ("the can", "the can"),

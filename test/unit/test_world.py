@@ -1,4 +1,5 @@
-"""The simulated tabletop: deterministic scenes, boxes that match the objects, metric depth that matches the geometry."""
+"""The simulated tabletop: deterministic scenes, boxes that match the objects, metric depth that matches the
+geometry."""
 import json
 import subprocess
 from pathlib import Path
@@ -107,7 +108,9 @@ def test_bowls_and_plates_are_hollow(world, world_cfg):
     """A small ball dropped into a bowl or onto a plate comes to rest on its inner floor, not on a solid hull's top."""
     from ingress_ros1.world.catalog import SIZES
     from ingress_ros1.world.scene import ObjectSpec
-    spec = SceneSpec(0, [ObjectSpec("bowl", "red", "large", -0.15, 0.0, 0.0), ObjectSpec("plate", "white", "medium", 0.15, 0.0, 0.0)])
+    spec = SceneSpec(0,
+                     [ObjectSpec("bowl", "red", "large", -0.15, 0.0, 0.0),
+                      ObjectSpec("plate", "white", "medium", 0.15, 0.0, 0.0)])
     world.load(spec)
     cid, top = world.client, world_cfg["table_top_z"]
     sphere = pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.005, physicsClientId=cid)

@@ -31,8 +31,8 @@ def run(args: argparse.Namespace) -> int:
     res = {"offline": offline(Grounder(), sizes, args.repeats)}
     if not args.no_ros:
         res["ros"] = over_ros(sizes, args.repeats)
-    print(f"{'objects':>7} {'2-stage p50':>12} {'p95':>8} {'exhaustive p50':>15} {'speed-up':>9} {'ROS p50':>8} {'ROS adds':>9}"
-          f" {'frame p50':>10} {'adds':>6}")
+    print(f"{'objects':>7} {'2-stage p50':>12} {'p95':>8} {'exhaustive p50':>15} {'speed-up':>9} {'ROS p50':>8} "
+          f"{'ROS adds':>9} {'frame p50':>10} {'adds':>6}")
     for n in sizes:
         o = res["offline"][str(n)]
         ros = res.get("ros", {}).get(str(n))

@@ -109,7 +109,8 @@ def run(args: argparse.Namespace) -> int:
     from ..evaluation.pick_report import commit
     figs["commit"] = commit()  # the code that ran, so a report written later from the JSON names it
     print(json.dumps(figs, indent=1))
-    command = f"ingress bench-pick --scenes {args.scenes}" + (f" --first-seed {args.first_seed}" if args.first_seed else "")
+    command = f"ingress bench-pick --scenes {args.scenes}" + (
+        f" --first-seed {args.first_seed}" if args.first_seed else "")
     run_ = {"figures": figs, "rows": rows, "command": command}
     if args.json:
         _dump(args.json, figs, rows, command)
@@ -162,7 +163,8 @@ def summarise(rows) -> dict:
         "duration_vs_baseline_mean": round(float(np.mean(ratio)), 3) if ratio else None,
         "grasps": dict(collections.Counter(r["grasp"] for r in picked)),
         "per_category": dict(sorted(per_cat.items())), "per_grasp": dict(sorted(per_grasp.items())),
-        "checked": sum(bool(r.get("place_seen")) for r in picked), "pushed": sum(r.get("pushes", 0) > 0 for r in picked),
+        "checked": sum(bool(r.get("place_seen")) for r in picked),
+        "pushed": sum(r.get("pushes", 0) > 0 for r in picked),
         "pushes": sum(r.get("pushes", 0) for r in picked),
         "failures": dict(fails.most_common()),
     }

@@ -29,7 +29,8 @@ def run(args: argparse.Namespace) -> int:
     from ..grounding.perspective import viewpoints_from_world
     from ..grounding.pipeline import Grounder
     data = Path(args.data)
-    render = f"./ingress dataset --scenes {args.scenes} --seed {args.seed} --splits testA,testB --out {data} --workers 2"
+    render = (f"./ingress dataset --scenes {args.scenes} --seed {args.seed} --splits testA,testB --out {data} "
+              "--workers 2")
     if not (data / "manifest.jsonl").exists():
         print(f"[benchmarks] rendering the benchmark set: {render}")
         data.mkdir(parents=True, exist_ok=True)
@@ -38,8 +39,10 @@ def run(args: argparse.Namespace) -> int:
     g = Grounder()
     views = viewpoints_from_world(config.load("world"))
     acc = {}
-    for name, method, props in (("ingress (given boxes)", "ingress", "given"), ("s-ingress (given boxes)", "s-ingress", "given"),
-                                ("baseline (given boxes)", "baseline", "given"), ("ingress (auto proposals)", "ingress", "auto")):
+    for name, method, props in (("ingress (given boxes)", "ingress", "given"),
+                                ("s-ingress (given boxes)", "s-ingress", "given"),
+                                ("baseline (given boxes)", "baseline", "given"),
+                                ("ingress (auto proposals)", "ingress", "auto")):
         acc[name] = evaluate(g, str(data), props, method, viewpoints=views)
         print(format_table(acc[name]), flush=True)
     dis = study(g, str(data))
@@ -53,7 +56,8 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     report.plots(acc, dis, lat, out.parent / "figures")
-    commands = {"benchmark set": render, "accuracy": f"./ingress eval {data} --proposals given|auto --method ingress|s-ingress|baseline",
+    commands = {"benchmark set": render,
+                "accuracy": f"./ingress eval {data} --proposals given|auto --method ingress|s-ingress|baseline",
                 "disambiguation": f"./ingress disambig-sim {data}",
                 "latency": f"./ingress bench --objects {args.objects} --repeats {args.repeats}"}
     report.write(out, report.section(acc, dis, lat, commands, str(data)))

@@ -11,16 +11,19 @@ from ..errors import InputError
 
 
 def add_parser(subs) -> str:
-    p = subs.add_parser("calibrate", help="fit the grounding probabilities (temperature scaling) and the ask threshold on val")
+    p = subs.add_parser("calibrate",
+                        help="fit the grounding probabilities (temperature scaling) and the ask threshold on val")
     p.add_argument("--data", default=None, help="corpus folder with manifest.jsonl (its val split is used)")
     p.add_argument("--split", default="val", help="split to fit on (never a test split)")
     p.add_argument("--limit", type=int, default=1500, help="at most this many items (the first of the split)")
     p.add_argument("--out", default="models/calibration.json", help="the fitted file (beside the checkpoints)")
-    p.add_argument("--coverage", type=float, default=0.99, help="share of val items whose candidate set holds the target")
+    p.add_argument("--coverage", type=float, default=0.99,
+                   help="share of val items whose candidate set holds the target")
     p.add_argument("--write-config", action="store_true",
                    help="also write the chosen threshold into config/grounding.yaml (decision.ask_below)")
     p.add_argument("--items", default=None, help="also write the per-item scores here (JSON)")
-    p.add_argument("--from-items", default=None, help="fit on scores written by --items instead of grounding --data again")
+    p.add_argument("--from-items", default=None,
+                   help="fit on scores written by --items instead of grounding --data again")
     return "calibrate"
 
 

@@ -9,12 +9,14 @@ from ..world.scene_io import writable_dir
 
 
 def add_parser(subs) -> str:
-    p = subs.add_parser("dataset", help="render a referring-expression corpus (or convert RefCOCO) to DIR/manifest.jsonl")
+    p = subs.add_parser("dataset",
+                        help="render a referring-expression corpus (or convert RefCOCO) to DIR/manifest.jsonl")
     p.add_argument("--scenes", type=int, default=None, help="number of scenes to render")
     p.add_argument("--seed", type=int, default=0, help="corpus seed (integer); decides layouts, splits and wording")
     p.add_argument("--out", required=True, help="output folder (manifest.jsonl, info.json, scenes/)")
     p.add_argument("--workers", type=int, default=1, help="rendering processes (each its own pybullet world)")
-    p.add_argument("--splits", default="", help="render only the scenes of these splits (comma-separated, e.g. testA,testB)")
+    p.add_argument("--splits", default="",
+                   help="render only the scenes of these splits (comma-separated, e.g. testA,testB)")
     p.add_argument("--look", default="standard",
                    help="how scenes are drawn: a look of config/corpus.yaml (standard, varied, heldout)")
     p.add_argument("--no-depth", action="store_true", help="do not write depth.npy (depth is null in the manifest)")
@@ -50,8 +52,8 @@ def run(args: argparse.Namespace) -> int:
     from ..corpus.dataset import Job, build
     job = Job(str(out), int(args.seed), config.load("world"), config.load("corpus"), depth=not args.no_depth, look=look)
     info = build(job, args.scenes, workers=min(args.workers, args.scenes), splits=splits)
-    print(f"wrote {out}/manifest.jsonl: {info['expressions']} expressions on {info['scenes']} scenes in {info['seconds']} s "
-          f"({', '.join(f'{k} {v}' for k, v in sorted(info['expressions_per_split'].items()))}; "
+    print(f"wrote {out}/manifest.jsonl: {info['expressions']} expressions on {info['scenes']} scenes in "
+          f"{info['seconds']} s ({', '.join(f'{k} {v}' for k, v in sorted(info['expressions_per_split'].items()))}; "
           f"{', '.join(f'{k} {v}' for k, v in info['expressions_per_kind'].items())}; "
           f"{info['vocabulary_size']} distinct words)")
     return 0

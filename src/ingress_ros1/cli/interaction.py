@@ -13,7 +13,8 @@ def add_parser(subs) -> str:
                                             "question truth; calibrated rule vs the paper's")
     p.add_argument("dataset", help="folder with manifest.jsonl (its test splits are used)")
     p.add_argument("--limit", type=int, default=None, help="at most N unambiguous and N ambiguous items")
-    p.add_argument("--correction-share", type=float, default=0.79, help="share of the simulated user's 'no' answers with a correction")
+    p.add_argument("--correction-share", type=float, default=0.79,
+                   help="share of the simulated user's 'no' answers with a correction")
     p.add_argument("--json", default=None, help="write every figure here")
     p.add_argument("--report", default=None, help="also rewrite the Interaction section of this BENCHMARKS.md")
     p.add_argument("--no-progress", action="store_true")
@@ -44,14 +45,16 @@ def run(args: argparse.Namespace) -> int:
 
 
 def summary_lines(r) -> str:
-    lines = [f"{r['unambiguous_items']} unambiguous, {r['ambiguous_items']} ambiguous items; ask below {r['ask_below']:.3f}"]
+    lines = [f"{r['unambiguous_items']} unambiguous, {r['ambiguous_items']} ambiguous items; ask below "
+             f"{r['ask_below']:.3f}"]
     for name in ("calibrated", "paper"):
         s = r[name]
         u = s[f"user_{r['correction_share']}"]
         y = s.get("user_0.0", u)
         lines.append(f"{name:10s}: unambiguous asked {100 * s['asked']:.1f} %, right without asking "
-                     f"{100 * s['right_without_asking']:.1f} %, wrong without asking {100 * s['wrong_without_asking']:.1f} %"
-                     f" | ambiguous asked {100 * u['asked']:.1f} %, solved {100 * u['solved']:.1f} % in "
-                     f"{u['mean_questions']:.2f} questions (yes/no user {100 * y['solved']:.1f} %, {y['mean_questions']:.2f})"
-                     f" | questions true {100 * s['questions_true']:.1f} % of {s['questions_judged']}")
+                     f"{100 * s['right_without_asking']:.1f} %, wrong without asking "
+                     f"{100 * s['wrong_without_asking']:.1f} % | ambiguous asked {100 * u['asked']:.1f} %, solved "
+                     f"{100 * u['solved']:.1f} % in {u['mean_questions']:.2f} questions (yes/no user "
+                     f"{100 * y['solved']:.1f} %, {y['mean_questions']:.2f}) | questions true "
+                     f"{100 * s['questions_true']:.1f} % of {s['questions_judged']}")
     return "\n".join(lines)

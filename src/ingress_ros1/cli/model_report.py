@@ -46,38 +46,41 @@ def run(args: argparse.Namespace) -> int:
         "",
         "| file | network | size | vocabulary | training data | epochs | training time (2-core CPU) |",
         "|---|---|---|---|---|---|---|",
-        f"| slstm.pt | S-LSTM: CNN region encoder + LSTM captioner | {size(args.slstm):.1f} MB | {s_extra['vocab_size']} words | "
-        f"{s_extra.get('train_regions', '?')} regions (descriptions + self expressions) | {len(s_extra['history'])} | "
-        f"{s_extra.get('train_seconds', 0) / 60:.1f} min |",
+        f"| slstm.pt | S-LSTM: CNN region encoder + LSTM captioner | {size(args.slstm):.1f} MB | "
+        f"{s_extra['vocab_size']} words | {s_extra.get('train_regions', '?')} regions (descriptions + self "
+        f"expressions) | {len(s_extra['history'])} | {s_extra.get('train_seconds', 0) / 60:.1f} min |",
         f"| rlstm.pt | R-LSTM: pair-conditioned LSTM, MIL negative-bag-margin loss | {size(args.rlstm):.1f} MB | "
         f"{r_extra['vocab_size']} words | {r_extra.get('train_examples', '?')} relational expressions | "
         f"{len(r_extra['history'])} | {r_extra.get('train_seconds', 0) / 60:.1f} min |",
         "",
         f"Data: `{info.get('command', '?').split('cli/__main__.py ')[-1]}` ({info.get('scenes', '?')} scenes, "
         f"{info.get('expressions', '?')} expressions, vocabulary {info.get('vocabulary_size', '?')} words).",
-        f"Settings: config/training.yaml (S-LSTM: Adam lr {tcfg['slstm']['lr']}, batch {tcfg['slstm']['batch']} regions; "
-        f"R-LSTM: {tcfg['rlstm']['optimizer']} lr {tcfg['rlstm']['lr']}, batch {tcfg['rlstm']['batch']}, "
+        f"Settings: config/training.yaml (S-LSTM: Adam lr {tcfg['slstm']['lr']}, batch {tcfg['slstm']['batch']} "
+        f"regions; R-LSTM: {tcfg['rlstm']['optimizer']} lr {tcfg['rlstm']['lr']}, batch {tcfg['rlstm']['batch']}, "
         f"margin {tcfg['rlstm']['margin']}, landmark prior weight {r.landmark_prior}, landmark phrases scored up to "
         f"{r.landmark_max_loss} nats, a region context without one costs {r.landmark_none_penalty}"
-        f"{', conditioning also added to the word logits (cond_skip)' if r.lm.skip is not None else ''}). Seed {s_extra['seed']}.",
-        "",
-        "## Held-out figures (test splits, never used for training or tuning)",
+        f"{', conditioning also added to the word logits (cond_skip)' if r.lm.skip is not None else ''}). Seed "
+        f"{s_extra['seed']}.", "", "## Held-out figures (test splits, never used for training or tuning)",
         "",
         "| figure | goal | testA | testB | testA+testB |",
         "|---|---|---|---|---|",
     ]
     for key, name, goal in (("caption_category_acc", "S-LSTM greedy caption names the right category", ">= 90 %"),
                             ("caption_colour_acc", "S-LSTM greedy caption names the right colour", ">= 90 %"),
-                            ("self_rank_top1", "lowest S-LSTM CEL of a self-referential expression is its target", ">= 90 %"),
-                            ("pair_top1_oracle_set", "R-LSTM lowest-loss pair has the right referent (R' = description pool)", ">= 85 %"),
-                            ("pair_top1_all_set", "R-LSTM lowest-loss pair has the right referent (R' = all regions)", "-")):
-        lines.append(f"| {name} | {goal} | " + " | ".join(pct(rows[k][key]) for k in ("testA", "testB", "testA+testB")) + " |")
+                            ("self_rank_top1", "lowest S-LSTM CEL of a self-referential expression is its target",
+                             ">= 90 %"),
+                            ("pair_top1_oracle_set",
+                             "R-LSTM lowest-loss pair has the right referent (R' = description pool)", ">= 85 %"),
+                            ("pair_top1_all_set", "R-LSTM lowest-loss pair has the right referent (R' = all regions)",
+                             "-")):
+        cells = " | ".join(pct(rows[k][key]) for k in ("testA", "testB", "testA+testB"))
+        lines.append(f"| {name} | {goal} | {cells} |")
     n = rows["testA+testB"]
     lines += ["", "R-LSTM pairs are formed as the grounding pipeline forms them: referent R in R', context any other "
               "region or the whole image, and a pair's loss is the R-LSTM's CEL plus the checkpoint's landmark prior "
-              "weight x the landmark prior of the context: the S-LSTM's loss of the expression's landmark phrase on it, or, "
-              "for an expression without one, a penalty on every region context, so that its context is the image "
-              "(models/landmark_prior.py). "
+              "weight x the landmark prior of the context: the S-LSTM's loss of the expression's landmark phrase on "
+              "it, or, for an expression without one, a penalty on every region context, so that its context is the "
+              "image (models/landmark_prior.py). "
               "R' = description pool is a perfect first stage: the regions that the "
               "referent's own words match (\"the blue item on the far left\" -> the blue objects; the corpus records "
               "it in expressions.json); R' = all regions is no first stage."]

@@ -9,7 +9,8 @@ from ..errors import InputError
 def add_parser(subs) -> str:
     p = subs.add_parser("pick", help="pick one object of a seeded scene with the simulated MICO (no ROS needed)")
     p.add_argument("--seed", type=int, default=0, help="scene seed (integer)")
-    p.add_argument("--object", type=int, default=0, help="index of the object to pick (as in `ingress scene` objects.json)")
+    p.add_argument("--object", type=int, default=0,
+                   help="index of the object to pick (as in `ingress scene` objects.json)")
     p.add_argument("--objects", type=int, default=None, help="number of objects (default: as `ingress scene` picks)")
     return "pick"
 
@@ -30,7 +31,8 @@ def run(args: argparse.Namespace) -> int:
     what = f"{o.size} {o.colour} {o.category}"
     if ok:
         print(f"picked the {what}: {r.message}, lifted {out.lifted * 100:.1f} cm and still held after "
-              f"{sc.cfg['hold_check_time']:g} s (planning {r.planning_time * 1000:.0f} ms, motion {r.trajectory_time:.1f} s)")
+              f"{sc.cfg['hold_check_time']:g} s (planning {r.planning_time * 1000:.0f} ms, motion "
+              f"{r.trajectory_time:.1f} s)")
         return 0
     why = r.message if not r.success else f"lifted {out.lifted * 100:.1f} cm, then it was not held"
     print(f"failed to pick the {what}: {why}")

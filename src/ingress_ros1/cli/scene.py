@@ -12,7 +12,8 @@ from ..world.sim_world import SimWorld
 
 
 def add_parser(subs) -> str:
-    p = subs.add_parser("scene", help="render a simulated tabletop scene to rgb.png, depth.npy, camera.json, objects.json")
+    p = subs.add_parser("scene",
+                        help="render a simulated tabletop scene to rgb.png, depth.npy, camera.json, objects.json")
     p.add_argument("--seed", type=int, default=0, help="layout seed (integer)")
     p.add_argument("--objects", type=int, default=None, help="number of objects (default: random from config)")
     p.add_argument("--categories", default=None, help="comma-separated categories to draw from (default: all)")

@@ -12,10 +12,12 @@ def add_parser(subs) -> str:
     p.add_argument("model", choices=["slstm", "rlstm"])
     p.add_argument("--data", required=True, help="dataset folder with manifest.jsonl")
     p.add_argument("--out", required=True, help="checkpoint to write (.pt); FILE.state is the resumable state")
-    p.add_argument("--slstm", default="models/slstm.pt", help="(rlstm) the trained S-LSTM whose region features it uses")
+    p.add_argument("--slstm", default="models/slstm.pt",
+                   help="(rlstm) the trained S-LSTM whose region features it uses")
     p.add_argument("--epochs", type=int, default=None, help="override config/training.yaml")
     p.add_argument("--seed", type=int, default=None, help="override config/training.yaml")
-    p.add_argument("--max-images", type=int, default=None, help="train on the first N training images only (smoke runs)")
+    p.add_argument("--max-images", type=int, default=None,
+                   help="train on the first N training images only (smoke runs)")
     p.add_argument("--fresh", action="store_true", help="ignore FILE.state and start from scratch")
     p.add_argument("--no-progress", action="store_true", help="no progress bars (logs)")
     return "train"

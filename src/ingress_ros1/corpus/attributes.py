@@ -1,4 +1,5 @@
-"""Describable attributes of objects (category nouns and synonyms, colours, relative size, printed label, shape words)."""
+"""Describable attributes of objects (category nouns and synonyms, colours, relative size, printed label, shape
+words)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -10,38 +11,56 @@ from .facts import ObjFact
 # Singular and plural nouns a speaker may use for each category (first one = the plain name).
 NOUNS: Dict[str, Tuple[Tuple[str, str], ...]] = {
     "mug": (("mug", "mugs"), ("coffee mug", "coffee mugs"), ("tea mug", "tea mugs"), ("ceramic mug", "ceramic mugs")),
-    "cup": (("cup", "cups"), ("paper cup", "paper cups"), ("plastic cup", "plastic cups"), ("drinking cup", "drinking cups"), ("tumbler", "tumblers")),
-    "bowl": (("bowl", "bowls"), ("cereal bowl", "cereal bowls"), ("soup bowl", "soup bowls"), ("salad bowl", "salad bowls"), ("mixing bowl", "mixing bowls")),
-    "plate": (("plate", "plates"), ("dish", "dishes"), ("dinner plate", "dinner plates"), ("serving plate", "serving plates")),
-    "bottle": (("bottle", "bottles"), ("water bottle", "water bottles"), ("plastic bottle", "plastic bottles"), ("flask", "flasks"), ("drink bottle", "drink bottles")),
-    "can": (("can", "cans"), ("tin", "tins"), ("soda can", "soda cans"), ("drink can", "drink cans"), ("beverage can", "beverage cans"), ("aluminium can", "aluminium cans"), ("soft drink can", "soft drink cans")),
-    "box": (("box", "boxes"), ("carton", "cartons"), ("cardboard box", "cardboard boxes"), ("package", "packages"), ("packet", "packets")),
-    "book": (("book", "books"), ("notebook", "notebooks"), ("hardcover book", "hardcover books"), ("textbook", "textbooks"), ("paperback", "paperbacks"), ("novel", "novels")),
-    "ball": (("ball", "balls"), ("toy ball", "toy balls"), ("rubber ball", "rubber balls"), ("bouncy ball", "bouncy balls"), ("play ball", "play balls")),
+    "cup": (("cup", "cups"), ("paper cup", "paper cups"), ("plastic cup", "plastic cups"),
+            ("drinking cup", "drinking cups"), ("tumbler", "tumblers")),
+    "bowl": (("bowl", "bowls"), ("cereal bowl", "cereal bowls"), ("soup bowl", "soup bowls"),
+             ("salad bowl", "salad bowls"), ("mixing bowl", "mixing bowls")),
+    "plate": (("plate", "plates"), ("dish", "dishes"), ("dinner plate", "dinner plates"),
+              ("serving plate", "serving plates")),
+    "bottle": (("bottle", "bottles"), ("water bottle", "water bottles"), ("plastic bottle", "plastic bottles"),
+               ("flask", "flasks"), ("drink bottle", "drink bottles")),
+    "can": (("can", "cans"), ("tin", "tins"), ("soda can", "soda cans"), ("drink can", "drink cans"),
+            ("beverage can", "beverage cans"), ("aluminium can", "aluminium cans"),
+            ("soft drink can", "soft drink cans")),
+    "box": (("box", "boxes"), ("carton", "cartons"), ("cardboard box", "cardboard boxes"), ("package", "packages"),
+            ("packet", "packets")),
+    "book": (("book", "books"), ("notebook", "notebooks"), ("hardcover book", "hardcover books"),
+             ("textbook", "textbooks"), ("paperback", "paperbacks"), ("novel", "novels")),
+    "ball": (("ball", "balls"), ("toy ball", "toy balls"), ("rubber ball", "rubber balls"),
+             ("bouncy ball", "bouncy balls"), ("play ball", "play balls")),
     "apple": (("apple", "apples"), ("apple fruit", "apples")),
-    "orange": (("orange", "oranges"), ("orange fruit", "oranges"), ("tangerine", "tangerines"), ("mandarin", "mandarins")),
+    "orange": (("orange", "oranges"), ("orange fruit", "oranges"), ("tangerine", "tangerines"),
+               ("mandarin", "mandarins")),
     "banana": (("banana", "bananas"), ("banana fruit", "bananas")),
     "block": (("block", "blocks"), ("cube", "cubes"), ("toy block", "toy blocks"), ("wooden block", "wooden blocks"),
               ("building block", "building blocks"), ("brick", "bricks"), ("toy cube", "toy cubes")),
-    "toy duck": (("toy duck", "toy ducks"), ("rubber duck", "rubber ducks"), ("duck", "ducks"), ("rubber ducky", "rubber duckies"), ("bath duck", "bath ducks")),
-    "teddy bear": (("teddy bear", "teddy bears"), ("teddy", "teddies"), ("bear", "bears"), ("stuffed bear", "stuffed bears"),
-                   ("plush bear", "plush bears"), ("stuffed animal", "stuffed animals"), ("toy bear", "toy bears"), ("cuddly toy", "cuddly toys")),
-    "marker": (("marker", "markers"), ("pen", "pens"), ("marker pen", "marker pens"), ("felt pen", "felt pens"), ("felt tip", "felt tips"), ("felt marker", "felt markers")),
-    "jar": (("jar", "jars"), ("glass jar", "glass jars"), ("pot", "pots"), ("canister", "canisters"), ("storage jar", "storage jars"), ("jam jar", "jam jars")),
+    "toy duck": (("toy duck", "toy ducks"), ("rubber duck", "rubber ducks"), ("duck", "ducks"),
+                 ("rubber ducky", "rubber duckies"), ("bath duck", "bath ducks")),
+    "teddy bear": (("teddy bear", "teddy bears"), ("teddy", "teddies"), ("bear", "bears"),
+                   ("stuffed bear", "stuffed bears"),
+                   ("plush bear", "plush bears"), ("stuffed animal", "stuffed animals"), ("toy bear", "toy bears"),
+                   ("cuddly toy", "cuddly toys")),
+    "marker": (("marker", "markers"), ("pen", "pens"), ("marker pen", "marker pens"), ("felt pen", "felt pens"),
+               ("felt tip", "felt tips"), ("felt marker", "felt markers")),
+    "jar": (("jar", "jars"), ("glass jar", "glass jars"), ("pot", "pots"), ("canister", "canisters"),
+            ("storage jar", "storage jars"), ("jam jar", "jam jars")),
 }
 # Kinds that span categories: "the yellow fruit", "the blue toy", "the red container".
-CLASSES: Dict[str, Tuple[str, ...]] = {"fruit": ("apple", "orange", "banana"), "toy": ("ball", "block", "toy duck", "teddy bear"),
+CLASSES: Dict[str, Tuple[str, ...]] = {"fruit": ("apple", "orange", "banana"),
+                                       "toy": ("ball", "block", "toy duck", "teddy bear"),
                                        "container": ("jar", "can", "bottle", "box")}
 CLASS_NOUNS: Dict[str, Tuple[Tuple[str, str], ...]] = {
     "fruit": (("fruit", "fruits"), ("piece of fruit", "pieces of fruit")), "toy": (("toy", "toys"),),
     "container": (("container", "containers"),)}
 # Shape words true of every object of a category, beyond the catalogue's own.
 EXTRA_SHAPES: Dict[str, Tuple[str, ...]] = {
-    "can": ("cylindrical",), "jar": ("cylindrical",), "cup": ("conical",), "ball": ("spherical",), "orange": ("spherical",),
+    "can": ("cylindrical",), "jar": ("cylindrical",), "cup": ("conical",), "ball": ("spherical",),
+    "orange": ("spherical",),
     "box": ("rectangular",), "book": ("rectangular", "thick"), "banana": ("curved", "long"), "marker": ("long", "slim"),
     "teddy bear": ("fluffy", "furry", "soft"), "plate": ("shallow",), "bowl": ("deep",),
     "bottle": ("narrow",)}
-GENERIC_NOUNS: Tuple[Tuple[str, str], ...] = (("one", "ones"), ("object", "objects"), ("thing", "things"), ("item", "items"))
+GENERIC_NOUNS: Tuple[Tuple[str, str], ...] = (("one", "ones"), ("object", "objects"), ("thing", "things"),
+                                              ("item", "items"))
 COLOUR_WORDS: Dict[str, Tuple[str, ...]] = {c: (c,) for c in ("red", "green", "blue", "yellow", "orange", "purple",
                                                                 "pink", "white", "black", "brown")}
 COLOUR_WORDS["grey"] = ("grey", "gray")
@@ -93,7 +112,8 @@ def candidates(desc: Desc, objs: Sequence[ObjFact]) -> List[ObjFact]:
 
 
 def true_descs(obj: ObjFact, objs: Sequence[ObjFact]) -> List[Desc]:
-    """Every description true of `obj`: its category with any of its attributes, or "one"/a class with colour or label."""
+    """Every description true of `obj`: its category with any of its attributes, or "one"/a class with colour or
+    label."""
     sw = size_word(obj, objs)
     out = []
     for colour in (None, obj.colour):

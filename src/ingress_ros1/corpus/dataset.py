@@ -93,7 +93,8 @@ def _render_scene(world, job: Job, index: int) -> SceneResult:
                                      int(cc["ambiguous_per_scene"]), list(box_of))
     K = frame.K
     cam = {"fx": K.fx, "fy": K.fy, "cx": K.cx, "cy": K.cy}
-    records = [manifest.Record(f"{index:06d}_{e.target}_{k}", f"{rel_dir}/rgb.png", f"{rel_dir}/depth.npy" if job.depth else None,
+    records = [manifest.Record(f"{index:06d}_{e.target}_{k}", f"{rel_dir}/rgb.png",
+                               f"{rel_dir}/depth.npy" if job.depth else None,
                                cam, boxes, box_of[e.target], e.text, split, e.kind,
                                sorted(box_of[i] for i in e.fits) if e.fits else [box_of[e.target]])
                for k, e in enumerate(exprs)]
@@ -146,11 +147,11 @@ def build(job: Job, scenes: int, workers: int = 1, chunk: int = 4, progress: boo
         "expressions_per_kind": dict(kinds), "vocabulary_size": len(words),
         "largest_template_share": round(max(tmpl.values()) / max(n_rec, 1), 4) if tmpl else 0.0,
         "template_shares": {k: round(v / max(n_rec, 1), 4) for k, v in tmpl.most_common()},
-        "objects_json": "scenes/{scene:06d}/objects.json (per object: category, colour, size, label, position, yaw, box, "
-                        "visible_pixels, box_index = index into the manifest's boxes or null)",
+        "objects_json": "scenes/{scene:06d}/objects.json (per object: category, colour, size, label, position, yaw, "
+                        "box, visible_pixels, box_index = index into the manifest's boxes or null)",
         "expressions_json": "scenes/{scene:06d}/expressions.json (per manifest id: template, relation, landmarks = box "
-                            "indices of the context objects the expression names, pool = box indices that the referent's own "
-                            "description matches: the set that superlatives count over)",
+                            "indices of the context objects the expression names, pool = box indices that the "
+                            "referent's own description matches: the set that superlatives count over)",
         "manifest": "manifest.jsonl", "vocabulary": sorted(words),
     }
     (out / "info.json").write_text(json.dumps(info, indent=1))

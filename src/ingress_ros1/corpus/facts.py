@@ -11,7 +11,8 @@ from ..world.catalog import CATEGORIES, SIZES
 
 @dataclass(frozen=True)
 class ObjFact:
-    """One object: attributes, table-plane position seen from the camera (lateral: right +, depth: away +), image box."""
+    """One object: attributes, table-plane position seen from the camera (lateral: right +, depth: away +), image
+    box."""
     index: int
     category: str
     colour: str
@@ -40,7 +41,8 @@ def table_axes(R: np.ndarray) -> np.ndarray:
 
 
 def facts_from_truth(truth: Sequence, R: np.ndarray, t: np.ndarray) -> List[ObjFact]:
-    """ObjFacts from SimWorld ground truth (ObjectTruth-like: category, colour, size, label, position, box, visible_pixels)."""
+    """ObjFacts from SimWorld ground truth (ObjectTruth-like: category, colour, size, label, position, box,
+    visible_pixels)."""
     axes = table_axes(np.asarray(R, float))
     out = []
     for i, o in enumerate(truth):

@@ -1,4 +1,5 @@
-"""Chooses true, unique meanings for each target of a scene and words them: self-referential and relational expressions."""
+"""Chooses true, unique meanings for each target of a scene and words them: self-referential and relational
+expressions."""
 from __future__ import annotations
 
 import itertools
@@ -60,7 +61,8 @@ def self_meanings(t: ObjFact, objs: Sequence[ObjFact], cfg: GenCfg) -> List[Mean
     return [m for m in (Meaning(d) for d in true_descs(t, objs)) if is_unique(m, t.index, objs, cfg.relations)]
 
 
-def relational_meanings(t: ObjFact, objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.Generator) -> Dict[str, List[Meaning]]:
+def relational_meanings(t: ObjFact, objs: Sequence[ObjFact], cfg: GenCfg,
+                        rng: np.random.Generator) -> Dict[str, List[Meaning]]:
     """Unique relational meanings for target `t`, grouped by relation."""
     rc, mp = cfg.relations, cfg.target_min_pixels
     tdescs = [d for d in true_descs(t, objs) if _n_attrs(d) <= 1]
@@ -90,8 +92,8 @@ def expressions_for_scene(objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.G
         seen = set()
         selfs = self_meanings(t, objs, cfg)
         if selfs:
-            w = np.array([(cfg.colour_weight if m.target.colour else 1.0) * (1.0 if is_specific(m.target) else cfg.generic_weight)
-                          for m in selfs])
+            w = np.array([(cfg.colour_weight if m.target.colour else 1.0)
+                          * (1.0 if is_specific(m.target) else cfg.generic_weight) for m in selfs])
             order = rng.choice(len(selfs), size=len(selfs), replace=False, p=w / w.sum())
             for m in _cycle([selfs[i] for i in order], cfg.self_per_object):
                 _add(out, seen, t, m, rng, objs, kin)
@@ -100,8 +102,8 @@ def expressions_for_scene(objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.G
         rng.shuffle(names)
         for name in _cycle(names, cfg.relational_per_object):
             opts = rels[name]
-            w = np.array([(2.0 if _n_attrs(m.target) == 0 else 1.0) * (1.0 if is_specific(m.target) else cfg.generic_weight)
-                          for m in opts])
+            w = np.array([(2.0 if _n_attrs(m.target) == 0 else 1.0)
+                          * (1.0 if is_specific(m.target) else cfg.generic_weight) for m in opts])
             _add(out, seen, t, opts[rng.choice(len(opts), p=w / w.sum())], rng, objs, kin)
     return out
 
@@ -131,17 +133,20 @@ def ambiguous_for_scene(objs: Sequence[ObjFact], cfg: GenCfg, rng: np.random.Gen
     for t in objs:
         for d in true_descs(t, objs):
             fit = candidates(d, objs)
-            if d.size is None and d not in found and len(fit) >= 2 and all(o.index in ok and o.pixels >= mp for o in fit):
+            if d.size is None and d not in found and len(fit) >= 2 \
+                    and all(o.index in ok and o.pixels >= mp for o in fit):
                 found[d] = tuple(o.index for o in fit)
     descs = list(found)
     if not descs:
         return []
-    w = np.array([(cfg.colour_weight if d.colour else 1.0) * (1.0 if is_specific(d) else cfg.generic_weight) for d in descs])
+    w = np.array([(cfg.colour_weight if d.colour else 1.0) * (1.0 if is_specific(d) else cfg.generic_weight)
+                  for d in descs])
     picks = rng.choice(len(descs), size=min(per_scene, len(descs)), replace=False, p=w / w.sum())
     out: List[Expression] = []
     for i in picks:
         d, fit = descs[i], found[descs[i]]
         target = int(fit[rng.integers(len(fit))])
-        text, tid = render(Meaning(d), rng, len(fit), sum(o.category == objs[target].category for o in objs), unique=False)
+        text, tid = render(Meaning(d), rng, len(fit), sum(o.category == objs[target].category for o in objs),
+                           unique=False)
         out.append(Expression(target, text, "ambiguous", tid, Meaning(d), fit))
     return out

@@ -14,7 +14,8 @@ from .uniqueness import Meaning
 
 _COLOURS = {w: c for c, ws in COLOUR_WORDS.items() for w in ws}
 _SIZES = {w: s for table in (SIZE_WORDS, COMPARATIVE, SUPERLATIVE) for s, ws in table.items() for w in ws}
-_FILL = {"the", "a", "this", "that", "one", "on", "table", "over", "there", "here", "coloured", "colored", "in", "colour",
+_FILL = {"the", "a", "this", "that", "one", "on", "table", "over", "there", "here", "coloured", "colored", "in",
+         "colour",
          "color", "is", "whose", "which", "painted", "brand", "branded", "labelled", "labeled", "with", "label", "of",
          "printed", "it", "written", "word", "logo", "text", "says", "reads", "reading", "marked", "branding"}
 

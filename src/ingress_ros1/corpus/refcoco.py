@@ -72,7 +72,8 @@ def convert(refs_path: str, instances_path: str, images_dir: str, out_dir: str) 
             skipped["image file missing"] += 1
             continue
         anns = sorted(anns_of[image_id], key=lambda a: a["id"])
-        boxes = [[float(x), float(y), float(x) + float(w), float(y) + float(h)] for x, y, w, h in (a["bbox"] for a in anns)]
+        boxes = [[float(x), float(y), float(x) + float(w), float(y) + float(h)]
+                 for x, y, w, h in (a["bbox"] for a in anns)]
         keep = [i for i, b in enumerate(boxes) if b[2] > b[0] and b[3] > b[1]]
         index = {anns[i]["id"]: k for k, i in enumerate(keep)}
         if ann_id not in index:
@@ -86,7 +87,8 @@ def convert(refs_path: str, instances_path: str, images_dir: str, out_dir: str) 
             records.append(manifest.Record(f"refcoco_{ref.get('ref_id', ann_id)}_{k}", rel, None, None,
                                            [boxes[i] for i in keep], index[ann_id], str(sent).strip(), split, None))
     if not records:
-        raise InputError(f"no usable RefCOCO expressions ({', '.join(f'{k}: {v}' for k, v in skipped.items()) or 'no refs'})")
+        raise InputError("no usable RefCOCO expressions "
+                         f"({', '.join(f'{k}: {v}' for k, v in skipped.items()) or 'no refs'})")
     manifest.write(str(out / "manifest.jsonl"), records)
     info = {"source": "refcoco", "refs": os.path.abspath(refs_path), "instances": os.path.abspath(instances_path),
             "images_dir": os.path.abspath(images_dir), "images": len(used_images), "expressions": len(records),

@@ -11,16 +11,18 @@ Truth = Optional[bool]
 BINARY = ("left_of", "right_of", "in_front_of", "behind", "near")
 TERNARY = ("between",)
 RELATIVE_SUPERLATIVE = ("closest_to", "farthest_from")
-SET_SUPERLATIVE = ("leftmost", "rightmost", "frontmost", "backmost", "middle", "second_left", "second_right", "third_left",
-                   "third_right", "fourth_left", "fourth_right")
+SET_SUPERLATIVE = ("leftmost", "rightmost", "frontmost", "backmost", "middle", "second_left", "second_right",
+                   "third_left", "third_right", "fourth_left", "fourth_right")
 
 
 
 def _directional(along: float, across: float, pixels: Optional[float], cfg: RelCfg) -> Truth:
-    """`along` = offset in the asked direction, `across` = offset on the other axis; pixels = image offset if lateral."""
+    """`along` = offset in the asked direction, `across` = offset on the other axis; pixels = image offset if
+    lateral."""
     if along <= cfg.axis_margin_m / 2 or abs(across) >= 2 * along or (pixels is not None and pixels <= 0):
         return False
-    if along >= cfg.axis_margin_m and along >= cfg.dominance * abs(across) and (pixels is None or pixels >= cfg.axis_pixels):
+    if along >= cfg.axis_margin_m and along >= cfg.dominance * abs(across) \
+            and (pixels is None or pixels >= cfg.axis_pixels):
         return True
     return None
 

@@ -13,7 +13,8 @@ from .facts import ObjFact, facts_from_spec
 
 
 def split_of(index: int, seed: int, cycle: Dict[str, int]) -> str:
-    """Scene `index`'s split: position (index + seed) in the repeating cycle train*14, val*2, testA*2, testB*2 (config)."""
+    """Scene `index`'s split: position (index + seed) in the repeating cycle train*14, val*2, testA*2, testB*2
+    (config)."""
     order = [name for name, n in cycle.items() for _ in range(int(n))]
     return order[(index + seed) % len(order)]
 

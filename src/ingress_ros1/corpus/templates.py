@@ -10,9 +10,9 @@ from .uniqueness import Meaning
 
 NUMBERS = {2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight"}
 LABEL_POST = ("labelled {L}", "labeled {L}", "with the {L} label", "that says {L}", "with {L} written on it",
-              "with {L} printed on it", "of the {L} brand", "branded {L}", "with the word {L} on it", "with the {L} logo",
-              "with the text {L}", "reading {L}", "marked {L}", "with {L} on the label", "that reads {L}",
-              "with the {L} branding")
+              "with {L} printed on it", "of the {L} brand", "branded {L}", "with the word {L} on it",
+              "with the {L} logo", "with the text {L}", "reading {L}", "marked {L}", "with {L} on the label",
+              "that reads {L}", "with the {L} branding")
 FINITE = ("sits", "stands", "rests", "is placed", "is located", "is positioned", "is set")
 UNPAINTED = ("apple", "orange", "banana", "fruit", "teddy bear")  # nobody paints fruit or a teddy
 PARTICIPLES = ("sitting", "standing", "placed", "located", "resting", "positioned", "set", "kept")
@@ -86,7 +86,8 @@ SELF: List[Tuple[str, Callable[[Phrase], bool], Callable[[Phrase], str]]] = [
     ("self:in_colour", lambda p: bool(p.colour), lambda p: " ".join(
         ["the"] + p.adjs(colour=False) + [p.noun] + p.post() + ["in", p.colour])),
     ("self:of_colour", lambda p: bool(p.colour) and not p.label, lambda p: " ".join(
-        ["the"] + p.adjs(colour=False) + [p.noun, "that is", p.colour, "in colour" if len(p.noun) % 2 else "in color"])),
+        ["the"] + p.adjs(colour=False) + [p.noun, "that is", p.colour,
+                                          "in colour" if len(p.noun) % 2 else "in color"])),
     ("self:label_post", lambda p: bool(p.label), lambda p: " ".join(
         ["the"] + [w for w in (p.size, p.shape, p.colour) if w] + [p.noun, p.label_post])),
     ("self:label_pre", lambda p: bool(p.label), lambda p: " ".join(
@@ -96,21 +97,27 @@ SELF: List[Tuple[str, Callable[[Phrase], bool], Callable[[Phrase], str]]] = [
 # ---- relational templates: {t} = target NP, {l}/{l2} = landmark NPs, {n} = target words without "the" ----------------
 _REL: Dict[str, Tuple[str, ...]] = {
     "left_of": ("{t} to the left of {l}", "{t} left of {l}", "{t} on the left of {l}", "{t} that is to the left of {l}",
-                "{t} {v} to the left of {l}", "{t} on the left hand side of {l}", "{t} on {ls} left", "{t} that {f} to the left of {l}", "{t} on the left side of {l}"),
-    "right_of": ("{t} to the right of {l}", "{t} right of {l}", "{t} on the right of {l}", "{t} that is to the right of {l}",
-                 "{t} {v} to the right of {l}", "{t} on the right hand side of {l}", "{t} on {ls} right", "{t} that {f} to the right of {l}", "{t} on the right side of {l}"),
+                "{t} {v} to the left of {l}", "{t} on the left hand side of {l}", "{t} on {ls} left",
+                "{t} that {f} to the left of {l}", "{t} on the left side of {l}"),
+    "right_of": ("{t} to the right of {l}", "{t} right of {l}", "{t} on the right of {l}",
+                 "{t} that is to the right of {l}",
+                 "{t} {v} to the right of {l}", "{t} on the right hand side of {l}", "{t} on {ls} right",
+                 "{t} that {f} to the right of {l}", "{t} on the right side of {l}"),
     "in_front_of": ("{t} in front of {l}", "{t} that is in front of {l}", "{t} {v} in front of {l}",
                     "{t} closer to the camera than {l}", "{t} nearer to the viewer than {l}",
                     "{t} between the camera and {l}", "{t} on the near side of {l}", "{t} that {f} in front of {l}"),
     "behind": ("{t} behind {l}", "{t} that is behind {l}", "{t} in back of {l}", "{t} {v} behind {l}", "{t} beyond {l}",
                "{t} further back than {l}", "{t} farther from the camera than {l}",
                "{t} on the far side of {l}", "{t} further away than {l}", "{t} that {f} behind {l}"),
-    "near": ("{t} next to {l}", "{t} beside {l}", "{t} near {l}", "{t} by {l}", "{t} close to {l}", "{t} that is next to {l}",
+    "near": ("{t} next to {l}", "{t} beside {l}", "{t} near {l}", "{t} by {l}", "{t} close to {l}",
+             "{t} that is next to {l}",
              "{t} {v} next to {l}", "{t} adjacent to {l}", "{t} alongside {l}", "{t} {v} beside {l}",
-             "{t} neighbouring {l}", "{t} close by {l}", "{t} in the vicinity of {l}", "{t} near to {l}", "{t} that {f} next to {l}"),
+             "{t} neighbouring {l}", "{t} close by {l}", "{t} in the vicinity of {l}", "{t} near to {l}",
+             "{t} that {f} next to {l}"),
     "between": ("{t} between {l} and {l2}", "{t} in between {l} and {l2}", "{t} that is between {l} and {l2}",
                 "{t} {v} between {l} and {l2}", "{t} in the gap between {l} and {l2}",
-                "{t} flanked by {l} and {l2}", "{t} in the space between {l} and {l2}", "{t} sandwiched between {l} and {l2}", "{t} with {l} on one side and {l2} on the other"),
+                "{t} flanked by {l} and {l2}", "{t} in the space between {l} and {l2}",
+                "{t} sandwiched between {l} and {l2}", "{t} with {l} on one side and {l2} on the other"),
     "closest_to": ("{t} closest to {l}", "{t} nearest to {l}", "{t} nearest {l}", "{t} that is closest to {l}",
                    "{t} which is nearest to {l}",
                    "{t} at the smallest distance from {l}",
@@ -122,8 +129,8 @@ _REL: Dict[str, Tuple[str, ...]] = {
                  "the {n} on the left side of the table",
                  "the first {n} from the left", "the {n} on the extreme left", "the {n} at the left end",
                  "the {n} closest to the left edge of the table", "the {n} all the way on the left"),
-    "rightmost": ("the rightmost {n}", "the {n} on the far right", "the {n} furthest to the right", "the {n} farthest right",
-                  "the {n} on the right side of the table",
+    "rightmost": ("the rightmost {n}", "the {n} on the far right", "the {n} furthest to the right",
+                  "the {n} farthest right", "the {n} on the right side of the table",
                   "the first {n} from the right", "the {n} on the extreme right", "the {n} at the right end",
                   "the {n} closest to the right edge of the table", "the {n} all the way on the right"),
     "frontmost": ("the closest {n}", "the nearest {n}", "the frontmost {n}", "the {n} closest to the camera",
@@ -134,7 +141,8 @@ _REL: Dict[str, Tuple[str, ...]] = {
                  "the {n} furthest away", "the rearmost {n}", "the {n} at the far end of the table",
                  "the {n} at the very back", "the most distant {n}", "the {n} in the rear",
                  "the {n} at the back of the table", "the {n} furthest back", "the {n} in the background"),
-    "middle": ("the middle {n}", "the {n} in the middle", "the {n} in the center", "the {n} in the centre", "the central {n}",
+    "middle": ("the middle {n}", "the {n} in the middle", "the {n} in the center", "the {n} in the centre",
+               "the central {n}",
                "the {n} {v} in the middle", "the {n} in the very middle", "the {n} at the centre of the group"),
     "second_left": ("the second {n} from the left", "the {n} second from the left", "the second {n} from left",
                     "counting from the left, the second {n}",
@@ -142,12 +150,15 @@ _REL: Dict[str, Tuple[str, ...]] = {
     "second_right": ("the second {n} from the right", "the {n} second from the right", "the second {n} from right",
                      "counting from the right, the second {n}",
                      "the {n} that is second from the right"),
-    "third_left": ("the third {n} from the left", "the {n} third from the left", "counting from the left, the third {n}"),
-    "third_right": ("the third {n} from the right", "the {n} third from the right", "counting from the right, the third {n}"),
+    "third_left": ("the third {n} from the left", "the {n} third from the left",
+                   "counting from the left, the third {n}"),
+    "third_right": ("the third {n} from the right", "the {n} third from the right",
+                    "counting from the right, the third {n}"),
     "fourth_left": ("the fourth {n} from the left", "the {n} fourth from the left"),
     "fourth_right": ("the fourth {n} from the right", "the {n} fourth from the right"),
 }
-# Extra wordings that only fit when the target's kind has exactly two members, or k >= 2 members ({k} = number, {ns} = plural).
+# Extra wordings that only fit when the target's kind has exactly two members, or k >= 2 members
+# ({k} = number, {ns} = plural).
 _PAIR: Dict[str, Tuple[str, ...]] = {
     "leftmost": ("the left {n}", "the {n} on the left", "the left one of the two {ns}"),
     "rightmost": ("the right {n}", "the {n} on the right", "the right one of the two {ns}"),
@@ -155,10 +166,13 @@ _PAIR: Dict[str, Tuple[str, ...]] = {
     "backmost": ("the back {n}", "the farther of the two {ns}", "the {n} in the back"),
 }
 _COUNTED: Dict[str, Tuple[str, ...]] = {
-    "leftmost": ("the leftmost of the {k} {ns}", "the leftmost among the {k} {ns}", "of all the {ns}, the one on the left"),
-    "rightmost": ("the rightmost of the {k} {ns}", "the rightmost among the {k} {ns}", "of all the {ns}, the one on the right"),
+    "leftmost": ("the leftmost of the {k} {ns}", "the leftmost among the {k} {ns}",
+                 "of all the {ns}, the one on the left"),
+    "rightmost": ("the rightmost of the {k} {ns}", "the rightmost among the {k} {ns}",
+                  "of all the {ns}, the one on the right"),
     "frontmost": ("the closest of the {k} {ns}",), "backmost": ("the farthest of the {k} {ns}",),
-    "middle": ("the middle one of the {k} {ns}", "the {n} between the other {ns}"), "second_left": ("the second of the {k} {ns} from the left",),
+    "middle": ("the middle one of the {k} {ns}", "the {n} between the other {ns}"),
+    "second_left": ("the second of the {k} {ns} from the left",),
     "second_right": ("the second of the {k} {ns} from the right",),
 }
 
@@ -177,7 +191,8 @@ def relational_choices(relation: str, pool: int) -> List[Tuple[str, str]]:
     return out
 
 
-def render(meaning: Meaning, rng: np.random.Generator, pool: int = 1, kin: int = 0, unique: bool = True) -> Tuple[str, str]:
+def render(meaning: Meaning, rng: np.random.Generator, pool: int = 1, kin: int = 0,
+           unique: bool = True) -> Tuple[str, str]:
     """(expression, template id); `pool` = objects fitting the target's description, `kin` = objects of its category;
     unique=False (an expression that fits several objects) leaves out wordings that claim one ("the only cup")."""
     p = Phrase(meaning.target, rng, kin)
@@ -187,8 +202,8 @@ def render(meaning: Meaning, rng: np.random.Generator, pool: int = 1, kin: int =
         return _tidy(f(p)), tid
     tid, pattern = _pick_pair(rng, relational_choices(meaning.relation, pool))
     lms = [Phrase(d, rng).np() for d in meaning.landmarks] + ["", ""]
-    text = pattern.format(t=p.np(), n=p.n(), l=lms[0], l2=lms[1], k=NUMBERS.get(pool, ""), ns=_plural_phrase(p), v=p.verb,
-                          f=p.finite, ls=lms[0] + "'s")
+    text = pattern.format(t=p.np(), n=p.n(), l=lms[0], l2=lms[1], k=NUMBERS.get(pool, ""), ns=_plural_phrase(p),
+                          v=p.verb, f=p.finite, ls=lms[0] + "'s")
     return _tidy(text), tid
 
 

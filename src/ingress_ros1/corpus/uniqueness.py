@@ -1,4 +1,5 @@
-"""Checks that an expression's meaning picks out exactly its target in a scene's ground truth, with no borderline case."""
+"""Checks that an expression's meaning picks out exactly its target in a scene's ground truth, with no borderline
+case."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -11,7 +12,8 @@ from .facts import ObjFact
 
 @dataclass(frozen=True)
 class Meaning:
-    """What an expression says: the target's description, and optionally a relation to landmarks (or to its own kind)."""
+    """What an expression says: the target's description, and optionally a relation to landmarks (or to its own
+    kind)."""
     target: Desc
     relation: Optional[str] = None  # None (self-referential), or a name from relations.BINARY/TERNARY/*SUPERLATIVE
     landmarks: Tuple[Desc, ...] = ()

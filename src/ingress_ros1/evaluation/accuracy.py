@@ -63,7 +63,8 @@ def summarise(items: List[Dict], times: List[float], meta: Dict) -> Dict:
     acc = {f"{s}/{k}": {"accuracy": c / n, "correct": c, "count": n} for (s, k), (c, n) in sorted(table.items())}
     t = np.array(times) * 1000 if times else np.zeros(1)
     refused = sum(1 for it in items if it.get("refused"))
-    return {**meta, "accuracy": acc, "refused": refused, "time_ms": {"mean": float(t.mean()), "p50": float(np.percentile(t, 50)),
+    return {**meta, "accuracy": acc, "refused": refused,
+            "time_ms": {"mean": float(t.mean()), "p50": float(np.percentile(t, 50)),
                                                  "p95": float(np.percentile(t, 95))}, "items": items}
 
 

@@ -98,7 +98,8 @@ def figures(items: List[Dict], cal: Calibration, tau: float) -> Dict:
     a = [x for x in d if x["ambiguous"]]
     share = lambda xs, f: float(np.mean([f(x) for x in xs])) if xs else float("nan")
     return {"ece": ece([x["conf"] for x in u], [x["right"] for x in u]),
-            "asked": share(u, lambda x: x["conf"] < tau), "right_without_asking": share(u, lambda x: x["conf"] >= tau and x["right"]),
+            "asked": share(u, lambda x: x["conf"] < tau),
+            "right_without_asking": share(u, lambda x: x["conf"] >= tau and x["right"]),
             "wrong_without_asking": share(u, lambda x: x["conf"] >= tau and not x["right"]),
             "ambiguous_asked": share(a, lambda x: x["conf"] < tau)}
 

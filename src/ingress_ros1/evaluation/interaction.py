@@ -58,7 +58,8 @@ class Scene:
                                                       "visible_pixels")}) for o in objs]
         self.facts = facts_from_truth(truth, R, t)
         self.obj_of = {o["box_index"]: i for i, o in enumerate(objs) if o.get("box_index") is not None}
-        self.by_box = [objs[self.obj_of[i]] for i in range(len(recs[0].boxes))] if len(self.obj_of) == len(recs[0].boxes) else None
+        n = len(recs[0].boxes)
+        self.by_box = [objs[self.obj_of[i]] for i in range(n)] if len(self.obj_of) == n else None
         self.recs = recs
 
 
@@ -180,7 +181,8 @@ def summary(items: List[Dict], users: Dict[str, List[Dict]]) -> Dict:
     for k, ds in users.items():
         solved = [d for d in ds if d["solved"]]
         s[f"user_{k}"] = {"asked": _share(ds, lambda d: d["asked"]), "solved": _share(ds, lambda d: d["solved"]),
-                          "mean_questions": float(np.mean([d["questions"] for d in solved])) if solved else float("nan"),
+                          "mean_questions": float(np.mean([d["questions"] for d in solved])) if solved
+                          else float("nan"),
                           "mean_questions_all": float(np.mean([d["questions"] for d in ds])) if ds else float("nan")}
     return s
 

@@ -45,8 +45,8 @@ def section(r: Dict, command: str, figure: str = "figures/risk_coverage.png") ->
     cal, pap = r["calibrated"], r["paper"]
     share = str(r["correction_share"])
     L = [BEGIN, "## Interaction", "",
-         f"Benchmark set `{r['dataset']}`, test splits, given boxes: {r['unambiguous_items']} unambiguous expressions and "
-         f"{r['ambiguous_items']} ambiguous ones (kind `ambiguous`: they fit several objects; the user means the "
+         f"Benchmark set `{r['dataset']}`, test splits, given boxes: {r['unambiguous_items']} unambiguous expressions "
+         f"and {r['ambiguous_items']} ambiguous ones (kind `ambiguous`: they fit several objects; the user means the "
          f"manifest's target). Calibrated rule: ask when the referred object's calibrated probability is below "
          f"{r['ask_below']:.3f} (`decision.ask_below`, chosen on val), offer the conformal candidate set, ask with the "
          "description the listener brings back to the asked object. Paper's rule: ask when the relational stage's top "

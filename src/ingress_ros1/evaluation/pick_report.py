@@ -30,7 +30,8 @@ def commit() -> str:
 
 
 def _range(run: Dict) -> str:
-    """'seeds 0-199', or 'seeds 0-199, 120 of 200 run' where some of the range's scenes are missing (a run cut short)."""
+    """'seeds 0-199', or 'seeds 0-199, 120 of 200 run' where some of the range's scenes are missing (a run cut
+    short)."""
     f, rows = run["figures"], run["rows"]
     seeds = [r["seed"] for r in rows if "seed" in r]
     if not seeds:
@@ -137,7 +138,8 @@ def section(runs: List[Dict]) -> str:
               "| grasp | " + " | ".join(heads) + " |", "|---|" + "---|" * len(runs)]
         L += [f"| {k} | " + " | ".join(_cell(f["per_grasp"][k]) if k in f.get("per_grasp", {}) else "-" for f in figs)
               + " |" for k in kinds]
-    fails = sorted(set().union(*(f["failures"] for f in figs)), key=lambda k: -sum(f["failures"].get(k, 0) for f in figs))
+    fails = sorted(set().union(*(f["failures"] for f in figs)),
+                   key=lambda k: -sum(f["failures"].get(k, 0) for f in figs))
     L += ["", "| failure | " + " | ".join(heads) + " |", "|---|" + "---|" * len(runs)]
     L += [f"| {k} | " + " | ".join(str(f["failures"].get(k, 0)) for f in figs) + " |" for k in fails] \
         or ["| (none) | " + " | ".join("0" for _ in runs) + " |"]

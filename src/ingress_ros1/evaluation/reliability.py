@@ -189,7 +189,8 @@ _MUTATIONS: Dict[str, Any] = {
     "expression_random_words_2": _random_words,
     "method_unknown": _set(method="magic"),
     "image_tiny": _set(rgb=np.zeros((4, 4, 3), np.uint8), depth=None, camera=None, boxes=None),
-    "image_gray": _set(rgb=lambda r, c: c.rgb[:, :, 0].copy(), depth=None, camera=None, expect=EITHER),  # mono8 over ROS
+    # mono8 over ROS
+    "image_gray": _set(rgb=lambda r, c: c.rgb[:, :, 0].copy(), depth=None, camera=None, expect=EITHER),
 }
 # ROS-only: mutations of the messages themselves -> the outcome they must have
 _ROS_ONLY = {"ros_image_truncated": REFUSED, "ros_image_encoding": REFUSED, "ros_depth_encoding": REFUSED,

@@ -18,7 +18,8 @@ def machine() -> str:
     except OSError:
         pass
     load = ", ".join(f"{v:.1f}" for v in os.getloadavg())
-    return f"{os.cpu_count()} cores, {cpu}, Python {platform.python_version()}, no GPU; load average when written {load}"
+    return (f"{os.cpu_count()} cores, {cpu}, Python {platform.python_version()}, no GPU; load average when written "
+            f"{load}")
 
 
 def plots(acc: Dict[str, Dict], dis: Dict, lat: Dict, fig_dir: Path) -> None:
@@ -87,15 +88,18 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     for split in ("testA", "testB"):
         a = 100 * full["accuracy"][f"{split}/all"]["accuracy"]
         row(f"full model on {split} (given boxes)", ">= 95 %", f"{a:.1f} %", a >= 95)
-    row("full model ahead of s-ingress on relational expressions", ">= 20 points", f"{rel_gap:+.1f} points", rel_gap >= 20)
+    row("full model ahead of s-ingress on relational expressions", ">= 20 points", f"{rel_gap:+.1f} points",
+        rel_gap >= 20)
     if auto:
         gap = 100 * (full["accuracy"]["all/all"]["accuracy"] - auto["accuracy"]["all/all"]["accuracy"])
         row("auto proposals within 3 points of given boxes", "<= 3 points", f"{gap:.1f} points lower", gap <= 3)
     mq = dis["ingress"]["mean_questions"]
     row("mean questions with the full model", "<= 1.16", f"{mq:.2f}", mq <= 1.16)
-    row("fewer questions than the pointing baseline", "clearly fewer", f"{mq:.2f} vs {dis['baseline']['mean_questions']:.2f}",
+    row("fewer questions than the pointing baseline", "clearly fewer",
+        f"{mq:.2f} vs {dis['baseline']['mean_questions']:.2f}",
         mq < 0.8 * dis["baseline"]["mean_questions"])
-    row("disambiguation trials solved", "100 %", f"{100 * dis['ingress']['solved_share']:.1f} %", dis["ingress"]["solved_share"] >= 1)
+    row("disambiguation trials solved", "100 %", f"{100 * dis['ingress']['solved_share']:.1f} %",
+        dis["ingress"]["solved_share"] >= 1)
     p20 = lat["offline"].get("20", {}).get("ingress", {}).get("p50")
     if p20 is not None:
         row("offline p50 at 20 objects", "<= 20 ms", f"{p20:.1f} ms", p20 <= 20)
@@ -104,22 +108,23 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
         if frame_add is not None:
             row("ROS round trip adds (latest camera frame, as the stack calls it)", "<= 5 ms", f"{frame_add:+.1f} ms",
                 frame_add <= 5)
-        row("ROS round trip adds (image and depth in the request)", "<= 5 ms", f"{request_add:+.1f} ms", request_add <= 5)
+        row("ROS round trip adds (image and depth in the request)", "<= 5 ms", f"{request_add:+.1f} ms",
+            request_add <= 5)
     L += ["", "### Disambiguation (simulated user)", "",
-          f"{dis['trials']} trials on scenes with 2-7 look-alikes (mean {dis['mean_lookalikes']:.1f}); the command names "
-          f"only the category. Corrections in {100 * dis['correction_share']:.0f} % of the user's 'no' answers.", "",
-          "| method | mean questions | solved |", "|---|---|---|",
-          f"| INGRESS (object-specific questions) | {mq:.2f} (all trials: {dis['ingress']['mean_questions_all']:.2f}) | "
-          f"{100 * dis['ingress']['solved_share']:.1f} % |",
+          f"{dis['trials']} trials on scenes with 2-7 look-alikes (mean {dis['mean_lookalikes']:.1f}); the command "
+          f"names only the category. Corrections in {100 * dis['correction_share']:.0f} % of the user's 'no' answers.",
+          "", "| method | mean questions | solved |", "|---|---|---|",
+          f"| INGRESS (object-specific questions) | {mq:.2f} (all trials: {dis['ingress']['mean_questions_all']:.2f}) "
+          f"| {100 * dis['ingress']['solved_share']:.1f} % |",
           f"| baseline: \"do you mean this object?\" | {dis['baseline']['mean_questions']:.2f} | 100 % |", "",
           "![questions](figures/questions.png)", ""]
     for ex in dis["examples"][:3]:
         L.append(f"- pick up {ex['command']}: " + " / ".join(ex["transcript"]))
     L += ["", "### Latency", ""] + latency_table(lat)
     L += ["", "ROS adds = the service round trip minus the pipeline's own time inside the node for the same calls "
-          "(serialisation, transport, message conversion; one run, one process each). Camera frame: the request carries "
-          "only the expression and boxes, and the node grounds its latest frame from the Kinect topics, as the dialogue "
-          "manager calls it; image in request: the 3.6 MB of colour and depth travel in the request.", "",
+          "(serialisation, transport, message conversion; one run, one process each). Camera frame: the request "
+          "carries only the expression and boxes, and the node grounds its latest frame from the Kinect topics, as the "
+          "dialogue manager calls it; image in request: the 3.6 MB of colour and depth travel in the request.", "",
           "Cost split of the two-stage pipeline (mean ms per query; - = the stage did not run for that query):", ""]
     L += cost_split_table(lat["offline"])
     L += ["", "![latency](figures/latency.png)", "", "### Commands", ""]

@@ -91,7 +91,8 @@ def pair_features(boxes: np.ndarray, geom: np.ndarray, refs: Sequence[int], ctxs
                        (gap < 0.07).astype(np.float32)], 1)
     offsets = np.stack([dx, dy, near[cc] - near[r], np.log(w[cc] / w[r]), np.log(h[cc] / h[r]), d_img, gapx, gapy,
                         ((gapx == 0) & (gapy == 0)).astype(np.float32)], 1)
-    pair = np.concatenate([geom[cc], offsets, metric, _onehots(closer, 3), _onehots(farther, 3), bt], 1) * has_c[:, None]
+    pair = np.concatenate([geom[cc], offsets, metric, _onehots(closer, 3), _onehots(farther, 3), bt], 1) \
+        * has_c[:, None]
     n = np.maximum(in_set.sum(1), 1)
     left = ((lat[S][None, :] < lat[r][:, None]) & in_set).sum(1)
     right = ((lat[S][None, :] > lat[r][:, None]) & in_set).sum(1)

@@ -27,7 +27,8 @@ class ImageRegions:
     first: int
     truth: Optional[List[Dict]] = None  # per box: category, colour, size, label (when objects.json exists)
     records: List[manifest.Record] = field(default_factory=list)
-    notes: Dict[str, Dict] = field(default_factory=dict)  # per record id: the corpus's expressions.json row (relation, pool)
+    # per record id: the corpus's expressions.json row (relation, pool)
+    notes: Dict[str, Dict] = field(default_factory=dict)
 
 
 def oracle_set(im: ImageRegions, rec: manifest.Record) -> List[int]:
@@ -112,8 +113,10 @@ def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, 
         whole.append(RF.whole_image(rgb))
         whole_geom.append(RF.geometry(np.array([[0, 0, im.width, im.height]]), im.width, im.height))
         sizes.append((im.width, im.height))
-    rs = RegionSet(images, np.concatenate(crops), np.concatenate(geom), np.concatenate(whole), np.concatenate(whole_geom))
+    rs = RegionSet(images, np.concatenate(crops), np.concatenate(geom), np.concatenate(whole),
+                   np.concatenate(whole_geom))
     if cache:
         cache_path.parent.mkdir(exist_ok=True)
-        np.savez(cache_path, crops=rs.crops, geom=rs.geom, whole=rs.whole, whole_geom=rs.whole_geom, sizes=np.array(sizes))
+        np.savez(cache_path, crops=rs.crops, geom=rs.geom, whole=rs.whole, whole_geom=rs.whole_geom,
+                 sizes=np.array(sizes))
     return rs

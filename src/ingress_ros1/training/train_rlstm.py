@@ -80,8 +80,8 @@ def build_bags(rs: RegionSet, feats: torch.Tensor, whole: torch.Tensor, items, c
                 prior_cache[key] = prior(torch.cat([feats[im.first:im.first + n], whole[ii:ii + 1]]), rec.expression,
                                          torch.arange(n + 1) == n)
             pri.append(prior_cache[key][np.where(ctx_idx < 0, n, ctx_idx)])
-    return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of), np.array(ref_of),
-                torch.cat(pri) if pri else None)
+    return Bags(torch.cat(f_ref), torch.cat(f_ctx), torch.from_numpy(np.concatenate(sp)), np.array(item_of),
+                np.array(ref_of), torch.cat(pri) if pri else None)
 
 
 def mil_loss(nll: torch.Tensor, bags: Bags, n_items: int, margin: float, neg_weight: float) -> torch.Tensor:
@@ -91,7 +91,8 @@ def mil_loss(nll: torch.Tensor, bags: Bags, n_items: int, margin: float, neg_wei
         sel = bags.item == j
         l, ref = nll[torch.from_numpy(sel)], bags.referent[sel]
         pos = l[torch.from_numpy(ref == 0)].min()
-        negs = torch.stack([l[torch.from_numpy(ref == k)].min() for k in np.unique(ref[ref > 0])]) if (ref > 0).any() else None
+        negs = torch.stack([l[torch.from_numpy(ref == k)].min() for k in np.unique(ref[ref > 0])]) \
+            if (ref > 0).any() else None
         losses.append(pos + (neg_weight * torch.relu(margin + pos - negs).mean() if negs is not None else 0.0))
     return torch.stack(losses).mean()
 
@@ -173,15 +174,16 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
         use = slstm if model.landmark_prior > 0 else None
         tl = _epoch(model, train_rs, feats, whole, items, cfg, rng, opt, progress, f"R-LSTM epoch {ep + 1}/{n_epochs}",
                     weights, use, train_cache)
-        vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress, "validation",
-                    None, use, val_cache) \
+        vl = _epoch(model, val_rs, vfeats, vwhole, val_items, cfg, np.random.default_rng(0), None, progress,
+                    "validation", None, use, val_cache) \
             if val_items else float("nan")
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
         print(f"R-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
     extra = {"arch": {"feat_dim": slstm.encoder.feat_dim, "cond_dim": cfg["cond_dim"], "hidden": cfg["hidden"],
                       "spatial_hidden": cfg["spatial_hidden"], "landmark_prior": float(model.landmark_prior),
-                      "landmark_markers": list(model.landmark_markers), "landmark_max_loss": float(model.landmark_max_loss),
+                      "landmark_markers": list(model.landmark_markers),
+                      "landmark_max_loss": float(model.landmark_max_loss),
                       "landmark_none_penalty": float(model.landmark_none_penalty),
                       "cond_skip": model.lm.skip is not None},
              "history": history, "train_examples": len(items), "vocab_size": len(vocab), "seed": seed,

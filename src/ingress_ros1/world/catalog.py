@@ -53,7 +53,8 @@ def _cup(s: float) -> M.Mesh:
 def _bowl_profiles(s: float):
     """(outer, inner) (r, z) profiles of a bowl: outer from the foot ring up to the rim, inner from the rim down."""
     r, h = 0.07 * s, 0.05 * s
-    outer = [(r * math.sin(t) if t > 0.3 else r * 0.45, h * (1 - math.cos(t))) for t in [0.0] + [0.3 + i * 0.127 for i in range(10)]]
+    outer = [(r * math.sin(t) if t > 0.3 else r * 0.45,
+              h * (1 - math.cos(t))) for t in [0.0] + [0.3 + i * 0.127 for i in range(10)]]
     outer[0] = (r * 0.45, 0.0)
     inner = [(pr * 0.9, pz + 0.004) for pr, pz in reversed(outer[1:])]
     return outer, inner
@@ -62,7 +63,8 @@ def _bowl_profiles(s: float):
 def _bowl(s: float) -> M.Mesh:
     outer, inner = _bowl_profiles(s)
     r = 0.07 * s
-    return M.revolve(outer + [(outer[-1][0] * 0.95, outer[-1][1])] + inner).merge(M.disc(r * 0.45, 0.0, up=False)).merge(
+    return M.revolve(outer + [(outer[-1][0] * 0.95, outer[-1][1])] + inner).merge(M.disc(r * 0.45, 0.0,
+                                                                                         up=False)).merge(
         M.disc(inner[-1][0], inner[-1][1]))
 
 
@@ -100,7 +102,8 @@ def _plate_collision(s: float) -> List[List[Tuple[float, float]]]:
 
 def _bottle(s: float) -> M.Mesh:
     r, h = 0.03 * s, 0.2 * s
-    prof = [(r * 0.95, 0.0), (r, 0.01), (r, h * 0.62), (r * 0.45, h * 0.82), (r * 0.38, h * 0.95), (r * 0.38, h), (0.001, h)]
+    prof = [(r * 0.95, 0.0), (r, 0.01), (r, h * 0.62), (r * 0.45, h * 0.82), (r * 0.38, h * 0.95), (r * 0.38, h),
+            (0.001, h)]
     return M.revolve(prof).merge(M.disc(r * 0.95, 0.0, up=False))
 
 
@@ -159,16 +162,21 @@ CATEGORIES: Dict[str, Category] = {c.name: c for c in [
              collision=_plate_collision),
     Category("bottle", _bottle, ("green", "blue", "brown", "white", "red"), 0.032, 0.3, True, shape_words=("tall",)),
     Category("can", _can, ("red", "blue", "green", "yellow", "grey", "black"), 0.034, 0.25, True),
-    Category("box", lambda s: M.box(0.08 * s, 0.05 * s, 0.11 * s), ("red", "blue", "yellow", "brown", "white", "green"), 0.05, 0.15, True, shape_words=("square",)),
-    Category("book", lambda s: M.box(0.15 * s, 0.11 * s, 0.025 * s), ("red", "blue", "green", "black", "brown", "purple"), 0.095, 0.3, shape_words=("flat",)),
+    Category("box", lambda s: M.box(0.08 * s, 0.05 * s, 0.11 * s), ("red", "blue", "yellow", "brown", "white", "green"),
+             0.05, 0.15, True, shape_words=("square",)),
+    Category("book", lambda s: M.box(0.15 * s, 0.11 * s, 0.025 * s),
+             ("red", "blue", "green", "black", "brown", "purple"), 0.095, 0.3, shape_words=("flat",)),
     Category("ball", _sphere(0.035), ("red", "blue", "green", "yellow", "orange", "purple", "pink"), 0.036, 0.06,
              shape_words=("round",), banded=True),
     Category("apple", _sphere(0.036, 0.92, 0.006), ("red", "green", "yellow"), 0.037, 0.15, shape_words=("round",)),
     Category("orange", _sphere(0.037, 0.95), ("orange",), 0.038, 0.15, shape_words=("round",)),
     Category("banana", _banana, ("yellow", "green"), 0.1, 0.12),
-    Category("block", lambda s: M.box(0.045 * s, 0.045 * s, 0.045 * s), ("red", "green", "blue", "yellow", "orange", "purple"), 0.032, 0.08, shape_words=("square",)),
-    Category("toy duck", None, ("yellow", "white", "orange", "pink"), 0.05, 0.1, urdf="duck_vhacd.urdf", urdf_scale=0.8, urdf_roll=1.5707963),
-    Category("teddy bear", None, ("brown", "white", "pink", "grey"), 0.055, 0.15, urdf="teddy_vhacd.urdf", urdf_scale=1.4, urdf_roll=0.0),
+    Category("block", lambda s: M.box(0.045 * s, 0.045 * s, 0.045 * s),
+             ("red", "green", "blue", "yellow", "orange", "purple"), 0.032, 0.08, shape_words=("square",)),
+    Category("toy duck", None, ("yellow", "white", "orange", "pink"), 0.05, 0.1, urdf="duck_vhacd.urdf", urdf_scale=0.8,
+             urdf_roll=1.5707963),
+    Category("teddy bear", None, ("brown", "white", "pink", "grey"), 0.055, 0.15, urdf="teddy_vhacd.urdf",
+             urdf_scale=1.4, urdf_roll=0.0),
     Category("marker", _marker, ("red", "blue", "green", "black"), 0.065, 0.02, shape_words=("thin",)),
     Category("jar", _jar, ("white", "red", "green", "yellow", "blue", "brown"), 0.046, 0.25, True),
 ]}

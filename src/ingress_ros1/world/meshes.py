@@ -68,7 +68,8 @@ def box(sx: float, sy: float, sz: float, z0: float = 0.0) -> Mesh:
         ((-hx, hy, z0), (sx, 0, 0), (0, -sy, 0)),
     ]
     for o, u, w in faces:
-        idx = [m.add_vertex((o[0] + u[0] * a + w[0] * b, o[1] + u[1] * a + w[1] * b, o[2] + u[2] * a + w[2] * b), (a, b))
+        idx = [m.add_vertex((o[0] + u[0] * a + w[0] * b, o[1] + u[1] * a + w[1] * b, o[2] + u[2] * a + w[2] * b),
+                            (a, b))
                for a, b in ((0, 0), (1, 0), (1, 1), (0, 1))]
         m.f += [(idx[0], idx[1], idx[2]), (idx[0], idx[2], idx[3])]
     return m
@@ -104,8 +105,10 @@ def disc(radius: float, z: float, segments: int = 32, up: bool = True) -> Mesh:
     """A flat cap (bottom or lid) for revolved shapes."""
     m = Mesh()
     c = m.add_vertex((0, 0, z), (0.5, 0.5))
-    ring = [m.add_vertex((radius * math.cos(2 * math.pi * s / segments), radius * math.sin(2 * math.pi * s / segments), z),
-                         (0.5 + 0.5 * math.cos(2 * math.pi * s / segments), 0.5 + 0.5 * math.sin(2 * math.pi * s / segments)))
+    ring = [m.add_vertex((radius * math.cos(2 * math.pi * s / segments), radius * math.sin(2 * math.pi * s / segments),
+                          z),
+                         (0.5 + 0.5 * math.cos(2 * math.pi * s / segments),
+                          0.5 + 0.5 * math.sin(2 * math.pi * s / segments)))
             for s in range(segments)]
     for s in range(segments):
         a, b = ring[s], ring[(s + 1) % segments]

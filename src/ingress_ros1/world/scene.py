@@ -53,7 +53,8 @@ class SceneSpec:
         try:
             objs = [ObjectSpec(**o) for o in d["objects"]]
             spec = SceneSpec(seed=int(d.get("seed", 0)), objects=objs,
-                             **{k: list(map(float, d[k])) for k in ("light_direction", "camera_offset", "table_rgb") if k in d})
+                             **{k: list(map(float, d[k])) for k in ("light_direction", "camera_offset",
+                                                                    "table_rgb") if k in d})
             look = d.get("look")
             if look is not None and not isinstance(look, dict):
                 raise TypeError("look must be an object")
@@ -78,7 +79,8 @@ def validate(spec: SceneSpec) -> None:
         if o.size not in SIZES:
             raise SceneError(f"unknown size '{o.size}' (known: {', '.join(SIZES)})")
         if o.colour not in CATEGORIES[o.category].colours:
-            raise SceneError(f"a {o.category} cannot be {o.colour} (allowed: {', '.join(CATEGORIES[o.category].colours)})")
+            raise SceneError(f"a {o.category} cannot be {o.colour} (allowed: "
+                             f"{', '.join(CATEGORIES[o.category].colours)})")
         if o.label is not None and o.label not in BRANDS:
             raise SceneError(f"unknown label '{o.label}' (known: {', '.join(BRANDS)})")
 

@@ -101,14 +101,16 @@ class SimWorld:
         orn = pb.getQuaternionFromEuler([0, 0, o.yaw])
         cid = self.client
         if cat.urdf:
-            body = pb.loadURDF(cat.urdf, [o.x, o.y, z0 + 0.03 * s], pb.getQuaternionFromEuler([cat.urdf_roll, 0, o.yaw]),
+            body = pb.loadURDF(cat.urdf, [o.x, o.y, z0 + 0.03 * s],
+                               pb.getQuaternionFromEuler([cat.urdf_roll, 0, o.yaw]),
                                globalScaling=cat.urdf_scale * s, physicsClientId=cid)
             # the pybullet_data models' origins lie off their shapes (the teddy's by 13-17 cm): centre the shape's
             # footprint on (x, y), where the layout sampler gave it room (scene set-up, before any physics step)
             lo, hi = pb.getAABB(body, -1, physicsClientId=cid)
             pos, q = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
             shift = [o.x - (lo[0] + hi[0]) / 2, o.y - (lo[1] + hi[1]) / 2, 0.0]
-            pb.resetBasePositionAndOrientation(body, [pos[0] + shift[0], pos[1] + shift[1], pos[2]], q, physicsClientId=cid)
+            pb.resetBasePositionAndOrientation(body, [pos[0] + shift[0], pos[1] + shift[1], pos[2]], q,
+                                               physicsClientId=cid)
             pb.changeVisualShape(body, -1, rgbaColor=rgba, textureUniqueId=-1, physicsClientId=cid)
         else:
             path = self._mesh_file(o.category, o.size)
@@ -124,7 +126,8 @@ class SimWorld:
                 pb.changeVisualShape(body, -1, rgbaColor=[1, 1, 1, 1], textureUniqueId=tex, physicsClientId=cid)
             else:
                 pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
-        pb.changeDynamics(body, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.002, physicsClientId=cid)
+        pb.changeDynamics(body, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.002,
+                          physicsClientId=cid)
         return body
 
     def _mesh_file(self, category: str, size: str) -> Path:
@@ -199,16 +202,19 @@ class SimWorld:
         R, t = self.camera_pose()
         light = self.spec.light_direction if self.spec else [0.4, -0.6, 1.0]
         look = self.spec.look if self.spec else None
-        lit = dict(lightDirection=light, shadow=1, lightAmbientCoeff=0.55, lightDiffuseCoeff=0.5, lightSpecularCoeff=0.05)
+        lit = dict(lightDirection=light, shadow=1, lightAmbientCoeff=0.55, lightDiffuseCoeff=0.5,
+                   lightSpecularCoeff=0.05)
         if look:
             lit.update(lightDirection=looks.light_direction(look), shadow=int(round(look.get("shadow", 1))),
-                       lightAmbientCoeff=look.get("light_ambient", 0.55), lightDiffuseCoeff=look.get("light_diffuse", 0.5),
+                       lightAmbientCoeff=look.get("light_ambient", 0.55),
+                       lightDiffuseCoeff=look.get("light_diffuse", 0.5),
                        lightSpecularCoeff=look.get("specular", 0.05), lightColor=look.get("light_colour", [1, 1, 1]))
         _, _, rgba, dbuf, seg = pb.getCameraImage(
             K.width, K.height, C.gl_view_matrix(R, t), C.gl_projection_matrix(K, cam["near"], cam["far"]),
             renderer=self.renderer, physicsClientId=self.client, **lit)
         rgb = looks.sensor(np.asarray(rgba, np.uint8).reshape(K.height, K.width, 4)[:, :, :3].copy(), look)
-        depth = C.depth_buffer_to_metres(np.asarray(dbuf, np.float32).reshape(K.height, K.width), cam["near"], cam["far"])
+        depth = C.depth_buffer_to_metres(np.asarray(dbuf, np.float32).reshape(K.height, K.width), cam["near"],
+                                         cam["far"])
         noise = float(cam["depth_noise_m"])
         if noise > 0:
             depth = depth + (rng or np.random.default_rng()).normal(0, noise, depth.shape).astype(np.float32)
