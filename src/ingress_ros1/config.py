@@ -62,8 +62,8 @@ def load(name: str, overrides: Optional[Mapping[str, Any]] = None) -> Dict[str, 
         for k, tp in extra.items():
             if tp is bool and k in ov:
                 ov[k] = strict_bool(ov[k], f"~{k}")
-        schemas.check_partial(schemas.schema_of(name), ov, f"overrides of {_shown(CONFIG_DIR / f'{name}.yaml')}",
-                              extra=extra)
+        where = f"parameter overrides of {_shown(CONFIG_DIR / f'{name}.yaml')}"
+        schemas.check_partial(schemas.schema_of(name), ov, where, extra=extra)
         _merge(cfg, ov)
     return cfg
 

@@ -87,7 +87,7 @@ def test_a_wrong_value_names_key_and_value(tmp_path, monkeypatch, name, edit, me
 
 
 def test_overrides_are_checked_like_the_file():
-    with pytest.raises(ConfigError, match=r"overrides of config/dialogue\.yaml: unknown key bridge/prot"):
+    with pytest.raises(ConfigError, match=r"parameter overrides of config/dialogue\.yaml: unknown key bridge/prot"):
         config.load("dialogue", overrides={"bridge": {"prot": 9000}})
     with pytest.raises(ConfigError, match=r"bridge/port must be an integer, got 'x'"):
         config.load("dialogue", overrides={"bridge": {"port": "x"}})
@@ -159,3 +159,22 @@ def test_a_launch_parameter_with_a_typo_is_refused(tmp_path):
     params = {"ros": {"max_image_age": cfg.params["/g/ros/max_image_age"].value}}
     with pytest.raises(ConfigError, match=r"unknown key ros/max_image_age \(did you mean max_image_age_s\?\)"):
         config.load("grounding", overrides=params)
+
+
+def test_the_echo_bridge_node_stops_at_start_naming_an_unknown_parameter(tmp_path, monkeypatch):
+    """A real roslaunch: a misspelt private parameter stops the node with exit code 2 and the key in its message."""
+    import os
+    import time
+    pytest.importorskip("rospy")
+    from ingress_ros1.ros.launcher import Launch
+    for k in ("ROS_MASTER_URI", "ROS_IP"):  # Launch points this process at its own roscore: put them back after
+        monkeypatch.setenv(k, os.environ.get(k, ""))
+    log = tmp_path / "launch.log"
+    with Launch("strict_bool_bridge.launch", ["extra_param:=bridge/prot"], log=log):
+        end = time.monotonic() + 90
+        while time.monotonic() < end and "exit code" not in log.read_text():
+            time.sleep(0.5)
+    text = log.read_text()
+    want = "parameter overrides of config/dialogue.yaml: unknown key bridge/prot (did you mean port?)"
+    assert want in text, text[-2000:]
+    assert "exit code 2" in text
