@@ -7,6 +7,7 @@ import pytest
 
 from ingress_ros1 import config
 from ingress_ros1.robot import kinematics as K
+from ingress_ros1.robot.failures import Failure
 from ingress_ros1.robot.goals import PickGoal, PointGoal, PutGoal
 from ingress_ros1.robot.trajectory import Trajectory
 from ingress_ros1.robot.safety import TrajectoryRejected, WorkspaceError, check_goal_point, check_points, \
@@ -84,9 +85,9 @@ def test_sim_refuses_a_nan_velocity_trajectory_and_does_not_move(sc):
     ts = np.array([0.0, 0.5, 1.0])
     q = np.stack([q0[:6], q0[:6] + 0.5, q0[:6] + 0.5])
     bad = Trajectory(list(K.ARM), ts, q, np.full((3, 6), math.nan))
-    assert sc.arm.execute(bad, lambda: False).startswith("trajectory refused")
+    assert sc.arm.execute(bad, lambda: False).kind is Failure.REFUSED
     dup = Trajectory(["mico_joint_1"] + list(K.ARM), ts, np.c_[q[:, :1], q])
-    assert sc.arm.execute(dup, lambda: False).startswith("trajectory refused")
+    assert sc.arm.execute(dup, lambda: False).kind is Failure.REFUSED
     sc.arm.step(0.5)
     assert np.all(np.isfinite(sc.sim.positions()))
     assert np.max(np.abs(sc.sim.positions()[:6] - q0[:6])) < 1e-3
@@ -96,11 +97,11 @@ def test_sim_refuses_a_first_point_far_from_where_the_arm_is(sc):
     q0 = sc.sim.positions()
     jump = Trajectory(list(K.ARM), np.array([0.01]), (q0[:6] + 1.0)[None])  # 1 rad in 10 ms: a swing, not a plan
     out = sc.arm.execute(jump, lambda: False)
-    assert out.startswith("trajectory refused") and "rad/s" in out, out
+    assert out.kind is Failure.REFUSED and "rad/s" in out.message, out
     sc.arm.step(0.3)
     assert np.max(np.abs(sc.sim.positions()[:6] - q0[:6])) < 1e-3
     near = Trajectory(list(K.ARM), np.array([0.0, 1.0]), np.stack([q0[:6] + 0.01, q0[:6] + 0.5]))
-    assert sc.arm.execute(near, lambda: False) == ""  # a start within START_SLACK of the arm is fine
+    assert sc.arm.execute(near, lambda: False) is None  # a start within START_SLACK of the arm is fine
 
 
 def _moved(sc, q0):

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from ingress_ros1.robot.failures import CANCELLED, Failure, Stop
 from ingress_ros1.robot.goals import ImageTarget, PickGoal, PointGoal, PutGoal
 from ingress_ros1.robot.scenario import Scenario
 
@@ -61,7 +62,7 @@ def test_cancel_stops_the_arm_within_0_2_s(scene):
         return "t" in seen
 
     res = sc.executor.pick_up(PickGoal(image=sc.image_target(sc.truth[CAN].box)), cancelled=cancelled)
-    assert not res.success and res.message == "cancelled"
+    assert not res.success and res.failure is Failure.CANCELLED and res.message == "cancelled"
     assert sc.sim.time - seen["t"] <= 0.2 + 1e-6
     assert np.max(np.abs(sc.sim.velocities()[:6])) < 0.01
     q = sc.sim.arm_q()
@@ -73,7 +74,7 @@ def test_unreachable_goal_is_refused_before_moving(scene):
     sc = scene
     q = sc.sim.arm_q()
     res = sc.executor.pick_up(PickGoal(point=[1.2, 0.0, 0.05], extents=[0.05, 0.05, 0.1]))
-    assert not res.success and "reach" in res.message
+    assert not res.success and res.failure in (Failure.BAD_GOAL, Failure.UNREACHABLE) and "reach" in res.message
     assert np.allclose(sc.sim.arm_q(), q, atol=1e-3)
 
 
@@ -87,7 +88,7 @@ def test_unreachable_goal_is_refused_before_moving(scene):
 def test_bad_image_goals_rejected(scene, make, words):
     t = scene.image_target(scene.truth[0].box)
     res = scene.executor.pick_up(PickGoal(image=make(t)))
-    assert not res.success and words in res.message
+    assert not res.success and res.failure is Failure.BAD_GOAL and words in res.message
 
 
 def test_nan_point_rejected(scene):
@@ -99,7 +100,7 @@ def test_nan_point_rejected(scene):
 
 def test_put_without_object_rejected(scene):
     res = scene.executor.put_it(PutGoal(point=[0.3, 0.0, 0.0]))
-    assert not res.success and "holds nothing" in res.message
+    assert not res.success and res.failure is Failure.BAD_GOAL and "holds nothing" in res.message
 
 
 def test_put_left_of_an_object_seen_in_the_image(scene):
@@ -116,7 +117,7 @@ def test_put_left_of_an_object_seen_in_the_image(scene):
 
 def test_unknown_relation_rejected(scene):
     res = scene.executor.put_it(PutGoal(image=scene.image_target(scene.truth[0].box), relation="under"))
-    assert not res.success and "unknown relation" in res.message
+    assert not res.success and res.failure is Failure.BAD_GOAL and "unknown relation" in res.message
 
 
 def test_a_far_marker_keeps_its_top_grasp_where_the_straight_lines_would_flip_the_wrist(sc):
@@ -169,7 +170,7 @@ def test_a_missed_grasp_without_a_view_is_reported(scene, monkeypatch):
     monkeypatch.setattr(ex, "holding", lambda g: False)
     monkeypatch.setattr(ex, "view", None)
     res = scene.pick(CAN).result
-    assert not res.success and res.message.startswith("the fingers closed on nothing")
+    assert not res.success and res.failure is Failure.MISSED and res.message.startswith("the fingers closed on nothing")
 
 
 def test_a_blocked_move_out_of_the_view_leaves_the_placement_standing(sc, monkeypatch):
@@ -179,14 +180,15 @@ def test_a_blocked_move_out_of_the_view_leaves_the_placement_standing(sc, monkey
     i = 11 % len(sc.truth)
     start = sc.T_base_world @ np.r_[sc.position(sc.truth[i].body_id), 1]
     assert sc.pick(i).held
-    monkeypatch.setattr(sc.executor, "clear_view", lambda f, c: "mico_joint_2 stopped 0.1 rad short of the goal: the arm is blocked")
+    blocked = Stop(Failure.BLOCKED, "mico_joint_2 stopped 0.1 rad short of the goal: the arm is blocked")
+    monkeypatch.setattr(sc.executor, "clear_view", lambda f, c: blocked)
     res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
     assert res.success and "moving out of the view was stopped" in res.message and not res.place_errors
     sc.load_seed(11)
     assert sc.pick(i).held
-    monkeypatch.setattr(sc.executor, "clear_view", lambda f, c: "cancelled")
+    monkeypatch.setattr(sc.executor, "clear_view", lambda f, c: CANCELLED)
     res = sc.executor.put_it(PutGoal(point=[start[0], start[1], 0.0]))
-    assert not res.success and res.message == "cancelled"
+    assert not res.success and res.failure is Failure.CANCELLED and res.message == "cancelled"
 
 
 def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, monkeypatch):
@@ -195,7 +197,7 @@ def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, mon
     assert scene.pick(CAN).held
     monkeypatch.setattr(scene.executor, "holding", lambda g: False)
     res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]))
-    assert not res.success and "slipped out of the hand" in res.message
+    assert not res.success and res.failure is Failure.SLIPPED and "slipped out of the hand" in res.message
     assert scene.executor.held is None
 
 

@@ -5,6 +5,7 @@ import pytest
 from ingress_ros1 import config
 from ingress_ros1.robot import kinematics as K
 from ingress_ros1.robot import timing as TR
+from ingress_ros1.robot.failures import BlockedByTable, LimitExceeded, PlanningError
 from ingress_ros1.robot.trajectory import Trajectory
 
 
@@ -33,7 +34,7 @@ def test_check_rejects_too_fast(cfg):
     lim = TR.Limits.from_cfg(cfg)
     ts = np.linspace(0, 0.1, 11)
     q = np.array([3.0, 3.0, 2.5, 0, 0, 0]) + np.outer(ts, [1.0, 0, 0, 0, 0, 0]) * 10  # 10 rad/s
-    with pytest.raises(TR.PlanningError, match="velocity"):
+    with pytest.raises(LimitExceeded, match="velocity"):
         TR.check(Trajectory(list(K.ARM), ts, q), lim, cfg)
 
 
@@ -41,11 +42,11 @@ def test_check_rejects_joint_limits_and_table(cfg):
     lim = TR.Limits.from_cfg(cfg)
     ts = np.linspace(0, 5, 51)
     q = np.array([3.0, 3.0, 2.5, 0, 0, 0]) + np.outer(ts / 5, [0, 0, -2.2, 0, 0, 0])  # joint 3 to 0.3 < 0.611
-    with pytest.raises(TR.PlanningError, match="joint 2 or 3"):
+    with pytest.raises(PlanningError, match="joint 2 or 3"):
         TR.check(Trajectory(list(K.ARM), ts, q), lim, cfg)
     kin = K.Kinematics()
     try:
-        with pytest.raises(TR.PlanningError, match="table"):  # joint 2 at its limit lays the arm flat
+        with pytest.raises(BlockedByTable, match="table"):  # joint 2 at its limit lays the arm flat
             TR.check_table([np.array([3.14, 0.9, 3.14, 0, 0, 0])], kin, cfg)
     finally:
         kin.close()

@@ -6,6 +6,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from .failures import Stop
 from .trajectory import Trajectory
 
 Feedback = Callable[[str], None]  # told each phase's name as it starts
@@ -24,6 +25,7 @@ class ArmInterface:
     def tip_positions(self) -> Optional[np.ndarray]:  # 2 finger-tip joints (rad), None if the arm does not report them
         return None
 
-    def execute(self, traj: Trajectory, cancelled: Cancelled) -> str:
-        """Plays `traj` to the end: "" when done, "cancelled" after a cancel stopped the arm, else an error."""
+    def execute(self, traj: Trajectory, cancelled: Cancelled) -> Optional[Stop]:
+        """Plays `traj` to the end: None when done, else why not (failures.CANCELLED after a cancel stopped the
+        arm, a REFUSED, BLOCKED or ARM_FAILED Stop with its message)."""
         raise NotImplementedError

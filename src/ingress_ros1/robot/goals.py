@@ -8,7 +8,7 @@ import numpy as np
 
 from ..geometry import Intrinsics
 from .estimate import ObjectEstimate
-from .failures import GoalError
+from .failures import Failure, GoalError
 from .grasp import Grasp
 
 RELATIONS = ("on", "left", "right", "front", "behind")
@@ -48,7 +48,7 @@ class PointGoal:
 
 @dataclass
 class Result:
-    """Outcome of an action: success, a message saying why not, the grasp used, and timing figures."""
+    """Outcome of an action: success, a message saying why not (and its kind), the grasp used, timing figures."""
     success: bool
     message: str
     grasp: Optional[Grasp] = None
@@ -62,6 +62,7 @@ class Result:
     pushes: int = 0  # PutIt's placement check: pushes made to bring the object onto the target
     refused: bool = False  # PickUp: the object is too large for the hand (TooLarge), so nothing was tried
     planning_cpu_time: float = 0.0  # PickUp: CPU seconds of this thread spent planning (wall time less other load)
+    failure: Optional[Failure] = None  # what kind of failure ended it (None on success); `message` says it in words
 
 
 def finite(v: Optional[Sequence[float]], n: int, what: str) -> np.ndarray:

@@ -12,6 +12,7 @@ from . import kinematics as K
 from . import timing as TR
 from . import urdf_gen as U
 from .arm import Cancelled, Feedback
+from .failures import BlockedByTable, PlanningError, Stop, WristFlip
 from .trajectory import Trajectory
 
 if TYPE_CHECKING:
@@ -41,9 +42,9 @@ def line(ex: "Executor", q0: np.ndarray, p0: np.ndarray, p1: np.ndarray, R: np.n
     for i in range(1, n + 1):
         r = ex.kin.ik(p0 + (p1 - p0) * i / n, Rotation.from_matrix(R).as_quat(), [q])
         if r.q is None:
-            raise TR.PlanningError(f"{what}: {r.reason}")
+            raise PlanningError(f"{what}: {r.reason}")
         if np.max(np.abs(r.q - q)) > 0.6:
-            raise TR.WristFlip(f"{what}: the straight line passes a wrist flip")
+            raise WristFlip(f"{what}: the straight line passes a wrist flip")
         qs.append(r.q)
         q = r.q
     return qs
@@ -64,9 +65,8 @@ def transit(ex: "Executor", plan: Plan, phase: str, q0: np.ndarray, q1: np.ndarr
     """A joint-space move q0 -> q1; if that would sweep too near the table, go up to the safe height first."""
     try:
         return timed(ex, plan, phase, [q0, q1], floor)
-    except TR.PlanningError as e:
-        if "table" not in str(e) and "fingertips" not in str(e):
-            raise
+    except BlockedByTable:
+        pass
     T0, T1 = ex.kin.fk(q0), ex.kin.fk(q1)
     safe = float(ex.cfg["safe_height"])
     up0 = T0[:3, 3].copy()
@@ -77,7 +77,7 @@ def transit(ex: "Executor", plan: Plan, phase: str, q0: np.ndarray, q1: np.ndarr
     wp = line(ex, q0, T0[:3, 3], up0, T0[:3, :3], f"{phase} (rising to a safe height)") if rising else [q0]
     r = ik(ex, up1, T1[:3, :3], [q1, wp[-1]])
     if r.q is None:
-        raise TR.PlanningError(f"{phase}: {r.reason}")
+        raise PlanningError(f"{phase}: {r.reason}")
     timed(ex, plan, phase, wp, floor)
     timed(ex, plan, phase, [wp[-1], r.q], floor)
     down = line(ex, r.q, up1, T1[:3, 3], T1[:3, :3], phase) if up1[2] > T1[2, 3] + 1e-3 else [r.q]
@@ -102,29 +102,29 @@ def gripper(ex: "Executor", close: bool, open_angle: Optional[float] = None, tip
     return Trajectory(list(K.FINGERS) + list(K.TIPS), ts, q)
 
 
-def run(ex: "Executor", plan: Plan, feedback: Feedback, cancelled: Cancelled) -> str:
-    """Plays the plan's steps on the arm, telling `feedback` each phase; the first arm error, or ""."""
+def run(ex: "Executor", plan: Plan, feedback: Feedback, cancelled: Cancelled) -> Optional[Stop]:
+    """Plays the plan's steps on the arm, telling `feedback` each phase; the first Stop of the arm, or None."""
     for phase, traj in plan.steps:
         feedback(phase)
         err = ex.arm.execute(traj, cancelled)
         if err:
             return err
-    return ""
+    return None
 
 
 def run_gripper(ex: "Executor", close: bool, feedback: Feedback, cancelled: Cancelled,
-                open_angle: Optional[float] = None, tip: Optional[float] = None) -> str:
-    """Closes (or opens) the hand on the arm: the arm's error, or ""."""
+                open_angle: Optional[float] = None, tip: Optional[float] = None) -> Optional[Stop]:
+    """Closes (or opens) the hand on the arm: the arm's Stop, or None."""
     feedback("closing" if close else "opening")
     return ex.arm.execute(gripper(ex, close, open_angle, tip), cancelled)
 
 
-def clear_view(ex: "Executor", feedback: Feedback, cancelled: Cancelled) -> str:
+def clear_view(ex: "Executor", feedback: Feedback, cancelled: Cancelled) -> Optional[Stop]:
     """Moves the arm to its home pose, out of the camera's view (nothing to do if it is there); returns the arm's
-    error. Raises PlanningError if that move cannot be planned."""
+    Stop, or None. Raises PlanningError if that move cannot be planned."""
     q = np.asarray(ex.arm.arm_positions(), float)
     if np.max(np.abs(q - ex.home)) <= 1e-3:
-        return ""
+        return None
     clear = Plan()
     transit(ex, clear, "clearing the view", q, ex.home)
     return run(ex, clear, feedback, cancelled)

@@ -8,10 +8,9 @@ from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple
 import numpy as np
 
 from . import motion as M
-from . import timing as TR
 from .arm import Cancelled, Feedback
 from .estimate import ObjectEstimate
-from .failures import GoalError, TooLarge
+from .failures import Failure, GoalError, PlanningError, TooLarge, WristFlip, planning_failure
 from .goals import ImageTarget, PickGoal, Result
 from .grasp import Grasp, candidates
 from .hand import finger_gap, held_offset
@@ -36,11 +35,12 @@ def pick_up(ex: "Executor", goal: PickGoal, feedback: Feedback = lambda s: None,
         if ex.held is not None:
             raise GoalError("the hand already holds an object: put it down first")
         g, approach, lift = plan_pick(ex, est)
-    except (GoalError, TR.PlanningError) as e:
+    except (GoalError, PlanningError) as e:
         return Result(False, str(e), estimate=est, planning_time=time.perf_counter() - t0[0],
-                      refused=isinstance(e, TooLarge), planning_cpu_time=time.thread_time() - t0[1])
+                      refused=isinstance(e, TooLarge), planning_cpu_time=time.thread_time() - t0[1],
+                      failure=planning_failure(e))
     res = attempt(ex, est, g, approach, lift, t0, feedback, cancelled)
-    if res.success or not res.message.startswith(MISSED) or goal.image is None or ex.view is None \
+    if res.success or res.failure is not Failure.MISSED or goal.image is None or ex.view is None \
             or not ex.cfg["pick_retry"]:
         return res
     again = retry(ex, goal.image, feedback, cancelled)
@@ -60,7 +60,7 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
                 short = g.position + (g.pregrasp - g.position) * float(ex.cfg["short_approach_ratio"])
                 pre2 = M.ik(ex, short, R, [q0])
                 if pre2.q is None:
-                    raise TR.PlanningError(f"pre-grasp: {pre.reason}")
+                    raise PlanningError(f"pre-grasp: {pre.reason}")
                 pre, g.pregrasp = pre2, short
             line = approach_line(ex, pre.q, q0, g, R)
             approach = Plan()
@@ -70,9 +70,9 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
             M.timed(ex, lift, "lifting", lift_line(ex, line[-1], g, R), g.tcp_floor)
             ex.held_qs = [line[-1], line[0]]
             return g, approach, lift
-        except TR.PlanningError as e:
+        except PlanningError as e:
             reasons.append(f"{g.kind} grasp: {e}")
-    raise TR.PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
+    raise PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
 
 
 def by_reach(ex: "Executor", cands: List[Grasp], q0: np.ndarray) -> List[Grasp]:
@@ -91,7 +91,7 @@ def approach_line(ex: "Executor", q_pre: np.ndarray, q0: np.ndarray, g: Grasp, R
     branch near the grasp; then the grasp is solved first and the line walked back up from it."""
     try:
         return M.line(ex, q_pre, g.pregrasp, g.position, R, "approach")
-    except TR.WristFlip:
+    except WristFlip:
         at = M.ik(ex, g.position, R, [q_pre, q0])
         if at.q is None:
             raise
@@ -103,7 +103,7 @@ def lift_line(ex: "Executor", q: np.ndarray, g: Grasp, R: np.ndarray) -> List[np
     (far objects, hand leaning out)."""
     try:
         return M.line(ex, q, g.position, g.lift, R, "lift")
-    except TR.WristFlip:
+    except WristFlip:
         g.lift = g.position + [0.0, 0.0, float(g.lift[2] - g.position[2])]
         return M.line(ex, q, g.position, g.lift, R, "lift")
 
@@ -118,10 +118,10 @@ def attempt(ex: "Executor", est: ObjectEstimate, g: Grasp, approach: Plan, lift:
         or M.run_gripper(ex, True, feedback, cancelled, g.close_proximal, g.close_tip) \
         or M.run(ex, lift, feedback, cancelled)
     if err:
-        res.message = err
+        res.message, res.failure = err.message, err.kind
         return res
     if not ex.holding(g):
-        res.message = MISSED
+        res.message, res.failure = MISSED, Failure.MISSED
         return res
     ex.held = g
     # where the object's centre is in the hand frame: the grasp point's offset from the estimated centre (a rim
@@ -142,7 +142,7 @@ def retry(ex: "Executor", image: ImageTarget, feedback: Feedback, cancelled: Can
     try:
         if M.run_gripper(ex, False, feedback, cancelled) or ex.clear_view(feedback, cancelled):
             return None
-    except TR.PlanningError:
+    except PlanningError:
         return None
     t0 = (time.perf_counter(), time.thread_time())  # planning: from the fresh look on (not the moves before it)
     v = ex.view()
@@ -151,7 +151,7 @@ def retry(ex: "Executor", image: ImageTarget, feedback: Feedback, cancelled: Can
     try:
         est = ex.perceive(PickGoal(image=ImageTarget(image.box, v.depth, v.K, v.T_base_cam)))
         g, approach, lift = plan_pick(ex, est, dict(ex.cfg, preshape_margin=ex.cfg["pick_retry_preshape_margin"]))
-    except (GoalError, TR.PlanningError):
+    except (GoalError, PlanningError):
         return None
     feedback("trying again")
     res = attempt(ex, est, g, approach, lift, t0, feedback, cancelled)

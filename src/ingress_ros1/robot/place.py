@@ -5,13 +5,14 @@ from __future__ import annotations
 import itertools
 import math
 import time
-from typing import TYPE_CHECKING, List
+from typing import TYPE_CHECKING, List, Optional
 
 import numpy as np
 
 from . import motion as M
 from . import pick
 from . import timing as TR
+from .failures import Failure, PlanningError, Stop, planning_failure
 from .arm import Cancelled, Feedback
 from .estimate import ObjectEstimate
 from .failures import GoalError
@@ -85,7 +86,7 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
                     above = p - R[:, 2] * float(ex.cfg["side_standoff"]) * k + [0, 0, 0.03]
                 r = M.ik(ex, above, R, [q0] + ex.held_qs)
                 if r.q is None:
-                    raise TR.PlanningError(f"above the target: {r.reason}")
+                    raise PlanningError(f"above the target: {r.reason}")
                 M.transit(ex, plan, "moving above the target", q0, r.q, g.tcp_floor)
                 line = M.line(ex, r.q, above, p, R, "lowering")
                 M.timed(ex, plan, "lowering", line, g.tcp_floor)
@@ -94,13 +95,13 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
                 away = p + [0, 0, float(ex.cfg["pregrasp_height"])] - R[:, 2] * 0.05 if g.kind == "side" else above
                 M.timed(ex, retreat, "retreating", M.line(ex, line[-1], p, away, R, "retreat"), g.tcp_floor)
                 break
-            except TR.PlanningError as e:
+            except PlanningError as e:
                 plan = None
                 reasons.append(str(e))
         if plan is None:
-            raise TR.PlanningError("the target cannot be reached (" + "; ".join(reasons) + ")")
-    except (GoalError, TR.PlanningError) as e:
-        return Result(False, str(e), planning_time=time.perf_counter() - t0)
+            raise PlanningError("the target cannot be reached (" + "; ".join(reasons) + ")")
+    except (GoalError, PlanningError) as e:
+        return Result(False, str(e), planning_time=time.perf_counter() - t0, failure=planning_failure(e))
     res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
                  plan.baseline + retreat.baseline, target)
     err = M.run(ex, plan, feedback, cancelled)
@@ -116,9 +117,9 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
         # a dropped plate lies on the table somewhere near: the check may still find it and push it there
         err = check_placement(ex, res, target, ex.held_size, feedback, cancelled)
     if not err and dropped and not (res.place_errors and res.place_errors[-1] <= float(ex.cfg["place_tolerance"])):
-        err = DROPPED + res.message
+        err = Stop(Failure.SLIPPED, DROPPED + res.message)
     if err:
-        res.message = err
+        res.message, res.failure = err.message, err.kind
         return res
     res.success = True
     seen = (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
@@ -144,25 +145,25 @@ def place_rotations(ex: "Executor", g: Grasp, target: np.ndarray) -> List[np.nda
 
 
 def check_placement(ex: "Executor", res: Result, target: np.ndarray, size: float, feedback: Feedback,
-                    cancelled: Cancelled) -> str:
+                    cancelled: Cancelled) -> Optional[Stop]:
     """Moves the arm out of the view and finds the object just put down (width `size`) in a fresh depth frame;
     while it is more than place_tolerance off (at most place_pushes times), pushes it straight onto the target
     with the closed hand. A plate hanging from its rim lands 2-17 cm short; pushing it along the table is
-    accurate to a few millimetres. Returns an error only if it was cancelled; what it could not do (plan or
+    accurate to a few millimetres. Returns a Stop only for a cancel or a shutdown; what it could not do (plan or
     finish a move, see the object) is noted in res.message and the placement stands."""
     c = ex.cfg
     stopped = False
     for k in range(int(c["place_pushes"]) + 1):
         try:
             err = ex.clear_view(feedback, cancelled)
-        except TR.PlanningError as e:
+        except PlanningError as e:
             res.message = f"; not checked: cannot move out of the view: {e}"
-            return ""
-        if err in ("cancelled", "shutting down"):
+            return None
+        if err is not None and err.ends_action:
             return err
         if err:  # the object is down already: a blocked move away only ends the check
             res.message = f"; not checked: moving out of the view was stopped: {err}"
-            return ""
+            return None
         feedback("checking the placement")
         v = ex.view()
         est = find_placed(v.depth, v.K, np.asarray(v.T_base_cam, float), target, size, c,
@@ -170,24 +171,24 @@ def check_placement(ex: "Executor", res: Result, target: np.ndarray, size: float
         if est is None:
             res.message = "; not checked: " + ("no depth frame came" if v is None
                                                else "the object was not seen near the target")
-            return ""
+            return None
         res.place_errors.append(float(np.hypot(*(np.asarray(target[:2], float) - est.centroid[:2]))))
         if res.place_errors[-1] <= float(c["place_tolerance"]) or k == int(c["place_pushes"]) or stopped:
-            return ""
+            return None
         try:
             push = plan_push(ex, est, target)
-        except TR.PlanningError as e:
+        except PlanningError as e:
             res.message = f"; cannot push it onto the target: {e}"
-            return ""
+            return None
         err = M.run_gripper(ex, True, feedback, cancelled) or M.run(ex, push, feedback, cancelled)
-        if err in ("cancelled", "shutting down"):
+        if err is not None and err.ends_action:
             return err
         if err:  # blocked (another object in the way): the placement stands; look once more and stop
             res.message = f"; a push was stopped: {err}"
             stopped = True
         else:
             res.pushes += 1
-    return ""
+    return None
 
 
 def plan_push(ex: "Executor", est: ObjectEstimate, target: np.ndarray) -> Plan:
@@ -219,7 +220,7 @@ def plan_push(ex: "Executor", est: ObjectEstimate, target: np.ndarray) -> Plan:
             above = start + [0.0, 0.0, float(height)]
             r1 = M.ik(ex, above, R, [q0])
             if r1.q is None:
-                raise TR.PlanningError(f"above the push start: {r1.reason}")
+                raise PlanningError(f"above the push start: {r1.reason}")
             M.transit(ex, plan, "moving to push", q0, r1.q)
             lower = M.line(ex, r1.q, above, start, R, "lowering to push")
             M.timed(ex, plan, "lowering to push", lower, z)
@@ -228,6 +229,6 @@ def plan_push(ex: "Executor", est: ObjectEstimate, target: np.ndarray) -> Plan:
             up = M.line(ex, line[-1], end, end + [0.0, 0.0, float(height)], R, "retreat")
             M.timed(ex, plan, "retreating", up, z)
             return plan
-        except TR.PlanningError as e:
+        except PlanningError as e:
             reasons.append(str(e))
-    raise TR.PlanningError("; ".join(dict.fromkeys(reasons)))
+    raise PlanningError("; ".join(dict.fromkeys(reasons)))

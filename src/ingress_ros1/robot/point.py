@@ -7,9 +7,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import motion as M
-from . import timing as TR
 from .arm import Cancelled, Feedback
-from .failures import GoalError
+from .failures import GoalError, PlanningError, planning_failure
 from .goals import PickGoal, PointGoal, Result, finite
 from .motion import Plan
 from .safety import check_goal_point
@@ -41,15 +40,15 @@ def point_at(ex: "Executor", goal: PointGoal, feedback: Feedback = lambda s: Non
         q0 = np.asarray(ex.arm.arm_positions(), float)
         r = M.ik(ex, hand, R, [q0])
         if r.q is None:
-            raise TR.PlanningError(f"cannot point there: {r.reason}")
+            raise PlanningError(f"cannot point there: {r.reason}")
         plan = Plan()
         M.transit(ex, plan, "moving to point", q0, r.q)
-    except (GoalError, TR.PlanningError) as e:
-        return Result(False, str(e), planning_time=time.perf_counter() - t0)
+    except (GoalError, PlanningError) as e:
+        return Result(False, str(e), planning_time=time.perf_counter() - t0, failure=planning_failure(e))
     res = Result(False, "", None, None, time.perf_counter() - t0, plan.duration, plan.baseline, target)
     err = M.run(ex, plan, feedback, cancelled)
     if err:
-        res.message = err
+        res.message, res.failure = err.message, err.kind
         return res
     res.success, res.message = True, "pointing"
     feedback("done")

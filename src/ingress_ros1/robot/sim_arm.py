@@ -1,13 +1,14 @@
 """The executor's arm in-process: plays trajectories on a MicoSim by stepping its world (offline CLI, tests, bench)."""
 from __future__ import annotations
 
-from typing import Any, Dict
+from typing import Any, Dict, Optional
 
 import numpy as np
 
 from .arm import ArmInterface, Cancelled
 from .mico_sim import MicoSim
 from .trajectory import Trajectory
+from .failures import CANCELLED, Failure, Stop
 from .safety import TrajectoryRejected
 
 
@@ -36,22 +37,23 @@ class SimArm(ArmInterface):
             self.world.step()
         return True
 
-    def execute(self, traj: Trajectory, cancelled: Cancelled) -> str:
+    def execute(self, traj: Trajectory, cancelled: Cancelled) -> Optional[Stop]:
         try:
             self.sim.follow(traj)
         except TrajectoryRejected as e:
-            return f"trajectory refused: {e}"
+            return Stop(Failure.REFUSED, f"trajectory refused: {e}")
         while self.sim.busy:
             if cancelled():
                 self.sim.stop()
                 self.step(float(self.cfg["stop_time"]))
-                return "cancelled"
+                return CANCELLED
             self.sim.tick()
             self.world.step()
         if not self.step(float(self.cfg["settle_time"]), cancelled):
             self.step(float(self.cfg["stop_time"]))
-            return "cancelled"
-        return goal_error(self.sim, traj, float(self.cfg["goal_tolerance"]))
+            return CANCELLED
+        err = goal_error(self.sim, traj, float(self.cfg["goal_tolerance"]))
+        return Stop(Failure.BLOCKED, err) if err else None
 
 
 def goal_error(sim: MicoSim, traj: Trajectory, tol: float) -> str:

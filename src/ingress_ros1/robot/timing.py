@@ -13,6 +13,7 @@ import numpy as np
 
 from . import kinematics as K
 from .chain import CHAIN
+from .failures import BlockedByTable, LimitExceeded, PlanningError
 from . import urdf_gen as U
 from .trajectory import Trajectory
 
@@ -30,14 +31,6 @@ toppra.solverwrapper.available_solvers = lambda output_msg=False: _SOLVERS
 TABLE_LINKS = {"mico_link_3": 0.035, "mico_link_4": 0.032, "mico_link_5": 0.03, "mico_link_6": 0.03}
 PALM_RADIUS = U.RADII["mico_link_6"]
 PALM_END = -U.EE_JOINT[0][2] - U.HAND_LEN  # the palm cylinder ends this far before the end-effector frame (m)
-
-
-class PlanningError(RuntimeError):
-    """A path that cannot be timed or that breaks a limit; the message says which and where."""
-
-
-class WristFlip(PlanningError):
-    """A Cartesian line whose IK jumps to the other wrist branch between two waypoints."""
 
 
 @dataclass
@@ -112,8 +105,8 @@ def plan(waypoints: np.ndarray, lim: Limits, cfg: Dict[str, Any], kin: Optional[
         try:
             check(traj, lim, cfg, kin, tcp_floor)
             return traj
-        except PlanningError as e:
-            if "exceeds its limit" not in str(e) or attempt == 2:
+        except LimitExceeded:
+            if attempt == 2:
                 raise
             margin *= 2
     raise AssertionError("unreachable")
@@ -164,7 +157,7 @@ def check(traj: Trajectory, lim: Limits, cfg: Dict[str, Any], kin: Optional[K.Ki
         over = np.abs(val) > bound * (1 + 1e-6)
         if over.any():
             i, j = np.argwhere(over)[0]
-            raise PlanningError(f"joint {j + 1} {name} {val[i, j]:.3f} exceeds its limit {bound[j]:.3f} "
+            raise LimitExceeded(f"joint {j + 1} {name} {val[i, j]:.3f} exceeds its limit {bound[j]:.3f} "
                                 f"at t={ts[i]:.3f} s")
     lim_ok = np.all((q[:, 1:3] >= K.LOWER[1:3]) & (q[:, 1:3] <= K.UPPER[1:3]), axis=1)
     if not lim_ok.all():
@@ -187,15 +180,15 @@ def check_table(qs: Sequence[np.ndarray], kin: K.Kinematics, cfg: Dict[str, Any]
     for link, r in TABLE_LINKS.items():
         z = F[:, CHAIN.link(link), 2, 3]
         if np.any(z - r < margin):
-            raise PlanningError(f"{link} would come within {max(float(z.min()) - r, 0) * 1000:.0f} mm of the table")
+            raise BlockedByTable(f"{link} would come within {max(float(z.min()) - r, 0) * 1000:.0f} mm of the table")
     ee = F[:, CHAIN.link("mico_end_effector")]
     palm = ee[:, 2, 3] - ee[:, 2, 2] * PALM_END
     if np.any(palm - PALM_RADIUS < margin):
         gap = max(float(palm.min()) - PALM_RADIUS, 0)
-        raise PlanningError(f"the palm would come within {gap * 1000:.0f} mm of the table")
+        raise BlockedByTable(f"the palm would come within {gap * 1000:.0f} mm of the table")
     z = F[:, CHAIN.link(None), 2, 3]
     if np.any(z < floor):
-        raise PlanningError(f"the fingertips would touch the table (TCP {float(z.min()) * 1000:.0f} mm above it)")
+        raise BlockedByTable(f"the fingertips would touch the table (TCP {float(z.min()) * 1000:.0f} mm above it)")
 
 
 def constant_speed_duration(waypoints: np.ndarray, speed: float) -> float:

@@ -24,7 +24,7 @@ from ..robot import kinematics as K
 from ..robot.arm import ArmInterface
 from ..robot.executor import Executor
 from ..robot.goals import ImageTarget, PickGoal, PointGoal, PutGoal, Result
-from ..robot.failures import GoalError
+from ..robot.failures import CANCELLED, SHUTTING_DOWN, Failure, GoalError, Stop
 from ..robot.trajectory import Trajectory
 from ..robot.safety import TrajectoryRejected, check_trajectory
 from .image_msgs import depth_from_msg, intrinsics_from_msg
@@ -89,12 +89,12 @@ class RosArm(ArmInterface):
         with self._lock:
             return np.array([self._q[n] for n in K.TIPS]) if all(n in self._q for n in K.TIPS) else None
 
-    def execute(self, traj: Trajectory, cancelled) -> str:
-        from control_msgs.msg import FollowJointTrajectoryGoal
+    def execute(self, traj: Trajectory, cancelled) -> Optional[Stop]:
+        from control_msgs.msg import FollowJointTrajectoryGoal, FollowJointTrajectoryResult as R
         try:  # the same refusals as the simulated driver's, before the real driver sees it
             check_trajectory(traj, K.ARM + K.FINGERS + K.TIPS)
         except TrajectoryRejected as e:
-            return f"trajectory refused: {e}"
+            return Stop(Failure.REFUSED, f"trajectory refused: {e}")
         keep = [i for i, n in enumerate(traj.names) if self.names.get(n, n)]
         jt = JointTrajectory(joint_names=[self.names.get(traj.names[i], traj.names[i]) for i in keep])
         for i, t in enumerate(traj.t):
@@ -106,15 +106,17 @@ class RosArm(ArmInterface):
         client.send_goal(FollowJointTrajectoryGoal(trajectory=jt))
         while not client.wait_for_result(rospy.Duration(0.01)):
             if rospy.is_shutdown():
-                return "shutting down"
+                return SHUTTING_DOWN
             if cancelled():
                 client.cancel_goal()
                 client.wait_for_result(rospy.Duration(2.0))
-                return "cancelled"
+                return CANCELLED
         res = client.get_result()
         if client.get_state() != actionlib.GoalStatus.SUCCEEDED:
-            return res.error_string if res and res.error_string else "the trajectory action failed"
-        return ""
+            stopped = res is not None and res.error_code in (R.GOAL_TOLERANCE_VIOLATED, R.PATH_TOLERANCE_VIOLATED)
+            return Stop(Failure.BLOCKED if stopped else Failure.ARM_FAILED,
+                        res.error_string if res and res.error_string else "the trajectory action failed")
+        return None
 
 
 def driver_names(value) -> dict:
@@ -240,7 +242,7 @@ class MicoExecutorNode:
             res.success, res.message = out.success, out.message
             rospy.loginfo("mico_executor: %s %s: %s", server.action_server.ns, "succeeded" if out.success else "failed",
                           out.message)
-            if out.message == "cancelled":
+            if out.failure is Failure.CANCELLED:
                 server.set_preempted(res, out.message)
             elif out.success:
                 server.set_succeeded(res, out.message)
