@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import List, Sequence, Tuple
 
+import numpy as np
 import torch
 from torch import nn
 from torch.nn import functional as F
@@ -46,6 +47,23 @@ class CaptionLSTM(nn.Module):
         mask = (targets != 0).float()
         return (ce * mask).sum(1) / mask.sum(1).clamp(min=1)
 
+    @torch.no_grad()
+    def score(self, cond: torch.Tensor, inputs: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
+        """nll for inference: the same CEL (to float rounding) with the conditioning's and each word's share of the
+        gates computed once, as in greedy, so a step is a lookup plus h @ W_hh instead of a pass over [word; cond]."""
+        if self.training:  # dropout: the module's own path
+            return self.nll(cond, inputs, targets)
+        gates, emb_gates, words = self._constant_parts(cond)
+        h, c = (s[0] for s in self._state(cond))
+        w_hh, hs = self.lstm.weight_hh_l0.T, []
+        for t in range(inputs.shape[1]):
+            h, c = _cell(gates + emb_gates[inputs[:, t]] + h @ w_hh, c)
+            hs.append(h)
+        lg = torch.stack(hs, 1) @ self.out.weight.T + words[:, None]
+        ce = F.cross_entropy(lg.transpose(1, 2), targets, ignore_index=0, reduction="none")
+        mask = (targets != 0).float()
+        return (ce * mask).sum(1) / mask.sum(1).clamp(min=1)
+
     def word_probs(self, cond: torch.Tensor, inputs: torch.Tensor) -> torch.Tensor:
         """The sequence of word-probability vectors S_i: (B, T, V)."""
         return torch.softmax(self.logits(cond, inputs), -1)
@@ -54,7 +72,15 @@ class CaptionLSTM(nn.Module):
         """CEL of one encoded expression against every conditioning row: (B,), one batched pass."""
         inp, tgt = (x.to(cond.device) for x in pad_batch([ids], bos))
         n = cond.shape[0]
-        return self.nll(cond, inp.expand(n, -1), tgt.expand(n, -1))
+        return self.score(cond, inp.expand(n, -1), tgt.expand(n, -1))
+
+    def expressions_cel(self, cond: torch.Tensor, seqs: Sequence[List[int]], which: Sequence[int],
+                        bos: int) -> torch.Tensor:
+        """CEL of several encoded expressions, row i of `cond` against seqs[which[i]]: (B,), one padded batched
+        pass (padding after an expression's end changes none of its words' losses)."""
+        inp, tgt = (x.to(cond.device) for x in pad_batch(seqs, bos))
+        w = torch.as_tensor(np.asarray(which, np.int64), device=cond.device)
+        return self.score(cond, inp[w], tgt[w])
 
     def describe(self, cond: torch.Tensor, vocab, beam: int = 1) -> List[str]:
         """The most likely expression per conditioning row (greedy, batched; or beam search)."""
@@ -68,7 +94,18 @@ class CaptionLSTM(nn.Module):
         w_ih = self.lstm.weight_ih_l0
         gates = cond @ w_ih[:, E:].T + self.lstm.bias_ih_l0 + self.lstm.bias_hh_l0
         words = self.out.bias + self.skip(cond) if self.skip is not None else self.out.bias.expand(len(cond), -1)
-        return gates, self.embed.weight @ w_ih[:, :E].T, words
+        return gates, self._embedding_gates(), words
+
+    def _embedding_gates(self) -> torch.Tensor:
+        """embed.weight @ W_ih[:, :E].T, (V, 4H): the same for every call while the weights stay as they are, so kept
+        with the weights' identity and in-place version counters and made again only when they change."""
+        emb, w_ih = self.embed.weight, self.lstm.weight_ih_l0
+        key = (emb.data_ptr(), emb._version, w_ih.data_ptr(), w_ih._version)
+        kept = self.__dict__.get("_emb_gates")
+        if kept is None or kept[0] != key:
+            kept = (key, (emb @ w_ih[:, :self.embed.embedding_dim].T).detach())
+            self.__dict__["_emb_gates"] = kept  # one assignment: concurrent callers see the old pair or the new one
+        return kept[1]
 
     @torch.no_grad()
     def greedy(self, cond: torch.Tensor, bos: int, eos: int, max_len: int = MAX_LEN) -> List[List[int]]:

@@ -39,29 +39,49 @@ def landmark_phrases(expression: str, markers: Sequence[str]) -> List[str]:
     return out
 
 
-@torch.no_grad()
 def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[str], max_loss: float,
                    image_rows: Optional[torch.Tensor] = None, none_penalty: float = 0.0) -> torch.Tensor:
     """(M,) per context feature row: the S-LSTM's lowest mean per-word loss over the expression's landmark phrases.
     Without a landmark (no phrase, or even the best-fitting region's loss above max_loss > 0: the words name
     something that is not a region, "the camera", "the left edge"), `none_penalty` for every row that is a region
     and 0 for the whole image (`image_rows`, a bool mask)."""
-    phrases = landmark_phrases(expression, markers)
-    if phrases and len(f):
-        inp, tgt = (x.to(f.device) for x in pad_batch([slstm.vocab.encode(p) for p in phrases], slstm.vocab.bos))
-        S, M = len(phrases), len(f)
-        prior = slstm.lm.nll(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S).min(1).values
-        prior = prior.cpu()  # scores on the CPU, whichever device the networks run on (models/device.py)
-        if max_loss <= 0 or float(prior.min()) <= max_loss:
-            return prior
+    return landmark_priors(slstm, f, [expression], markers, max_loss, image_rows, none_penalty)[0]
+
+
+@torch.no_grad()
+def landmark_priors(slstm, f: torch.Tensor, expressions: Sequence[str], markers: Sequence[str], max_loss: float,
+                    image_rows: Optional[torch.Tensor] = None, none_penalty: float = 0.0) -> List[torch.Tensor]:
+    """landmark_prior of each expression, the landmark phrases of all of them scored in one padded S-LSTM pass."""
+    phrases = [landmark_phrases(e, markers) for e in expressions]
+    flat = [p for ps in phrases for p in ps]
     none = torch.full((len(f),), float(none_penalty))
-    return none.masked_fill(image_rows, 0.0) if image_rows is not None else none
+    none = none.masked_fill(image_rows, 0.0) if image_rows is not None else none
+    out = [none.clone() for _ in expressions]
+    if flat and len(f):
+        inp, tgt = (x.to(f.device) for x in pad_batch([slstm.vocab.encode(p) for p in flat], slstm.vocab.bos))
+        S, M = len(flat), len(f)
+        loss = slstm.lm.score(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S)
+        loss = loss.cpu()  # scores on the CPU, whichever device the networks run on (models/device.py)
+        k = 0
+        for i, ps in enumerate(phrases):
+            if ps:
+                prior = loss[:, k:k + len(ps)].min(1).values
+                if max_loss <= 0 or float(prior.min()) <= max_loss:
+                    out[i] = prior
+            k += len(ps)
+    return out
 
 
 def model_prior(rlstm, slstm, f: torch.Tensor, expression: str, image_rows: torch.Tensor) -> torch.Tensor:
     """landmark_prior with the markers, loss bound and no-landmark penalty that `rlstm` was trained with."""
-    return landmark_prior(slstm, f, expression, rlstm.landmark_markers, float(rlstm.landmark_max_loss), image_rows,
-                          float(rlstm.landmark_none_penalty))
+    return model_priors(rlstm, slstm, f, [expression], image_rows)[0]
+
+
+def model_priors(rlstm, slstm, f: torch.Tensor, expressions: Sequence[str],
+                 image_rows: torch.Tensor) -> List[torch.Tensor]:
+    """model_prior of each expression, in one S-LSTM pass."""
+    return landmark_priors(slstm, f, expressions, rlstm.landmark_markers, float(rlstm.landmark_max_loss), image_rows,
+                           float(rlstm.landmark_none_penalty))
 
 
 @torch.no_grad()

@@ -37,5 +37,9 @@ class RLSTM(nn.Module):
         """Average cross-entropy of one expression for every pair: (P,) on the CPU, one batched forward pass."""
         return self.lm.expression_cel(cond, self.vocab.encode(expression), self.vocab.bos).cpu()
 
+    def cels(self, cond: torch.Tensor, expressions: Sequence[str], which: Sequence[int]) -> torch.Tensor:
+        """Average cross-entropy of expressions[which[i]] for pair i: (len(which),) on the CPU, one padded pass."""
+        return self.lm.expressions_cel(cond, [self.vocab.encode(e) for e in expressions], which, self.vocab.bos).cpu()
+
     def captions(self, cond: torch.Tensor, beam: int = 1) -> List[str]:
         return self.lm.describe(cond, self.vocab, beam)

@@ -1,7 +1,7 @@
 """S-LSTM: generates a self-referential description of one image region (category, colour, size, label)."""
 from __future__ import annotations
 
-from typing import List
+from typing import List, Sequence
 
 import torch
 from torch import nn
@@ -26,6 +26,10 @@ class SLSTM(nn.Module):
     def cel(self, feats: torch.Tensor, expression: str) -> torch.Tensor:
         """Average cross-entropy of one expression against every region: (N,) on the CPU, one batched pass."""
         return self.lm.expression_cel(feats, self.vocab.encode(expression), self.vocab.bos).cpu()
+
+    def cels(self, feats: torch.Tensor, expressions: Sequence[str], which: Sequence[int]) -> torch.Tensor:
+        """Average cross-entropy of expressions[which[i]] for region i: (len(which),) on the CPU, one padded pass."""
+        return self.lm.expressions_cel(feats, [self.vocab.encode(e) for e in expressions], which, self.vocab.bos).cpu()
 
     def captions(self, feats: torch.Tensor, beam: int = 1) -> List[str]:
         return self.lm.describe(feats, self.vocab, beam)
