@@ -11,7 +11,6 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 import torch
 
-from ..models.landmark_prior import pair_cel
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
 _FUNCTION = {"the", "a", "of", "to", "on", "in", "from", "and", "is", "that", "which", "at", "one"}
@@ -34,24 +33,23 @@ def usable(text: str) -> bool:
     return bool(w) and not _DOUBLED.search(text) and len(pairs) == len(set(pairs))
 
 
-def descriptions(g, r: int, feats, boxes, geo_boxes, geom, rgb, W: int, H: int, contexts: int, beam: int,
-                 relational: bool = False, own: Optional[str] = None) -> List[Tuple[str, str]]:
-    """(text, kind) of the asked region r, distinct and usable: the S-LSTM's greedy caption (`own`, where the self
-    stage has it) and beam caption, or (relational) the R-LSTM's greedy captions against the `contexts` context
-    regions it finds likeliest for r and against the whole image."""
-    own = [own] if own is not None else g.slstm.captions(feats[[r]], 1)
+def descriptions(g, q, table, contexts: int, beam: int, relational: bool = False,
+                 own: Optional[str] = None) -> List[Tuple[str, str]]:
+    """(text, kind) of the asked region q.ranked[0], distinct and usable: the S-LSTM's greedy caption (`own`, where
+    the self stage has it) and beam caption, or (relational) the R-LSTM's greedy captions against the `contexts`
+    context regions it finds likeliest for it and against the whole image (rows of `table`, Grounder._pairs of the
+    candidates with every region)."""
+    r = q.ranked[0]
+    own = [own] if own is not None else g.slstm.captions(q.feats[[r]], 1)
     if not relational:
         if beam > 1:
-            own += g.slstm.captions(feats[[r]], beam)
+            own += g.slstm.captions(q.feats[[r]], beam)
         return _distinct([(c, "self") for c in own])
-    out: List[Tuple[str, str]] = []
-    whole = g._whole(rgb, W, H)
-    others = [c for c in range(len(boxes)) if c != r]
-    _, ctxs, cond, _ = g._pairs([r], others, boxes, geo_boxes, geom, feats, whole, list(range(len(boxes))), W, H)
+    rows = [k for k, x in enumerate(table.refs) if x == r]  # r against every other region, then the image
+    cond = table.cond[rows]
     fit = g.rlstm.cel(cond, own[0]).numpy()  # contexts that best fit this object first (the image is the last)
-    keep = sorted(np.argsort(fit, kind="stable")[:contexts].tolist() + [len(ctxs) - 1])
-    out += [(c, "relational") for c in g.rlstm.captions(cond[keep])]
-    return _distinct(out)
+    keep = sorted(np.argsort(fit, kind="stable")[:contexts].tolist() + [len(rows) - 1])
+    return _distinct([(c, "relational") for c in g.rlstm.captions(cond[keep])])
 
 
 def _distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:
@@ -63,34 +61,47 @@ def _distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:
     return res
 
 
-def listen(g, texts: Sequence[Tuple[str, str]], cands: List[int], feats, boxes, geo_boxes, geom, rgb, W: int, H: int,
-           weight: float) -> np.ndarray:
-    """(len(texts), len(cands)) listener scores: a self description by the S-LSTM's loss on each candidate; a
+def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.ndarray:
+    """(len(texts), len(q.ranked)) listener scores: a self description by the S-LSTM's loss on each candidate; a
     relational one as the relational stage scores it, each candidate's best pair (R-LSTM loss + landmark prior +
-    `weight` x the S-LSTM loss of the description's own phrase) over the contexts the stage would pair."""
+    `weight` x the S-LSTM loss of the description's own phrase) over the contexts the stage would pair (rows of
+    `table`, the candidates against every region and the image). One padded batch per network and step for all
+    the descriptions together."""
+    cands, feats = list(q.ranked), q.feats
     out = np.zeros((len(texts), len(cands)))
+    selfs = [k for k, (_, kind) in enumerate(texts) if kind == "self"]
     rel = [k for k, (_, kind) in enumerate(texts) if kind == "relational"]
-    for k, (text, kind) in enumerate(texts):
-        if kind == "self":
-            out[k] = -g.slstm.cel(feats[cands], text).numpy()
+    if selfs:
+        out[selfs] = -_per_candidate(g.slstm, feats[cands], [texts[k][0] for k in selfs])
     if not rel:
         return out
-    whole = g._whole(rgb, W, H)
-    every = list(range(len(boxes)))
+    rtexts = [texts[k][0] for k in rel]
+    every = list(range(len(q.boxes)))
     margin = float(g.cfg["relational_stage"]["landmark_margin"])
-    pos = {c: j for j, c in enumerate(cands)}
-    for k in rel:  # as the relational stage pairs them: only contexts near the best on the text's landmark prior
-        text = texts[k][0]
-        prior = g._context_prior(feats, whole, text)
-        ctx_set = g._likely_landmarks(every, prior, margin)
-        refs, ctxs, cond, fc = g._pairs(cands, ctx_set, boxes, geo_boxes, geom, feats, whole, every, W, H)
-        pair_prior = None if prior is None else prior[torch.from_numpy(np.array(ctxs))]
-        own = g.slstm.cel(feats[cands], g._own_phrase(text)).numpy()
-        loss = pair_cel(g.rlstm, g.slstm, cond, fc, ctxs, text, pair_prior).numpy() + \
-            weight * own[np.array([pos[x] for x in refs])]
-        refs_a = np.asarray(refs)
-        out[k] = [-loss[refs_a == c].min() for c in cands]
+    priors = g._context_priors(feats, g._whole(q.req.rgb, *q.size), rtexts)
+    own = _per_candidate(g.slstm, feats[cands], [g._own_phrase(t) for t in rtexts])  # (R, C)
+    refs_all, ctxs_all = np.asarray(table.refs), np.asarray(table.ctxs)
+    # as the relational stage pairs them: only contexts near the best on each text's landmark prior
+    rows = [np.flatnonzero(np.isin(ctxs_all, g._likely_landmarks(every, p, margin) + [-1])) for p in priors]
+    which = np.concatenate([np.full(len(r), j) for j, r in enumerate(rows)])
+    rows = np.concatenate(rows)
+    loss = g.rlstm.cels(table.cond[torch.from_numpy(rows)], rtexts, which)
+    if float(g.rlstm.landmark_prior) > 0:
+        prior = torch.stack(priors)[torch.from_numpy(which), torch.from_numpy(ctxs_all[rows])]  # -1: the image
+        loss = loss + float(g.rlstm.landmark_prior) * prior
+    pos = np.searchsorted(np.sort(cands), refs_all[rows])
+    col = np.argsort(cands)[pos]  # each pair's candidate column
+    loss = loss.numpy() + weight * own[which, col]
+    for j, k in enumerate(rel):
+        sel = which == j
+        out[k] = [-loss[sel][col[sel] == c].min() for c in range(len(cands))]
     return out
+
+
+def _per_candidate(slstm, f: torch.Tensor, texts: List[str]) -> np.ndarray:
+    """(len(texts), C) the S-LSTM's loss of each text on each of the C candidate features, one padded pass."""
+    which = np.repeat(np.arange(len(texts)), len(f))
+    return slstm.cels(f.repeat(len(texts), 1), texts, which).numpy().reshape(len(texts), len(f))
 
 
 def choose(texts: Sequence[Tuple[str, str]], scores: np.ndarray, cands: List[int], asked: int,

@@ -5,7 +5,6 @@ clustering (R') -> R-LSTM on all pairs (R in R', Rc in the contexts that could b
 -> unique or question."""
 from __future__ import annotations
 
-import time
 from pathlib import Path
 from typing import Dict, List, Optional
 
@@ -16,9 +15,10 @@ from .. import config, paths
 from ..errors import InputError
 from ..models import checkpoint, device
 from ..models import region_features as RF
-from ..models.landmark_prior import landmark_phrases, model_prior, pair_cel
+from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
 from ..models.pair_features import pair_features
 from . import calibration, listener, perspective, proposals, questions, referent_phrase, relevancy_clustering
+from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
@@ -57,124 +57,121 @@ class Grounder:
     def ground(self, req: GroundingRequest, method: str = "ingress") -> GroundingResult:
         if method not in METHODS:
             raise InputError(f"unknown method '{method}' (use {', '.join(METHODS)})")
-        t = {}
-        t0 = time.perf_counter()
-        req = check_request(req, self.cfg)
-        H, W = req.rgb.shape[:2]
-        view, expr = perspective.detect(strip_commands(req.expression, self.commands), self.cfg["perspective"])
-        used = self.words.apply(expr)  # unknown words mapped through WordNet, or refused naming them (words.py)
-        expr = used.text
-        if req.depth is None and view != "camera":
-            perspective.apply(view, np.zeros((0, 4)), None, None, {}, self.cfg["perspective"])  # raises the message
+        q = Query(req, method)
+        with q.timed("proposals"):
+            self._read(q)
+        n = len(q.boxes)
+        cands = check_indices("candidate", q.req.candidate_idxs, n)
+        excl = set(check_indices("excluded", q.req.excluded_idxs, n))
+        if n == 0:
+            return q.empty("no objects found")
+        q.allowed = [i for i in (cands or range(n)) if i not in excl]
+        if not q.allowed:
+            return q.empty("every candidate object has been excluded")
+        q.geo_boxes = perspective.apply(q.view, q.boxes, q.req.depth, q.req.camera, q.req.viewpoints,
+                                        self.cfg["perspective"])
+        with q.timed("self_stage"):
+            self._self_stage(q)
+        with q.timed("meteor"):
+            q.met = np.array([meteor(c, q.own) for c in q.captions])
+        with q.timed("clustering"):
+            self._cluster(q)
+        with q.timed("relational_stage"):
+            self._relational_stage(q)
+        with q.timed("decision"):  # the calibrated distribution, and from it whether to ask and whom to offer
+            self._decide(q)
+        if q.ambiguous:
+            with q.timed("question"):
+                self._question(q)
+        return q.result(self._point(q))
+
+    def _read(self, q: Query) -> None:
+        """The checked request, its viewpoint, the words the networks read and the regions (given or proposed)."""
+        req = q.req = check_request(q.req, self.cfg)
+        q.view, expr = perspective.detect(strip_commands(req.expression, self.commands), self.cfg["perspective"])
+        q.used = self.words.apply(expr)  # unknown words mapped through WordNet, or refused naming them (words.py)
+        q.expr = q.used.text
+        if req.depth is None and q.view != "camera":
+            perspective.apply(q.view, np.zeros((0, 4)), None, None, {}, self.cfg["perspective"])  # raises the message
         boxes = req.boxes if req.boxes is not None else \
             proposals.propose(req.rgb, req.depth, req.camera, self.cfg["proposals"]).astype(np.float32)
-        if len(boxes) > int(self.cfg["max_proposals"]):
-            boxes = boxes[: int(self.cfg["max_proposals"])]
-        t["proposals"] = time.perf_counter() - t0
-        n = len(boxes)
-        cands = check_indices("candidate", req.candidate_idxs, n)
-        excl = set(check_indices("excluded", req.excluded_idxs, n))
-        empty = lambda msg: GroundingResult(-1, False, [], "", -1, boxes.tolist(), [""] * n, [], [], [], view, expr,
-                                            message=msg, timings=t, words_mapped=used.mapped,
-                                            words_unknown=used.unknown)
-        if n == 0:
-            return empty("no objects found")
-        allowed = [i for i in (cands or range(n)) if i not in excl]
-        if not allowed:
-            return empty("every candidate object has been excluded")
-        geo_boxes = perspective.apply(view, boxes, req.depth, req.camera, req.viewpoints, self.cfg["perspective"])
+        q.boxes = boxes[: int(self.cfg["max_proposals"])]
 
-        t1 = time.perf_counter()
+    def _self_stage(self, q: Query) -> None:
+        """Region features (one batched CNN pass), the S-LSTM's CEL of the referent's own phrase and its captions."""
+        req, (W, H) = q.req, q.size
         fx, fy = (req.camera.fx, req.camera.fy) if req.camera else (None, None)
-        crops = RF.normalise_crops(RF.crops(req.rgb, boxes))
-        geom = RF.geometry(geo_boxes, W, H, req.depth, fx, fy)
-        feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(geom))
-        own = self._own_phrase(expr)
-        cel = self.slstm.cel(feats, own).numpy()
-        captions = self.slstm.captions(feats, self.cfg["self_stage"]["beam"])
-        t["self_stage"] = time.perf_counter() - t1
-        t2 = time.perf_counter()
-        met = np.array([meteor(c, own) for c in captions])
-        t["meteor"] = time.perf_counter() - t2
+        crops = RF.normalise_crops(RF.crops(req.rgb, q.boxes))
+        q.geom = RF.geometry(q.geo_boxes, W, H, req.depth, fx, fy)
+        q.feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(q.geom))
+        q.own = self._own_phrase(q.expr)
+        q.cel = self.slstm.cel(q.feats, q.own).numpy()
+        q.captions = self.slstm.captions(q.feats, self.cfg["self_stage"]["beam"])
 
-        t3 = time.perf_counter()
-        sc = self.cfg["self_stage"]
-        a = np.array(allowed)
-        if method == "s-ingress":
-            order = list(a[np.argsort(cel[a], kind="stable")])
-            relevant = order
-        elif method == "exhaustive":
-            relevant = list(a[np.argsort(cel[a], kind="stable")])
+    def _cluster(self, q: Query) -> None:
+        """R': the relevant cluster (ingress), or every allowed region by CEL (s-ingress, exhaustive)."""
+        sc, a = self.cfg["self_stage"], np.array(q.allowed)
+        if q.method in ("s-ingress", "exhaustive"):
+            q.relevant = list(a[np.argsort(q.cel[a], kind="stable")])
         else:
-            relevant = [allowed[i] for i in relevancy_clustering.relevant(
-                cel[a], met[a], sc["cel_scale"], sc["meteor_weight"], sc["min_cluster_gap"])]
-        t["clustering"] = time.perf_counter() - t3
+            q.relevant = [q.allowed[i] for i in relevancy_clustering.relevant(
+                q.cel[a], q.met[a], sc["cel_scale"], sc["meteor_weight"], sc["min_cluster_gap"])]
 
-        t4 = time.perf_counter()
-        rel_scores, group = None, "self"
-        if method == "baseline":
-            ranked, ambiguous = self._single_stage(req, boxes, geo_boxes, geom, feats, expr, allowed, W, H), False
-        elif method == "s-ingress" or len(relevant) == 1:
-            ranked, ambiguous = relevant, False
+    def _relational_stage(self, q: Query) -> None:
+        if q.method == "baseline":
+            q.ranked = self._single_stage(q)
+        elif q.method == "s-ingress" or len(q.relevant) == 1:
+            q.ranked = q.relevant
         else:
-            ranked, ambiguous, rel_scores, group = self._relational(req, boxes, geo_boxes, geom, feats, expr, relevant,
-                                                                    W, H, cel)
-        t["relational_stage"] = time.perf_counter() - t4
+            self._relational(q)
 
-        t6 = time.perf_counter()  # the calibrated distribution, and from it whether to ask and whom to offer
-        dc = self.cfg["decision"]
-        clusters_ambiguous = bool(ambiguous)  # the paper's rule, kept for comparison
-        self_scores = relevancy_clustering.score(cel, met, sc["cel_scale"], sc["meteor_weight"])
-        probs = calibration.distribution(n, allowed, self_scores, relevant, rel_scores, group, self.calibration)
-        if method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
-            ambiguous = bool(probs[ranked[0]] < float(dc["ask_below"]) and len(allowed) > 1)
-            ranked = calibration.prediction_set(probs, self.calibration.candidate_share, ranked[0], 2 if ambiguous else 1)
-        t["decision"] = time.perf_counter() - t6
+    def _decide(self, q: Query) -> None:
+        sc, dc = self.cfg["self_stage"], self.cfg["decision"]
+        q.clusters_ambiguous = bool(q.ambiguous)  # the paper's rule, kept for comparison
+        q.self_scores = relevancy_clustering.score(q.cel, q.met, sc["cel_scale"], sc["meteor_weight"])
+        q.probs = calibration.distribution(len(q.boxes), q.allowed, q.self_scores, q.relevant, q.rel_scores, q.group,
+                                           self.calibration)
+        if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
+            q.ambiguous = bool(q.probs[q.ranked[0]] < float(dc["ask_below"]) and len(q.allowed) > 1)
+            q.ranked = calibration.prediction_set(q.probs, self.calibration.candidate_share, q.ranked[0],
+                                                  2 if q.ambiguous else 1)
 
-        question, q_idx = "", -1
-        if ambiguous and self.cfg["questions"]["method"] == "listener":
-            t5 = time.perf_counter()
-            question, q_idx = self._listened_question(ranked, feats, boxes, geo_boxes, geom, req.rgb, W, H,
-                                                      captions[ranked[0]] if sc["beam"] <= 1 else None)
-            t["question"] = time.perf_counter() - t5
-        elif ambiguous:
-            t5 = time.perf_counter()
-            qb = self.cfg["questions"]["beam"]
-            caps = [captions[i] for i in ranked] if qb == self.cfg["self_stage"]["beam"] else \
-                self.slstm.captions(feats[ranked], qb)  # the self stage's captions, where decoded alike
-            question, q_idx, _ = questions.ask(
-                ranked, caps, lambda r: self._relational_caption(r, ranked, boxes, geo_boxes, geom, feats, req.rgb, W, H),
-                self.cfg["questions"])
-            t["question"] = time.perf_counter() - t5
-        referred = ranked[0]
-        point = None
-        if req.depth is not None:
-            c = perspective.centroids(req.depth, req.camera, boxes[referred:referred + 1], self.cfg["perspective"]["centroid_inner"])[0]
-            point = c.tolist() if np.isfinite(c).all() else None
-        t["total"] = time.perf_counter() - t0
-        scores = {"self": self_scores.tolist(), "allowed": [int(i) for i in allowed], "group": group,
-                  "clusters_ambiguous": clusters_ambiguous,
-                  "relational": {int(k): float(v) for k, v in (rel_scores or {}).items()}}
-        return GroundingResult(int(referred), bool(ambiguous), [int(i) for i in ranked], question, int(q_idx),
-                               boxes.tolist(), captions, cel.tolist(), met.tolist(), [int(i) for i in relevant], view,
-                               expr, point, "ambiguous: asking a question" if ambiguous else "grounded", t,
-                               probs.tolist(), scores, words_mapped=used.mapped,
-                               words_unknown=used.unknown)
+    def _question(self, q: Query) -> None:
+        """The question about the candidates: the listener's (questions.method listener) or the paper's rule."""
+        if self.cfg["questions"]["method"] == "listener":
+            q.question, q.q_idx = self._listened_question(q)
+            return
+        qb, ranked = self.cfg["questions"]["beam"], q.ranked
+        caps = [q.captions[i] for i in ranked] if qb == self.cfg["self_stage"]["beam"] else \
+            self.slstm.captions(q.feats[ranked], qb)  # the self stage's captions, where decoded alike
+        q.question, q.q_idx, _ = questions.ask(ranked, caps, lambda r: self._relational_caption(q, r),
+                                               self.cfg["questions"])
 
-    def _listened_question(self, ranked, feats, boxes, geo_boxes, geom, rgb, W, H, own=None):
+    def _point(self, q: Query) -> Optional[List[float]]:
+        """The referred object's 3-D centroid in the camera frame (m), where depth is known."""
+        if q.req.depth is None:
+            return None
+        r = q.ranked[0]
+        c = perspective.centroids(q.req.depth, q.req.camera, q.boxes[r:r + 1],
+                                  self.cfg["perspective"]["centroid_inner"])[0]
+        return c.tolist() if np.isfinite(c).all() else None
+
+    def _listened_question(self, q: Query):
         """(question, asked) about the most probable candidate, ranked[0]: of its generated descriptions one that the
         listener brings back to it over the other candidates (listener.choose); the fallback question (the arm
         points) when none does."""
-        qc, asked = self.cfg["questions"], ranked[0]
-        k, heard = -1, []
+        qc, asked = self.cfg["questions"], q.ranked[0]
+        own = q.captions[asked] if self.cfg["self_stage"]["beam"] <= 1 else None
+        k, heard, table = -1, [], None
         for relational in (False, True):  # relational descriptions only when no self-referential one comes back
-            texts = listener.descriptions(self, asked, feats, boxes, geo_boxes, geom, rgb, W, H,
-                                          int(qc["listener_contexts"]), int(qc["listener_beam"]), relational, own)
+            if relational:  # every candidate against every region and the image, once for both steps
+                table = self._pairs(q, list(q.ranked), list(range(len(q.boxes))), list(range(len(q.boxes))))
+            texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]), int(qc["listener_beam"]),
+                                          relational, own)
             if not texts:
                 continue
-            scores = listener.listen(self, texts, list(ranked), feats, boxes, geo_boxes, geom, rgb, W, H,
-                                     float(self.cfg["relational_stage"]["self_weight"]))
-            heard, k = listener.choose(texts, scores, list(ranked), asked, float(qc["listener_margin"]))
+            scores = listener.listen(self, q, texts, table, float(self.cfg["relational_stage"]["self_weight"]))
+            heard, k = listener.choose(texts, scores, list(q.ranked), asked, float(qc["listener_margin"]))
             if k >= 0:
                 break
         return (qc["template"].format(heard[k].text) if k >= 0 else qc["fallback"]), asked
@@ -201,25 +198,29 @@ class Grounder:
         self._whole_memo = (rgb, whole)
         return whole
 
-    def _pairs(self, refs_set: List[int], ctx_set: List[int], boxes, geo_boxes, geom, feats, whole, rel, W, H):
+    def _pairs(self, q: Query, refs_set: List[int], ctx_set: List[int], rel: List[int]) -> Pairs:
+        """Every (referent in refs_set, context in ctx_set or the whole image) pair but a region with itself, and the
+        R-LSTM's conditioning of each (one batched pass); `rel` is the set the spatial features rank within."""
         refs, ctxs = [], []
         for r in refs_set:
             for c in ctx_set + [-1]:
                 if c != r:
                     refs.append(r)
                     ctxs.append(c)
-        sp = torch.from_numpy(pair_features(geo_boxes, geom, refs, ctxs, rel, W, H))
-        fc = feats[np.maximum(ctxs, 0)].clone()
-        fc[torch.from_numpy(np.array(ctxs) < 0)] = whole
-        return refs, ctxs, self.rlstm.condition(feats[refs], fc, sp), fc
+        W, H = q.size
+        sp = torch.from_numpy(pair_features(q.geo_boxes, q.geom, refs, ctxs, rel, W, H))
+        fc = q.feats[np.maximum(ctxs, 0)].clone()
+        fc[torch.from_numpy(np.array(ctxs) < 0)] = self._whole(q.req.rgb, W, H)
+        return Pairs(refs, ctxs, self.rlstm.condition(q.feats[refs], fc, sp), fc)
 
-    def _relational(self, req, boxes, geo_boxes, geom, feats, expr, relevant, W, H, self_cel):
-        rc = self.cfg["relational_stage"]
-        ctx_set = relevant if rc["context_regions"] == "relevant" else list(range(len(boxes)))
-        whole = self._whole(req.rgb, W, H)
-        prior = self._context_prior(feats, whole, expr)
+    def _relational(self, q: Query) -> None:
+        """The relational stage: the referents of the top cluster of pairs, best pair first, whether there are
+        several, and each referent's best pair score."""
+        rc, expr = self.cfg["relational_stage"], q.expr
+        ctx_set = q.relevant if rc["context_regions"] == "relevant" else list(range(len(q.boxes)))
+        prior = self._context_prior(q.feats, self._whole(q.req.rgb, *q.size), expr)
         ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
-        refs, ctxs, cond, fc = self._pairs(relevant, ctx_set, boxes, geo_boxes, geom, feats, whole, relevant, W, H)
+        p = self._pairs(q, q.relevant, ctx_set, q.relevant)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
         # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
         # landmark phrase, or with a relation but no landmark
@@ -229,28 +230,33 @@ class Grounder:
             w = rc["self_weight_plain"]  # "the small red cup": nothing for the R-LSTM to add but noise
         else:
             w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
-        pair_prior = None if prior is None else prior[torch.from_numpy(np.array(ctxs))]  # -1 (the image) is the last
-        cel = pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr, pair_prior).numpy() + w * self_cel[np.array(refs)]
-        caps = self.rlstm.captions(cond)
+        pair_prior = None if prior is None else prior[torch.from_numpy(np.array(p.ctxs))]  # -1 (the image) is the last
+        cel = pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, expr, pair_prior).numpy() + \
+            w * q.cel[np.array(p.refs)]
+        caps = self.rlstm.captions(p.cond)
         met = np.array([meteor(c, expr) for c in caps])
         top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
         ranked: List[int] = []
-        for p in top:  # referents of the top cluster, best pair first
-            if refs[p] not in ranked:
-                ranked.append(refs[p])
+        for k in top:  # referents of the top cluster, best pair first
+            if p.refs[k] not in ranked:
+                ranked.append(p.refs[k])
         best: Dict[int, float] = {}  # each referent's best pair score, for its probability (calibration.py)
-        for r, v in zip(refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
+        for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
             best[r] = max(best.get(r, -np.inf), float(v))
-        return ranked, len(ranked) > 1, best, "plain" if plain else "relational"
+        q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
     def _context_prior(self, feats: torch.Tensor, whole: torch.Tensor, expr: str) -> Optional[torch.Tensor]:
         """The landmark prior of every region as a context, then of the whole image: (N + 1,); None when the R-LSTM
         was trained without one."""
+        return self._context_priors(feats, whole, [expr])[0]
+
+    def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor, exprs: List[str]) -> List[Optional[torch.Tensor]]:
+        """_context_prior of each expression, all in one S-LSTM pass."""
         if self.rlstm.landmark_prior <= 0:
-            return None
+            return [None] * len(exprs)
         image = torch.zeros(len(feats) + 1, dtype=torch.bool)
         image[-1] = True
-        return model_prior(self.rlstm, self.slstm, torch.cat([feats, whole[None]]), expr, image)
+        return model_priors(self.rlstm, self.slstm, torch.cat([feats, whole[None]]), exprs, image)
 
     @staticmethod
     def _likely_landmarks(ctx_set: List[int], prior: Optional[torch.Tensor], margin: float) -> List[int]:
@@ -261,30 +267,27 @@ class Grounder:
         best = float(prior[ctx_set].min())
         return [c for c in ctx_set if float(prior[c]) <= best + margin]
 
-    def _single_stage(self, req, boxes, geo_boxes, geom, feats, expr, allowed, W, H) -> List[int]:
+    def _single_stage(self, q: Query) -> List[int]:
         """UMD-Refexp-style baseline: every region is a referent, scored by its best of at most 9 randomly
         sampled context objects (plus the whole image); no first stage, no clustering."""
         rng = np.random.default_rng(int(self.cfg["baseline"]["seed"]))
-        whole = self._whole(req.rgb, W, H)
         best = {}
-        everyone = list(range(len(boxes)))
-        for r in allowed:
+        everyone = list(range(len(q.boxes)))
+        for r in q.allowed:
             others = [c for c in everyone if c != r]
             ctx = list(rng.choice(others, min(len(others), int(self.cfg["baseline"]["max_contexts"])), replace=False)) \
                 if others else []
-            refs, ctxs, cond, fc = self._pairs([r], [int(c) for c in ctx], boxes, geo_boxes, geom, feats, whole, everyone,
-                                               W, H)
-            best[r] = float(pair_cel(self.rlstm, self.slstm, cond, fc, ctxs, expr).min())
-        return sorted(allowed, key=lambda r: best[r])
+            p = self._pairs(q, [r], [int(c) for c in ctx], everyone)
+            best[r] = float(pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, q.expr).min())
+        return sorted(q.allowed, key=lambda r: best[r])
 
-    def _relational_caption(self, r, ranked, boxes, geo_boxes, geom, feats, rgb, W, H) -> str:
+    def _relational_caption(self, q: Query, r: int) -> str:
         """R-LSTM caption of candidate r for the question: of its captions against each other candidate and the
         whole image, the first that names the object as the S-LSTM does (same noun); else the S-LSTM caption."""
-        whole = self._whole(rgb, W, H)
-        others = [c for c in ranked if c != r]
-        _, ctxs, cond, _ = self._pairs([r], others, boxes, geo_boxes, geom, feats, whole, ranked, W, H)
+        others = [c for c in q.ranked if c != r]
+        cond = self._pairs(q, [r], others, q.ranked).cond
         caps = self.rlstm.captions(cond, self.cfg["questions"]["beam"])
-        own = self.slstm.captions(feats[[r]], self.cfg["questions"]["beam"])[0]
+        own = self.slstm.captions(q.feats[[r]], self.cfg["questions"]["beam"])[0]
         noun = own.split()[-1] if own.split() else ""
         order = np.argsort(self.rlstm.cel(cond, own).numpy())  # contexts that best fit this object first
         for k in order:
