@@ -59,3 +59,11 @@ def test_put_failures_are_listed_by_reason():
     line = [l for l in text.splitlines() if l.startswith("PutIt failures")][0]
     assert "mico_joint_# stopped # rad short of the goal: the arm is blocked: 1" in line and "slipped out" in line
     assert "PutIt failures" not in pick_report.section([_run(_figs(0.75, 0.8, 50.0))])  # rows without 'placed'
+
+
+def test_a_pick_lost_in_the_hold_check_is_told_by_its_flag_not_its_message():
+    done = {"picked": False, "hold_failed": True, "message": "picked with a pad grasp"}
+    failed = {"picked": False, "hold_failed": False, "message": "no reachable grasp (pad grasp: IK 12.5 mm off)"}
+    assert pick_report.pick_failure(done) == "lifted, then dropped (or not lifted 5 cm) within the hold check"
+    assert pick_report.pick_failure(failed) == "no reachable grasp"
+    assert pick_report.pick_failure(dict(done, hold_failed=False)) == "picked with a pad grasp"

@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 from ..errors import InputError
-from ..evaluation.pick_report import failure_reason
+from ..evaluation.pick_report import pick_failure
 
 
 def add_parser(subs) -> str:
@@ -61,6 +61,7 @@ def pick_scene(sc, seed: int, put_back: bool = True) -> dict:
     out = sc.pick(i)
     r = out.result
     row.update(picked=bool(r.success and out.held), refused=bool(r.refused), message=r.message,
+               hold_failed=bool(r.success and not out.held),
                lifted=round(out.lifted, 4), planning_ms=round(r.planning_time * 1000, 1),
                planning_cpu_ms=round(r.planning_cpu_time * 1000, 1),
                grasp=r.grasp.kind if r.grasp else None, duration=round(r.trajectory_time, 3),
@@ -139,7 +140,7 @@ def summarise(rows) -> dict:
     plan = [r["planning_ms"] for r in rows if r["grasp"]]
     cpu = [r["planning_cpu_ms"] for r in rows if r["grasp"] and "planning_cpu_ms" in r]
     ratio = [r["duration"] / r["baseline"] for r in rows if r["grasp"] and r["baseline"] > 0]
-    fails = collections.Counter(failure_reason(r["message"]) for r in rows if not r["picked"])
+    fails = collections.Counter(pick_failure(r) for r in rows if not r["picked"])
     per_cat = collections.defaultdict(lambda: {"tried": 0, "picked": 0, "refused": 0})
     per_grasp = collections.defaultdict(lambda: {"tried": 0, "picked": 0})
     for r in rows:

@@ -15,10 +15,16 @@ DEV_SEEDS = "7000-8999"  # the scenes grasp settings are tried on; the fresh ben
 
 def failure_reason(msg: str) -> str:
     """An action's failure message with its numbers and details taken out, so that like failures count together."""
-    if msg.startswith("picked with"):  # the executor's pick succeeded, the hold check after it did not
-        return "lifted, then dropped (or not lifted 5 cm) within the hold check"
     text = re.sub(r"\(.*", "", re.sub(r"\[.*?\]|\d+(\.\d+)?", "#", msg)).strip()
     return text if len(text) <= 70 else text[:70].rsplit(" ", 1)[0] + " ..."
+
+
+def pick_failure(row: Dict) -> str:
+    """Why a bench scene's pick failed: the hold check after a pick the executor reported done (`hold_failed`), else
+    the executor's message, grouped by failure_reason."""
+    if row.get("hold_failed"):
+        return "lifted, then dropped (or not lifted 5 cm) within the hold check"
+    return failure_reason(row["message"])
 
 
 def commit() -> str:
