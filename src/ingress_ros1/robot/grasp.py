@@ -26,7 +26,7 @@ class Grasp:
     lift: np.ndarray         # (3,) TCP after lifting
     width: float             # object width between the fingers (m)
     open_angle: float = 0.0  # proximal finger angle to pre-shape the hand to before the approach (rad; 0 = fully open)
-    tip_angle: float = 0.0   # finger-tip joint angle held through the grasp (rad; > 0 curls the pads in to stand upright)
+    tip_angle: float = 0.0   # finger-tip joint angle held through the grasp (rad; > 0 curls the pads in upright)
     tcp_floor: Optional[float] = None  # lowest TCP height that keeps this hand shape's fingertips off the table (m)
     close_proximal: Optional[float] = None  # proximal angle commanded to close (None: finger_closed)
     close_tip: Optional[float] = None       # tip angle commanded to close (None: the tips hold tip_angle)
@@ -60,7 +60,8 @@ def finger_zone_hits(est: ObjectEstimate, closing: np.ndarray, width: float, ope
 
 def _clear_yaws(est: ObjectEstimate, minor_yaw: float, width: float, opening: float, z: float,
                 cfg: Dict[str, Any]) -> List[float]:
-    """Closing directions to try, clearest of neighbours first: across the narrow side, or any way round a round object."""
+    """Closing directions to try, clearest of neighbours first: across the narrow side, or any way round a round
+    object."""
     ext = est.extents
     round_ = is_round(est, cfg)
     steps = [k * math.pi / 6 for k in range(6)] if round_ else [0.0]
@@ -113,7 +114,8 @@ def _tip_pinch_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down:
                       lift: np.ndarray, pre: float, cfg: Dict[str, Any]) -> List[Grasp]:
     """Objects too wide for upright pads (bowls, small plates, big books): the hand fully open, the knuckles above the
     object's top, and only the tip links swing in to pinch its outer wall just below the rim, nearly upright (a
-    straight finger would lean out ~35 degrees there and squeeze the rim out downwards). [] if even that cannot span it."""
+    straight finger would lean out ~35 degrees there and squeeze the rim out downwards). [] if even that cannot span
+    it."""
     if est.top < float(cfg["tip_pinch_min_height"]):
         return []  # a plate's rim leaves the tip ends no wall to press on: the rim grasp below
     hw = width / 2
@@ -189,7 +191,8 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     if h >= float(cfg["side_grasp_min_height"]):  # tall objects: the side grasp first
         return _top_candidates(est, cfg, side, c, down, lift, floor, pre, h, radial)
     # shorter ones: a side grasp is the last resort (for far ones, which a top-down hand cannot reach)
-    return _top_candidates(est, cfg, out, c, down, lift, floor, pre, h, radial) + _far_pads(est, cfg, down, radial, lift, pre) + side
+    return (_top_candidates(est, cfg, out, c, down, lift, floor, pre, h, radial)
+            + _far_pads(est, cfg, down, radial, lift, pre) + side)
 
 
 def _far_pads(est: ObjectEstimate, cfg: Dict[str, Any], down: np.ndarray, radial: np.ndarray, lift: np.ndarray,
@@ -214,7 +217,8 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
     pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("pad_grasps", True) else []
     if pads:
         return out + pads
-    wide = _tip_pinch_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("tip_pinch_grasps", True) else []
+    wide = (_tip_pinch_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg)
+            if cfg.get("tip_pinch_grasps", True) else [])
     if wide:
         return out + wide
     width = float(est.extents[1])
@@ -239,8 +243,9 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
         return out
     r = float(max(est.extents[:2])) / 2
     z = max(est.top - float(cfg["rim_depth"]), floor)
-    for a in cfg["rim_angles"]:  # round the rim from the side nearest the robot (a wide plate near the base: its far side)
-        u = -np.array([math.cos(a) * radial[0] - math.sin(a) * radial[1], math.sin(a) * radial[0] + math.cos(a) * radial[1], 0.0])
+    for a in cfg["rim_angles"]:  # round the rim from the side nearest the robot (a wide plate near the base: far side)
+        u = -np.array([math.cos(a) * radial[0] - math.sin(a) * radial[1],
+                       math.sin(a) * radial[0] + math.cos(a) * radial[1], 0.0])
         rim = np.array([c[0], c[1], 0.0]) + u * (r - float(cfg["rim_inset"]))
         p = np.array([rim[0], rim[1], z])
         out.append(Grasp("rim", p, down, -u, p + [0, 0, pre], p + lift, 2 * float(cfg["rim_inset"])))

@@ -6,8 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -51,7 +50,8 @@ def _rotvecs(R: np.ndarray) -> np.ndarray:
 
 def within_limits(q: Sequence[float], tol: float = 0.0) -> bool:
     q = np.asarray(q, float)[:6]
-    return bool(np.all(q[~CONTINUOUS] >= LOWER[~CONTINUOUS] - tol) and np.all(q[~CONTINUOUS] <= UPPER[~CONTINUOUS] + tol))
+    c = ~CONTINUOUS
+    return bool(np.all(q[c] >= LOWER[c] - tol) and np.all(q[c] <= UPPER[c] + tol))
 
 
 def link_indices(client: int, body: int) -> Tuple[Dict[str, int], Dict[str, int]]:
@@ -122,8 +122,8 @@ class Kinematics:
         Rt = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
         best_err, reason = math.inf, "no IK solution"
         rng = np.random.default_rng(0)  # deterministic restarts after the given seeds
-        restarts = [rng.uniform([0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi])
-                    for _ in range(self.restarts)]
+        lo, hi = [0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi]
+        restarts = [rng.uniform(lo, hi) for _ in range(self.restarts)]
         seeds = [np.asarray(sd, float) for sd in seeds]
         az = math.atan2(pos[1], pos[0])
         turned = []
