@@ -18,7 +18,6 @@ from geometry_msgs.msg import PointStamped, PoseStamped
 from sensor_msgs.msg import CameraInfo, Image, JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from .. import config
 from ..errors import InputError
 from ..robot import kinematics as K
 from ..robot.arm import ArmInterface
@@ -28,6 +27,7 @@ from ..robot.failures import CANCELLED, SHUTTING_DOWN, Failure, GoalError, Stop
 from ..robot.trajectory import Trajectory
 from ..robot.safety import TrajectoryRejected, check_trajectory
 from .image_msgs import depth_from_msg, intrinsics_from_msg
+from .node_util import Latest, node_config, run_node
 from .tf_frames import matrix_from_transform
 
 BASE = "mico_base"
@@ -139,7 +139,7 @@ class MicoExecutorNode:
 
     def __init__(self):
         from ingress_ros1.msg import PickUpAction, PointAtAction, PutItAction
-        self.cfg = config.load("mico", overrides=rospy.get_param("~", {}) or None)
+        self.cfg = node_config("mico")
         self.tf = tf2_ros.Buffer()
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self.arm = RosArm(self.cfg["trajectory_action"], self.cfg["gripper_action"],
@@ -151,10 +151,9 @@ class MicoExecutorNode:
                 break
             rospy.logerr("mico_executor: %s after %.0f s; still waiting (trajectory_action, joint_states)",
                          missing, float(self.cfg["wait_for_driver"]))
-        self._frame_lock = threading.Lock()
-        self._frames = {"depth": None, "info": None}
-        rospy.Subscriber(self.cfg["view_depth_topic"], Image, self._keep("depth"), queue_size=1, buff_size=2 ** 24)
-        rospy.Subscriber(self.cfg["view_info_topic"], CameraInfo, self._keep("info"), queue_size=1)
+        self.frames = Latest()
+        self.frames.subscribe("depth", self.cfg["view_depth_topic"], Image, buff_size=2 ** 24)
+        self.frames.subscribe("info", self.cfg["view_info_topic"], CameraInfo)
         self.executor = Executor(self.arm, self.cfg, view=self.view)
         self.busy = threading.Lock()
         self.servers = [
@@ -165,19 +164,12 @@ class MicoExecutorNode:
             s.start()
         rospy.loginfo("mico_executor: /mico/pick_up, /mico/put_it, /mico/point_at ready")
 
-    def _keep(self, key: str):
-        def cb(msg) -> None:
-            with self._frame_lock:
-                self._frames[key] = msg
-        return cb
-
     def view(self) -> Optional[ImageTarget]:
         """The first depth frame stamped after this call (the arm has stopped), for PutIt's placement check; None
         if none comes within view_timeout or it cannot be used (logged)."""
         asked, end = rospy.Time.now(), time.monotonic() + float(self.cfg["view_timeout"])
         while time.monotonic() < end and not rospy.is_shutdown():
-            with self._frame_lock:
-                d, info = self._frames["depth"], self._frames["info"]
+            d, info = self.frames.get("depth", "info")
             if d is not None and info is not None and d.header.stamp > asked:
                 try:
                     return ImageTarget([0, 0, 1, 1], depth_from_msg(d), intrinsics_from_msg(info),
@@ -294,10 +286,4 @@ class MicoExecutorNode:
 
 
 def main() -> None:
-    rospy.init_node("mico_executor")
-    try:
-        MicoExecutorNode()
-    except InputError as e:
-        rospy.logfatal("mico_executor: %s", e)
-        raise SystemExit(2)
-    rospy.spin()
+    run_node("mico_executor", MicoExecutorNode)
