@@ -65,8 +65,8 @@ def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.n
     """(len(texts), len(q.ranked)) listener scores: a self description by the S-LSTM's loss on each candidate; a
     relational one as the relational stage scores it, each candidate's best pair (R-LSTM loss + landmark prior +
     `weight` x the S-LSTM loss of the description's own phrase) over the contexts the stage would pair (rows of
-    `table`, the candidates against every region and the image). One padded batch per network and step for all
-    the descriptions together."""
+    `table`, the candidates against every region and the image). All descriptions together: one padded batch per
+    network and step (the R-LSTM's pairs with the image first, then only the region pairs that could still win)."""
     cands, feats = list(q.ranked), q.feats
     out = np.zeros((len(texts), len(cands)))
     selfs = [k for k, (_, kind) in enumerate(texts) if kind == "self"]
@@ -79,22 +79,33 @@ def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.n
     every = list(range(len(q.boxes)))
     margin = float(g.cfg["relational_stage"]["landmark_margin"])
     priors = g._context_priors(feats, g._whole(q.req.rgb, *q.size), rtexts)
-    own = _per_candidate(g.slstm, feats[cands], [g._own_phrase(t) for t in rtexts])  # (R, C)
-    refs_all, ctxs_all = np.asarray(table.refs), np.asarray(table.ctxs)
-    # as the relational stage pairs them: only contexts near the best on each text's landmark prior
-    rows = [np.flatnonzero(np.isin(ctxs_all, g._likely_landmarks(every, p, margin) + [-1])) for p in priors]
-    which = np.concatenate([np.full(len(r), j) for j, r in enumerate(rows)])
-    rows = np.concatenate(rows)
-    loss = g.rlstm.cels(table.cond[torch.from_numpy(rows)], rtexts, which)
-    if float(g.rlstm.landmark_prior) > 0:
-        prior = torch.stack(priors)[torch.from_numpy(which), torch.from_numpy(ctxs_all[rows])]  # -1: the image
-        loss = loss + float(g.rlstm.landmark_prior) * prior
-    pos = np.searchsorted(np.sort(cands), refs_all[rows])
-    col = np.argsort(cands)[pos]  # each pair's candidate column
-    loss = loss.numpy() + weight * own[which, col]
-    for j, k in enumerate(rel):
-        sel = which == j
-        out[k] = [-loss[sel][col[sel] == c].min() for c in range(len(cands))]
+    w = float(g.rlstm.landmark_prior)
+    prior = torch.stack(priors).numpy() if w > 0 else None  # (R, N + 1), the image last
+    own = weight * _per_candidate(g.slstm, feats[cands], [g._own_phrase(t) for t in rtexts])  # (R, C)
+    ctxs = np.asarray(table.ctxs)
+    col = np.array([cands.index(r) for r in table.refs])  # each pair's candidate
+    # as the relational stage pairs them: only contexts near the best on each text's landmark prior, and the image
+    wanted = np.stack([np.isin(ctxs, g._likely_landmarks(every, p, margin) + [-1]) for p in priors])
+    loss = np.full(wanted.shape, np.inf, np.float32)
+
+    def score(mask: np.ndarray) -> None:  # the R-LSTM on the masked (text, pair) cells, one padded batch
+        j, rows = np.nonzero(mask)
+        if len(rows):
+            v = g.rlstm.cels(table.cond[torch.from_numpy(rows)], rtexts, j).numpy()
+            v = v + w * prior[j, ctxs[rows]] if prior is not None else v
+            loss[j, rows] = v + own[j, col[rows]]
+    image = np.broadcast_to(ctxs < 0, wanted.shape)
+    score(image)  # each candidate's pair with the whole image first: it bounds that candidate's best pair
+    bound = np.full((len(rtexts), len(cands)), np.inf, np.float32)
+    bound[:, col[ctxs < 0]] = loss[:, ctxs < 0]
+    # a CEL is never below 0, so a pair whose prior and own-phrase terms alone exceed that bound cannot be the
+    # candidate's best: leaving it out changes no score
+    floor = own[:, col] + (w * prior[:, ctxs] if prior is not None else 0.0)
+    score(wanted & ~image & (floor <= bound[:, col] + 1e-4))
+    best = np.full((len(rtexts), len(cands)), np.inf, np.float32)
+    j, rows = np.nonzero(np.isfinite(loss))
+    np.minimum.at(best, (j, col[rows]), loss[j, rows])
+    out[rel] = -best
     return out
 
 

@@ -1,0 +1,62 @@
+"""The listener's batched hearing: all descriptions scored together give each one the scores it gets when scored
+alone, pair by pair over every pair the relational stage would form (nothing left out changes a score)."""
+import numpy as np
+import pytest
+import torch
+
+from ingress_ros1.evaluation.latency import scene_request
+from ingress_ros1.grounding import listener, perspective
+from ingress_ros1.grounding.context import Query
+from ingress_ros1.grounding.pipeline import Grounder
+from ingress_ros1.models.landmark_prior import pair_cel
+
+TEXTS = [("the red cup", "self"), ("the marker pen nearest to the blue felt tip", "relational"),
+         ("the leftmost object", "relational"), ("the small bowl", "self"),
+         ("the cup to the left of the bowl", "relational"), ("the third felt pen from the right", "relational")]
+
+
+@pytest.fixture(scope="module")
+def setup():
+    g = Grounder()
+    q = Query(scene_request(20), "ingress")
+    g._read(q)
+    q.allowed = list(range(len(q.boxes)))
+    q.geo_boxes = perspective.apply(q.view, q.boxes, q.req.depth, q.req.camera, q.req.viewpoints, g.cfg["perspective"])
+    g._self_stage(q)
+    q.ranked = [int(i) for i in np.argsort(q.cel)[:6]]
+    every = list(range(len(q.boxes)))
+    return g, q, g._pairs(q, q.ranked, every, every)
+
+
+def alone(g, q, text, kind, weight):
+    """One description's scores the unbatched way: every pair the relational stage would pair, each scored."""
+    cands = q.ranked
+    if kind == "self":
+        return -g.slstm.cel(q.feats[cands], text).numpy()
+    every = list(range(len(q.boxes)))
+    prior = g._context_prior(q.feats, g._whole(q.req.rgb, *q.size), text)
+    ctx = g._likely_landmarks(every, prior, float(g.cfg["relational_stage"]["landmark_margin"]))
+    p = g._pairs(q, cands, ctx, every)
+    own = g.slstm.cel(q.feats[cands], g._own_phrase(text)).numpy()
+    loss = pair_cel(g.rlstm, g.slstm, p.cond, p.fc, p.ctxs, text, prior[torch.tensor(p.ctxs)]).numpy() + \
+        weight * own[[cands.index(r) for r in p.refs]]
+    refs = np.array(p.refs)
+    return np.array([-loss[refs == c].min() for c in cands])
+
+
+def test_descriptions_heard_together_score_as_heard_alone(setup):
+    g, q, table = setup
+    weight = float(g.cfg["relational_stage"]["self_weight"])
+    together = listener.listen(g, q, TEXTS, table, weight)
+    assert together.shape == (len(TEXTS), len(q.ranked))
+    for k, (text, kind) in enumerate(TEXTS):
+        np.testing.assert_allclose(together[k], alone(g, q, text, kind, weight), atol=1e-4, err_msg=text)
+    backwards = listener.listen(g, q, TEXTS[::-1], table, weight)[::-1]
+    np.testing.assert_allclose(backwards, together, atol=1e-4)
+
+
+def test_relational_descriptions_come_from_the_pair_table(setup):
+    g, q, table = setup
+    texts = listener.descriptions(g, q, table, 4, 1, relational=True, own=q.captions[q.ranked[0]])
+    assert texts and all(kind == "relational" and listener.usable(t) for t, kind in texts)
+    assert len(texts) <= 5  # four likeliest contexts and the image, distinct
