@@ -45,14 +45,14 @@ class FakeWorld:
         self.pending.pop(0)(Outcome(success, message))
 
 
-def ambiguous(q, candidates=(0, 1), question_idx=0, question="Do you mean the red cup on the right?"):
-    """The two-cup scene: the first call is ambiguous, later calls resolve what is left."""
+def ambiguous(q, candidates=(0, 1), question_idx=0, words="the red cup on the right"):
+    """The two-cup scene: the first call is ambiguous (a question about `words`, as the grounder's template puts
+    them), later calls resolve what is left."""
     cands = [c for c in (q.candidate_idxs or candidates) if c not in q.excluded_idxs]
     if len(cands) > 1 and "left" not in q.expression:
         qi = question_idx if question_idx in cands else cands[0]
-        return GroundAnswer(True, "", cands[0], True, cands,
-                            question if qi == question_idx else f"Do you mean box {qi}?",
-                            qi, BOXES)
+        asked = words if qi == question_idx else f"box {qi}"
+        return GroundAnswer(True, "", cands[0], True, cands, f"Do you mean {asked}?", qi, BOXES, asked)
     if not cands:
         return GroundAnswer(True, "nothing left", -1, False, [], "", -1, BOXES)
     return GroundAnswer(True, "", cands[-1] if "left" in q.expression else cands[0], False, cands[:1], "", -1, BOXES)

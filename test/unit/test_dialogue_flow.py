@@ -148,8 +148,17 @@ def test_grounding_failure_and_broken_answers_never_crash():
 
 
 def test_a_degenerate_question_is_asked_but_later_lines_use_the_users_words():
-    w, m = make(lambda q: ambiguous(q, question="Do you mean the the the the?"))
+    w, m = make(lambda q: ambiguous(q, words="the the the the"))
     say(m, "pick up the red cup")
     assert w.said == ["Do you mean the the the the?"]
     say(m, "yes")
     assert w.said[-2] == phrases.picking("the red cup") and m.holding == "the red cup"
+
+
+def test_later_lines_name_the_asked_object_by_the_answers_words_not_by_reading_the_question():
+    w, m = make(lambda q: GroundAnswer(True, "", 0, True, [0, 1], "Is it the red mug?", 1, BOXES, "the red mug"))
+    say(m, "pick up the cup")
+    assert w.said == ["Is it the red mug?"]
+    say(m, "yes")
+    assert w.arm[-1][0] == "pick" and w.arm[-1][1].box == BOXES[1]
+    assert w.said[-2:] == [phrases.picking("the red mug"), phrases.have_where("the red mug")]

@@ -90,9 +90,10 @@ def test_questions_come_back_to_the_asked_object(grounder, demo):
             res = grounder.ground(_req(demo, expr))
             assert res.is_ambiguous and res.question_idx == res.referred_idx == res.candidate_idxs[0]
             if res.question == grounder.cfg["questions"]["fallback"]:
+                assert res.question_words == ""
                 continue
-            said = res.question[len("Do you mean "):-1]
-            back = grounder.ground(_req(demo, said, res.candidate_idxs))
+            assert res.question == grounder.cfg["questions"]["template"].format(res.question_words)
+            back = grounder.ground(_req(demo, res.question_words, res.candidate_idxs))
             assert back.referred_idx == res.question_idx, (expr, res.question)
     finally:
         grounder.cfg["decision"]["ask_below"] = old
@@ -105,7 +106,7 @@ def _manager(grounder, demo):
     def ground(q, done):
         r = grounder.ground(_req(demo, q.expression, q.candidate_idxs, q.excluded_idxs))
         done(GroundAnswer(True, r.message, r.referred_idx, r.is_ambiguous, r.candidate_idxs, r.question, r.question_idx,
-                          r.boxes))
+                          r.boxes, r.question_words))
 
     def act(kind):
         return lambda target, done: (arm.append((kind, target.box)), done(Outcome(True)))

@@ -12,13 +12,12 @@ from .types import ArmTarget, GroundAnswer, Job, Outcome
 log = logging.getLogger("ingress.dialogue")
 
 
-def _described(question: str, fallback: str) -> str:
-    """The object words of "Do you mean X?" for later lines; the user's words when X is missing or degenerate
-    (a word three times in a row, as an undertrained captioner produces)."""
-    m = re.match(r"^\s*do you mean\s+(.+?)\s*\?*\s*$", question or "", re.I)
-    if not m or re.search(r"\b(\w+)(?:\s+\1\b){2}", m.group(1), re.I):
+def _described(words: str, fallback: str) -> str:
+    """The asked object's words (the grounding answer's question_words) for later lines; the user's words when
+    there are none or they are degenerate (a word three times in a row, as an undertrained captioner produces)."""
+    if not words.strip() or re.search(r"\b(\w+)(?:\s+\1\b){2}", words, re.I):
         return fallback
-    return m.group(1)
+    return words.strip()
 
 
 class TableActions:
@@ -110,6 +109,7 @@ class TableActions:
         j.candidates = [c for c in r.candidate_idxs if c not in j.excluded]
         j.question_idx = r.question_idx if r.question_idx in j.candidates else j.candidates[0]
         j.question = r.question or phrases.FALLBACK_QUESTION
+        j.question_words = r.question_words if r.question else ""
         j.reasks = 0
         self._start("point", self.cfg.point_timeout_s, self.io.point, ArmTarget(j.scene, self._box(j.question_idx)))
         self._say(j.question)
@@ -174,7 +174,7 @@ class TableActions:
             self.job.boxes = [list(b) for b in r.boxes] or self.job.boxes
             self.job.chosen = self.job.expression
             return r.referred_idx
-        self.job.chosen = _described(self.job.question, self.job.expression)
+        self.job.chosen = _described(self.job.question_words, self.job.expression)
         return self.job.question_idx
 
     def start_pick(self) -> bool:

@@ -30,6 +30,7 @@ class GroundAnswer:
     question: str = ""
     question_idx: int = -1
     boxes: List[List[float]] = field(default_factory=list)
+    question_words: str = ""      # the asked object's words in the question ("" when it names none)
 
 
 @dataclass
@@ -106,6 +107,7 @@ class Job:
     candidates: List[int] = field(default_factory=list)
     excluded: List[int] = field(default_factory=list)
     question: str = ""
+    question_words: str = ""     # the asked object's words in the question ("" when it names none)
     question_idx: int = -1
     chosen: str = ""             # words for the chosen object
     reasks: int = 0

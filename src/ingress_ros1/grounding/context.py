@@ -50,6 +50,7 @@ class Query:
     self_scores: Optional[np.ndarray] = None  # (N,) self-stage score per region
     probs: Optional[np.ndarray] = None      # (N,) calibrated P(referred = box)
     question: str = ""
+    question_words: str = ""                # the asked object's words in the question ("" for the fallback)
     q_idx: int = -1                         # the candidate the question is about
 
     @property
@@ -84,4 +85,4 @@ class Query:
                                self.met.tolist(), [int(i) for i in self.relevant], self.view, self.expr, point,
                                "ambiguous: asking a question" if self.ambiguous else "grounded", self.timings,
                                self.probs.tolist(), scores, words_mapped=self.used.mapped,
-                               words_unknown=self.used.unknown)
+                               words_unknown=self.used.unknown, question_words=self.question_words)

@@ -138,14 +138,17 @@ class Grounder:
 
     def _question(self, q: Query) -> None:
         """The question about the candidates: the listener's (questions.method listener) or the paper's rule."""
-        if self.cfg["questions"]["method"] == "listener":
-            q.question, q.q_idx = self._listened_question(q)
+        qc = self.cfg["questions"]
+        if qc["method"] == "listener":
+            words, q.q_idx = self._listened_question(q)
+            q.question = qc["template"].format(words) if words is not None else qc["fallback"]
+            q.question_words = words or ""
             return
         qb, ranked = self.cfg["questions"]["beam"], q.ranked
         caps = [q.captions[i] for i in ranked] if qb == self.cfg["self_stage"]["beam"] else \
             self.slstm.captions(q.feats[ranked], qb)  # the self stage's captions, where decoded alike
-        q.question, q.q_idx, _ = questions.ask(ranked, caps, lambda r: self._relational_caption(q, r),
-                                               self.cfg["questions"])
+        q.question_words, q.q_idx, _ = questions.ask_words(ranked, caps, lambda r: self._relational_caption(q, r), qc)
+        q.question = qc["template"].format(q.question_words)
 
     def _point(self, q: Query) -> Optional[List[float]]:
         """The referred object's 3-D centroid in the camera frame (m), where depth is known."""
@@ -157,9 +160,9 @@ class Grounder:
         return c.tolist() if np.isfinite(c).all() else None
 
     def _listened_question(self, q: Query):
-        """(question, asked) about the most probable candidate, ranked[0]: of its generated descriptions one that the
-        listener brings back to it over the other candidates (listener.choose); the fallback question (the arm
-        points) when none does."""
+        """(words, asked) about the most probable candidate, ranked[0]: of its generated descriptions one that the
+        listener brings back to it over the other candidates (listener.choose); None (the fallback question: the
+        arm points) when none does."""
         qc, asked = self.cfg["questions"], q.ranked[0]
         own = q.captions[asked] if self.cfg["self_stage"]["beam"] <= 1 else None
         k, heard, table = -1, [], None
@@ -174,7 +177,7 @@ class Grounder:
             heard, k = listener.choose(texts, scores, list(q.ranked), asked, float(qc["listener_margin"]))
             if k >= 0:
                 break
-        return (qc["template"].format(heard[k].text) if k >= 0 else qc["fallback"]), asked
+        return (heard[k].text if k >= 0 else None), asked
 
     def _own_phrase(self, expr: str) -> str:
         """What the S-LSTM scores in both stages: for an expression with a landmark phrase or a leading relation word

@@ -17,12 +17,20 @@ def informativeness(captions: List[str]) -> np.ndarray:
     return np.array([np.mean([meteor(captions[i], captions[j]) for j in range(n) if j != i]) for i in range(n)])
 
 
-def ask(candidates: List[int], self_captions: List[str], relational_caption: Callable[[int], str],
-        cfg: Dict) -> Tuple[str, int, str]:
-    """(question, the candidate it is about, "self" or "relational") for candidates ordered best first."""
+def ask_words(candidates: List[int], self_captions: List[str], relational_caption: Callable[[int], str],
+              cfg: Dict) -> Tuple[str, int, str]:
+    """(the object's words for the question, the candidate they are about, "self" or "relational") for candidates
+    ordered best first."""
     info = informativeness(self_captions)
     k = int(np.argmin(info))
     if info[k] < cfg["informative_meteor"]:
-        return cfg["template"].format(self_captions[k]), candidates[k], "self"
+        return self_captions[k], candidates[k], "self"
     top = candidates[0]
-    return cfg["template"].format(relational_caption(top)), top, "relational"
+    return relational_caption(top), top, "relational"
+
+
+def ask(candidates: List[int], self_captions: List[str], relational_caption: Callable[[int], str],
+        cfg: Dict) -> Tuple[str, int, str]:
+    """(question, the candidate it is about, "self" or "relational"): ask_words in the question template."""
+    words, idx, kind = ask_words(candidates, self_captions, relational_caption, cfg)
+    return cfg["template"].format(words), idx, kind

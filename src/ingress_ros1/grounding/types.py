@@ -42,6 +42,7 @@ class GroundingResult:
     scores: Dict = field(default_factory=dict)      # the raw stage scores the probabilities come from (for calibrating)
     words_mapped: Dict[str, str] = field(default_factory=dict)  # unknown word(s) -> the known word(s) read instead (WordNet)
     words_unknown: List[str] = field(default_factory=list)  # unknown words WordNet maps to nothing, left out
+    question_words: str = ""                        # the asked object's words in the question ("" for the fallback)
 
     @property
     def referred_box(self) -> Optional[List[float]]:

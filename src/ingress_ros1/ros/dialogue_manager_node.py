@@ -107,7 +107,7 @@ class DialogueNode:
         flat = list(r.boxes)
         boxes = [flat[i:i + 4] for i in range(0, len(flat) - 3, 4)]
         done(GroundAnswer(r.success, r.message, r.referred_idx, r.is_ambiguous, list(r.candidate_idxs), r.question,
-                          r.question_idx, boxes))
+                          r.question_idx, boxes, r.question_words))
 
     # ---- arm: actionlib goals, results posted back from actionlib's done callback ---------------------------------
     def _arm(self, kind: str):

@@ -193,6 +193,7 @@ class GroundingServer:
             pt.point.x, pt.point.y, pt.point.z = res.point
         return self._resp(success=True, message=res.message, referred_idx=res.referred_idx,
                           is_ambiguous=res.is_ambiguous, candidate_idxs=res.candidate_idxs, question=res.question,
+                          question_words=res.question_words,
                           question_idx=res.question_idx, boxes=np.asarray(res.boxes, np.float32).reshape(-1).tolist(),
                           captions=res.captions, cel=res.cel, meteor=res.meteor, relevant_idxs=res.relevant_idxs,
                           viewpoint=res.viewpoint, expression_used=res.expression_used, has_point=res.point is not None,
