@@ -36,7 +36,8 @@ YES = {"yes", "yeah", "yep", "yup", "yes please", "sure", "correct", "right", "t
 NO = {"no", "nope", "nah", "not that one", "not this one", "wrong", "incorrect", "no it isn't", "no it is not",
       "not that", "no way", "negative", "wrong one", "that's wrong", "that is wrong", "no that's wrong",
       "no not that one", "other one", "the other one"}
-_NO_PREFIX = re.compile(r"^(?:no|nope|nah|not that one|not this one|wrong(?: one)?|incorrect|not that)\b[\s,]*(?:i mean\s+)?")
+_NO_PREFIX = re.compile(r"^(?:no|nope|nah|not that one|not this one|wrong(?: one)?|incorrect|not that)\b[\s,]*"
+                        r"(?:i mean\s+)?")
 CANCEL = {"stop", "cancel", "halt", "abort", "never mind", "nevermind", "freeze", "stop it", "stop that",
           "cancel that", "forget it", "wait stop"}
 START_OVER = {"start over", "reset", "restart", "start again", "begin again", "from the beginning",
@@ -185,7 +186,8 @@ def head_noun(expression: str) -> str:
 
 
 def merge_correction(original: str, correction: str) -> str:
-    """Put the original object noun into a correction: ("the red cup", "the one on the left") -> "the cup on the left"."""
+    """Put the original object noun into a correction: ("the red cup", "the one on the left") -> "the cup on the
+    left"."""
     noun = head_noun(original)
     if noun and re.search(r"\bone\b", correction):
         return re.sub(r"\bone\b", noun, correction, count=1)

@@ -42,8 +42,8 @@ def _publish() -> tf2_ros.StaticTransformBroadcaster:
         xyz, target = rospy.get_param("~xyz"), rospy.get_param("~target")
     except KeyError as e:
         raise InputError(f"parameter {e} is not set") from None
-    tf = camera_transform(rospy.get_param("~parent", "mico_base"), rospy.get_param("~child", "kinect2_rgb_optical_frame"),
-                          xyz, target)
+    tf = camera_transform(rospy.get_param("~parent", "mico_base"),
+                          rospy.get_param("~child", "kinect2_rgb_optical_frame"), xyz, target)
     broadcaster = tf2_ros.StaticTransformBroadcaster()
     broadcaster.sendTransform(tf)
     rospy.loginfo("camera_tf: %s -> %s published", tf.header.frame_id, tf.child_frame_id)

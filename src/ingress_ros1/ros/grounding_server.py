@@ -89,7 +89,8 @@ class GroundingServer:
         if req.image.width == 0:
             img, info = self.latest.get("image", "info")
             if img is None:
-                raise InputError(f"no image was given and none has arrived on {rospy.resolve_name(self.ros['image_topic'])}")
+                topic = rospy.resolve_name(self.ros["image_topic"])
+                raise InputError(f"no image was given and none has arrived on {topic}")
             age = (rospy.Time.now() - img.header.stamp).to_sec()
             if age > float(self.ros["max_image_age_s"]):
                 raise InputError(f"no recent image: the latest camera frame is {age:.1f} s old "
@@ -122,7 +123,8 @@ class GroundingServer:
                 continue
         missing = [n for n in names if n not in pos]
         if missing and not self._warned_self_filter:
-            rospy.logwarn("grounding_server: no tf for %s: the robot is not filtered out of the depth", ", ".join(missing))
+            rospy.logwarn("grounding_server: no tf for %s: the robot is not filtered out of the depth",
+                          ", ".join(missing))
             self._warned_self_filter = True
         return [(pos[a], pos[b]) for a, b in links if a in pos and b in pos]
 

@@ -1,4 +1,5 @@
-"""numpy <-> sensor_msgs conversions (Image, CameraInfo) without cv_bridge, for the encodings the Kinect2 driver uses."""
+"""numpy <-> sensor_msgs conversions (Image, CameraInfo) without cv_bridge, for the encodings the Kinect2
+driver uses."""
 from __future__ import annotations
 
 import numpy as np
@@ -42,7 +43,8 @@ def _array(msg: Image) -> np.ndarray:
     dtype, ch = _DTYPES[msg.encoding]
     item = np.dtype(dtype).itemsize
     if msg.height == 0 or msg.width == 0 or msg.step < msg.width * ch * item or len(msg.data) < msg.step * msg.height:
-        raise InputError(f"image of {msg.width}x{msg.height} with step {msg.step} has {len(msg.data)} bytes: size mismatch")
+        raise InputError(f"image of {msg.width}x{msg.height} with step {msg.step} has {len(msg.data)} bytes: "
+                         "size mismatch")
     rows = np.frombuffer(bytes(msg.data), np.uint8)[: msg.step * msg.height].reshape(msg.height, msg.step)
     a = rows[:, : msg.width * ch * item].copy().view(dtype)
     if msg.is_bigendian:

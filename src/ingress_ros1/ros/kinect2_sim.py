@@ -48,7 +48,8 @@ class Kinect2SimNode:
         with self.lock:
             self.world.load(SceneSpec.from_json(spec_json) if spec_json else sample_scene(seed, n, self.cfg))
         self.arm = None
-        if config.strict_bool(rospy.get_param("~with_arm", True), "~with_arm"):  # the simulated MICO driver steps this world's physics under self.lock
+        # the simulated MICO driver steps this world's physics under self.lock
+        if config.strict_bool(rospy.get_param("~with_arm", True), "~with_arm"):
             from .mico_sim_driver import MicoSimDriver
             self.arm = MicoSimDriver(self.world, self.lock, self.cfg)
         self.mirror, self.arm_model = None, None
@@ -88,7 +89,8 @@ class Kinect2SimNode:
         from ..world.render_mirror import ArmModel, RenderMirror
         if self.arm is not None:
             orn = pb.getQuaternionFromEuler([0, 0, float(self.cfg["robot_base_yaw"])])
-            self.arm_model = ArmModel(str(kinematics.URDF), list(self.cfg["robot_base_xyz"]), list(orn), self.arm.sim.body)
+            self.arm_model = ArmModel(str(kinematics.URDF), list(self.cfg["robot_base_xyz"]), list(orn),
+                                      self.arm.sim.body)
         self.mirror = RenderMirror(self.cfg)
         rospy.on_shutdown(self.mirror.close)
         with self.lock:

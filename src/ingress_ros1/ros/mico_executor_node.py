@@ -1,8 +1,8 @@
 """mico_executor node: actionlib servers /mico/pick_up, /mico/put_it, /mico/point_at over the core Executor.
 
 The arm is reached only through /mico/follow_joint_trajectory (control_msgs/FollowJointTrajectory) and /joint_states
-(hardware-agnostic); camera poses come from tf2 (frame mico_base <- the depth image's frame). PutIt's placement check looks at the live depth stream
-(view_depth_topic, view_info_topic in config/mico.yaml).
+(hardware-agnostic); camera poses come from tf2 (frame mico_base <- the depth image's frame). PutIt's placement
+check looks at the live depth stream (view_depth_topic, view_info_topic in config/mico.yaml).
 """
 from __future__ import annotations
 
@@ -178,8 +178,8 @@ class MicoExecutorNode:
                     rospy.logwarn("mico_executor: placement check: unusable depth frame: %s", e)
                     return None
             time.sleep(0.05)
-        rospy.logwarn("mico_executor: placement check: no depth frame on %s within %.1f s", self.cfg["view_depth_topic"],
-                      float(self.cfg["view_timeout"]))
+        rospy.logwarn("mico_executor: placement check: no depth frame on %s within %.1f s",
+                      self.cfg["view_depth_topic"], float(self.cfg["view_timeout"]))
         return None
 
     # ---- goal conversion --------------------------------------------------------------
@@ -273,7 +273,9 @@ class MicoExecutorNode:
     def on_put(self, g) -> None:
         def make():
             im = self._image(g.box, g.depth, g.camera_info)
-            return PutGoal(image=im, relation=g.relation or "on") if im is not None else PutGoal(point=self._point(g.point))
+            if im is None:
+                return PutGoal(point=self._point(g.point))
+            return PutGoal(image=im, relation=g.relation or "on")
         from ingress_ros1.msg import PutItFeedback, PutItResult
         self._run(self.servers[1], self.executor.put_it, make, self._target, PutItFeedback, PutItResult)
 

@@ -77,7 +77,8 @@ class MicoSimDriver:
         pts = msg.points
         t = np.array([p.time_from_start.to_sec() for p in pts])
         q = np.array([list(p.positions) for p in pts], float)
-        qd = np.array([list(p.velocities) for p in pts], float) if pts and all(len(p.velocities) == len(msg.joint_names) for p in pts) else None
+        full = pts and all(len(p.velocities) == len(msg.joint_names) for p in pts)
+        qd = np.array([list(p.velocities) for p in pts], float) if full else None
         if t[0] > 0:  # start from where the joints are now is the caller's job; hold the first point from t=0
             t = np.r_[0.0, t]
             q = np.vstack([q[:1], q])
