@@ -83,3 +83,23 @@ def test_ik_faces_far_side_from_a_seed_pointing_away(kin):
     r = kin.ik(T[:3, 3], Rotation.from_matrix(T[:3, :3]).as_quat(), [back])
     assert r.q is not None, r.reason
     assert np.linalg.norm(kin.fk(r.q)[:3, 3] - T[:3, 3]) < 1e-3 and K.within_limits(r.q)
+
+
+def test_ik_many_gives_what_ik_gives_one_by_one(kin):
+    """Batched IK over targets (reached and out of reach, with a one-row seed group too) is bit for bit each
+    target's own IK: the batch only shares the steps, and `first` stops at the first target's answer."""
+    rng = np.random.default_rng(3)
+    home = np.array([math.pi, 3.6, 1.2, math.pi, 1.4, 0.0])
+    targets = [(rng.uniform([-0.7, -0.7, 0.0], [0.7, 0.7, 0.6]),
+                Rotation.from_euler("xyz", rng.uniform(-3, 3, 3)).as_quat()) for _ in range(12)]
+    T = kin.fk(home + 0.3)
+    targets.insert(3, (T[:3, 3], Rotation.from_matrix(T[:3, :3]).as_quat()))
+    for seeds in ([home, home + 0.2], [np.array([0.0, 3.0, 1.0, 0.0, 1.0, 0.0])]):
+        one = [kin.ik(p, q, seeds) for p, q in targets]
+        many = kin.ik_many(targets, seeds)
+        assert any(r.q is None for r in one) and any(r.q is not None for r in one)
+        for a, b in zip(one, many):
+            assert (a.q is None) == (b.q is None) and a.error == b.error and a.reason == b.reason
+            assert a.q is None or np.array_equal(a.q, b.q)
+    reached = kin.ik_many(targets[3:], [home, home + 0.2], first=True)
+    assert len(reached) == 1 and np.array_equal(reached[0].q, kin.ik(*targets[3], [home, home + 0.2]).q)

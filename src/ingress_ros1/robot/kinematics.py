@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Dict, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -118,12 +118,51 @@ class Kinematics:
         from deterministic random restarts; the first answer within `tol` wins, continuous joints wrapped to the 2*pi
         branch nearest the seed.
         """
+        pos, Rt, first = self._setup(pos, quat, seeds)
+        best_err, reason = math.inf, "no IK solution"
+        for batch in (first, self._restarts()):
+            if not batch:
+                continue
+            q, err, k = self._solve(np.array(batch), pos, Rt)
+            if k >= 0:
+                return IKResult(self._wrap(q, batch[k]), err, "")
+            if err < best_err:
+                best_err = err
+                reason = f"IK did not converge ({err * 1000:.1f} mm off): pose out of reach"
+        return IKResult(None, best_err, reason)
+
+    def ik_many(self, targets: Sequence[Tuple[Sequence[float], Sequence[float]]],
+                seeds: Sequence[Sequence[float]], first: bool = False) -> List[IKResult]:
+        """`ik(pos, quat, seeds)` of every (pos, quat) target, the same answers, with the targets' steps batched:
+        one solve per stage (seeds, then restarts) for all targets instead of one per target (grasp candidates
+        whose pre-grasps are out of reach each ran every step on their own). `first`: the targets are wanted in
+        order until one is reached, so as soon as the first target has its answer the rest are left off (the
+        list then holds that one answer)."""
+        if len(targets) < 2:
+            return [self.ik(p, qt, seeds) for p, qt in targets]
+        setups = [self._setup(p, qt, seeds) for p, qt in targets]
+        out: List[Optional[IKResult]] = [None] * len(targets)
+        best = [(math.inf, "no IK solution")] * len(targets)
+        restarts = self._restarts()
+        for stage in range(2):
+            todo = [(i, setups[i][2] if stage == 0 else restarts) for i in range(len(targets)) if out[i] is None]
+            todo = [(i, b) for i, b in todo if b]
+            solved = self._solve_groups([(np.array(b), setups[i][0], setups[i][1]) for i, b in todo],
+                                        first and todo[0][0] == 0)
+            if first and solved[0][2] >= 0 and todo[0][0] == 0:
+                return [IKResult(self._wrap(solved[0][0], todo[0][1][solved[0][2]]), solved[0][1], "")]
+            for (i, batch), (q, err, k) in zip(todo, solved):
+                if k >= 0:
+                    out[i] = IKResult(self._wrap(q, batch[k]), err, "")
+                elif err < best[i][0]:
+                    best[i] = (err, f"IK did not converge ({err * 1000:.1f} mm off): pose out of reach")
+        return [r if r is not None else IKResult(None, *best[i]) for i, r in enumerate(out)]
+
+    def _setup(self, pos, quat, seeds):
+        """(position, 3x3 target rotation, first seed batch: the seeds, then those turned about joint 1 to face the
+        target) of one IK target."""
         pos = np.asarray(pos, float)
         Rt = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
-        best_err, reason = math.inf, "no IK solution"
-        rng = np.random.default_rng(0)  # deterministic restarts after the given seeds
-        lo, hi = [0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi]
-        restarts = [rng.uniform(lo, hi) for _ in range(self.restarts)]
         seeds = [np.asarray(sd, float) for sd in seeds]
         az = math.atan2(pos[1], pos[0])
         turned = []
@@ -134,16 +173,13 @@ class Kinematics:
                 t = sd.copy()
                 t[0] -= d
                 turned.append(t)
-        for batch in (seeds + turned, restarts):
-            if not batch:
-                continue
-            q, err, k = self._solve(np.array(batch), pos, Rt)
-            if k >= 0:
-                return IKResult(self._wrap(q, batch[k]), err, "")
-            if err < best_err:
-                best_err = err
-                reason = f"IK did not converge ({err * 1000:.1f} mm off): pose out of reach"
-        return IKResult(None, best_err, reason)
+        return pos, Rt, seeds + turned
+
+    def _restarts(self) -> List[np.ndarray]:
+        """The deterministic random restarts tried after the given seeds."""
+        rng = np.random.default_rng(0)
+        lo, hi = [0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi]
+        return [rng.uniform(lo, hi) for _ in range(self.restarts)]
 
     def reach_errors(self, poses: Sequence[Tuple[np.ndarray, np.ndarray]], seeds: Sequence[Sequence[float]],
                      iterations: int = 12) -> np.ndarray:
@@ -198,6 +234,53 @@ class Kinematics:
                 break
             Q = _dls_step(Q, F, ep, er)
         return None, float(err.min()), -1
+
+    def _solve_groups(self, groups: Sequence[Tuple[np.ndarray, np.ndarray, np.ndarray]],
+                      first: bool = False) -> List[tuple]:
+        """`_solve(Q, pos, Rt)` of each group, all groups' rows stepped in one batch (every row's arithmetic as on
+        its own); a group's rows leave the batch when it is decided. A group of one row is solved alone (a single
+        configuration takes the chain's one-row path). `first`: stop as soon as the first group has converged
+        (the others' answers are then not complete)."""
+        out: List[Optional[tuple]] = [None] * len(groups)
+        if first and len(groups[0][0]) <= 1:
+            first = False
+        multi = [i for i, g in enumerate(groups) if len(g[0]) > 1]
+        for i, g in enumerate(groups):
+            if len(g[0]) <= 1:
+                out[i] = self._solve(*g)
+        if len(multi) < 2:
+            for i in multi:
+                out[i] = self._solve(*groups[i])
+            return out
+        Q = np.concatenate([groups[i][0] for i in multi]).astype(float)
+        Q[:, 1:3] = np.clip(Q[:, 1:3] % (2 * math.pi), LOWER[1:3], UPPER[1:3])
+        owner = np.repeat(np.arange(len(multi)), [len(groups[i][0]) for i in multi])
+        P = np.stack([groups[i][1] for i in multi])[owner]
+        R = np.stack([groups[i][2] for i in multi])[owner]
+        for it in range(self.iterations + 1):
+            F = CHAIN.frames(Q)
+            T = F[:, 7]
+            ep = P - T[:, :3, 3]
+            er = _rotvecs(R @ T[:, :3, :3].transpose(0, 2, 1))
+            npos, nrot = np.sqrt((ep * ep).sum(1)), np.sqrt((er * er).sum(1))
+            err = npos + 0.02 * nrot
+            tight = (npos < 2e-5) & (nrot < 2e-4)
+            keep = np.ones(len(Q), bool)
+            for g in np.unique(owner):
+                rows = np.flatnonzero(owner == g)
+                t = tight[rows]
+                if t.any() or it == self.iterations or (it >= 20 and bool(np.all(npos[rows] > 0.03))):
+                    good = np.flatnonzero(t if t.any() else err[rows] < self.tol)
+                    k = int(good[0]) if len(good) else -1
+                    out[multi[g]] = ((Q[rows[k]], float(err[rows[k]]), k) if k >= 0
+                                     else (None, float(err[rows].min()), -1))
+                    keep[rows] = False
+            if not keep.any() or (first and out[0] is not None and out[0][2] >= 0):
+                break
+            if not keep.all():
+                Q, F, ep, er, P, R, owner = Q[keep], F[keep], ep[keep], er[keep], P[keep], R[keep], owner[keep]
+            Q = _dls_step(Q, F, ep, er)
+        return out
 
     @staticmethod
     def _wrap(q: np.ndarray, seed: np.ndarray) -> np.ndarray:

@@ -35,6 +35,14 @@ def ik(ex: "Executor", pos: np.ndarray, R: np.ndarray, seeds: Sequence[np.ndarra
     return ex.kin.ik(pos, Rotation.from_matrix(R).as_quat(), list(seeds) + [ex.home] + ex.ik_seeds)
 
 
+def ik_many(ex: "Executor", targets: Sequence[Tuple[np.ndarray, np.ndarray]], seeds: Sequence[np.ndarray],
+            first: bool = False) -> List[K.IKResult]:
+    """`ik` of each (position, rotation) target, the targets solved in one batch (the same answers); `first`: only
+    the first target's answer if it is reached (Kinematics.ik_many)."""
+    return ex.kin.ik_many([(p, Rotation.from_matrix(R).as_quat()) for p, R in targets],
+                          list(seeds) + [ex.home] + ex.ik_seeds, first)
+
+
 def line(ex: "Executor", q0: np.ndarray, p0: np.ndarray, p1: np.ndarray, R: np.ndarray, what: str) -> List[np.ndarray]:
     """Joint waypoints moving the TCP on the straight line p0 -> p1 at fixed orientation, each seeded by the last."""
     qs, q = [q0], q0

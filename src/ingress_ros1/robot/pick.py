@@ -19,6 +19,8 @@ from .motion import Plan
 if TYPE_CHECKING:
     from .executor import Executor
 
+PREGRASP_BATCH = 6  # candidates whose pre-grasp IK is solved together once the first one failed to plan
+
 MISSED = "the fingers closed on nothing: the grasp missed or the object slipped"
 
 
@@ -52,13 +54,15 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
     lift plan)."""
     q0 = np.asarray(ex.arm.arm_positions(), float)
     reasons = []
-    for g in by_reach(ex, candidates(est, cfg or ex.cfg), q0):
+    cands = by_reach(ex, candidates(est, cfg or ex.cfg), q0)
+    pres: Dict[int, tuple] = {}
+    for k, g in enumerate(cands):
         try:
             R = g.rotation()
-            pre = M.ik(ex, g.pregrasp, R, [q0])
+            if k not in pres:  # a few candidates at a time; the rest left off when this one's pre-grasp is reached
+                pres.update(zip(range(k, len(cands)), pregrasps(ex, cands[k:k + PREGRASP_BATCH], q0)))
+            pre, short, pre2 = pres[k]
             if pre.q is None:  # far objects: a shorter straight approach may still be in reach
-                short = g.position + (g.pregrasp - g.position) * float(ex.cfg["short_approach_ratio"])
-                pre2 = M.ik(ex, short, R, [q0])
                 if pre2.q is None:
                     raise PlanningError(f"pre-grasp: {pre.reason}")
                 pre, g.pregrasp = pre2, short
@@ -84,6 +88,19 @@ def by_reach(ex: "Executor", cands: List[Grasp], q0: np.ndarray) -> List[Grasp]:
                                 int(ex.cfg["reach_iterations"]))
     near = err <= float(ex.cfg["reach_tolerance"])
     return [g for g, ok in zip(cands, near) if ok] + [g for g, ok in zip(cands, near) if not ok]
+
+
+def pregrasps(ex: "Executor", gs: List[Grasp], q0: np.ndarray) -> List[tuple]:
+    """(pre-grasp IK, shorter pre-grasp point, its IK) of the candidates, solved in one batch: IK at each pre-grasp
+    from q0, and where that fails at the point short_approach_ratio of the way (None where not needed). Only the
+    first candidate's if its pre-grasp is reached (the others may not be needed)."""
+    Rs = [g.rotation() for g in gs]
+    pres = M.ik_many(ex, [(g.pregrasp, R) for g, R in zip(gs, Rs)], [q0], first=True)
+    ratio = float(ex.cfg["short_approach_ratio"])
+    miss = [i for i, r in enumerate(pres) if r.q is None]
+    shorts = {i: gs[i].position + (gs[i].pregrasp - gs[i].position) * ratio for i in miss}
+    again = dict(zip(miss, M.ik_many(ex, [(shorts[i], Rs[i]) for i in miss], [q0])))
+    return [(r, shorts.get(i), again.get(i)) for i, r in enumerate(pres)]
 
 
 def approach_line(ex: "Executor", q_pre: np.ndarray, q0: np.ndarray, g: Grasp, R: np.ndarray) -> List[np.ndarray]:
