@@ -83,6 +83,8 @@ class Kinematics:
         self.movable = [j for j in range(pb.getNumJoints(self.body, physicsClientId=self.client))
                         if pb.getJointInfo(self.body, j, physicsClientId=self.client)[2] != pb.JOINT_FIXED]
         self.iterations, self.tol, self.restarts = iterations, tol, restarts
+        self._restart_rows: Tuple[int, List[np.ndarray]] = (-1, [])
+        self._azimuths: Dict[bytes, float] = {}
 
     def close(self) -> None:
         if pb.isConnected(self.client):
@@ -167,19 +169,30 @@ class Kinematics:
         az = math.atan2(pos[1], pos[0])
         turned = []
         for sd in seeds:  # joint 1 turns the whole arm about the base's z axis (its axis is -z: q1 up = clockwise)
-            T = self.fk(sd)
-            d = az - math.atan2(T[1, 3], T[0, 3])
+            d = az - self._azimuth(sd)
             if abs((d + math.pi) % (2 * math.pi) - math.pi) > 0.05:
                 t = sd.copy()
                 t[0] -= d
                 turned.append(t)
         return pos, Rt, seeds + turned
 
+    def _azimuth(self, q: np.ndarray) -> float:
+        """Direction of the TCP about the base's z axis at joints q, kept for the seeds every IK call is given."""
+        key = q.tobytes()
+        if key not in self._azimuths:
+            if len(self._azimuths) > 256:
+                self._azimuths.clear()
+            T = self.fk(q)
+            self._azimuths[key] = math.atan2(T[1, 3], T[0, 3])
+        return self._azimuths[key]
+
     def _restarts(self) -> List[np.ndarray]:
-        """The deterministic random restarts tried after the given seeds."""
-        rng = np.random.default_rng(0)
-        lo, hi = [0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi]
-        return [rng.uniform(lo, hi) for _ in range(self.restarts)]
+        """The deterministic random restarts tried after the given seeds (drawn once per number of restarts)."""
+        if self._restart_rows[0] != self.restarts:
+            rng = np.random.default_rng(0)
+            lo, hi = [0, 1.2, 0.8, -math.pi, -math.pi, -math.pi], [2 * math.pi, 5.0, 5.3, math.pi, math.pi, math.pi]
+            self._restart_rows = (self.restarts, [rng.uniform(lo, hi) for _ in range(self.restarts)])
+        return list(self._restart_rows[1])
 
     def reach_errors(self, poses: Sequence[Tuple[np.ndarray, np.ndarray]], seeds: Sequence[Sequence[float]],
                      iterations: int = 12) -> np.ndarray:
@@ -189,7 +202,8 @@ class Kinematics:
         if not len(poses):
             return np.zeros(0)
         seeds = np.array([np.asarray(sd, float) for sd in seeds])
-        az_seed = np.arctan2(self.fk_many(seeds)[:, 1, 3], self.fk_many(seeds)[:, 0, 3])
+        tcp = self.fk_many(seeds)
+        az_seed = np.arctan2(tcp[:, 1, 3], tcp[:, 0, 3])
         P = np.array([np.asarray(p, float) for p, _ in poses])
         Rt = np.array([np.asarray(R, float) for _, R in poses])
         az = np.arctan2(P[:, 1], P[:, 0])

@@ -47,8 +47,9 @@ def line(ex: "Executor", q0: np.ndarray, p0: np.ndarray, p1: np.ndarray, R: np.n
     """Joint waypoints moving the TCP on the straight line p0 -> p1 at fixed orientation, each seeded by the last."""
     qs, q = [q0], q0
     n = int(ex.cfg["cartesian_steps"])
+    quat = Rotation.from_matrix(R).as_quat()
     for i in range(1, n + 1):
-        r = ex.kin.ik(p0 + (p1 - p0) * i / n, Rotation.from_matrix(R).as_quat(), [q])
+        r = ex.kin.ik(p0 + (p1 - p0) * i / n, quat, [q])
         if r.q is None:
             raise PlanningError(f"{what}: {r.reason}")
         if np.max(np.abs(r.q - q)) > 0.6:
