@@ -75,7 +75,8 @@ class Chain:
         T = None
         c, s = np.cos(q), np.sin(q)
         for i, O in enumerate(self.origins):
-            A = np.broadcast_to(O, (n, 4, 4)).copy()
+            A = np.empty((n, 4, 4))
+            A[:, :, 2:] = O[:, 2:]
             A[:, :, 0] = c[:, i, None] * O[:, 0] + s[:, i, None] * O[:, 1]
             A[:, :, 1] = c[:, i, None] * O[:, 1] - s[:, i, None] * O[:, 0]
             T = A if T is None else T @ A

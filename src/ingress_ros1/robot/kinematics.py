@@ -21,6 +21,7 @@ TIPS = ["mico_joint_finger_tip_1", "mico_joint_finger_tip_2"]
 LOWER = np.array([-np.inf, 0.873, 0.611, -np.inf, -np.inf, -np.inf])
 UPPER = np.array([np.inf, 5.411, 5.672, np.inf, np.inf, np.inf])
 CONTINUOUS = np.isinf(LOWER)
+_DAMPING = 1e-4 * np.eye(6)  # damped least squares: J J^T + this
 
 
 def _dls_step(Q: np.ndarray, F: np.ndarray, ep: np.ndarray, er: np.ndarray) -> np.ndarray:
@@ -28,7 +29,7 @@ def _dls_step(Q: np.ndarray, F: np.ndarray, ep: np.ndarray, er: np.ndarray) -> n
     joint moved at most 0.4 rad, joints 2 and 3 held inside their limits."""
     J = CHAIN.jacobian(F)
     e = np.concatenate([ep, er], axis=1)
-    dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + 1e-4 * np.eye(6), e[..., None]))[..., 0]
+    dq = (J.transpose(0, 2, 1) @ np.linalg.solve(J @ J.transpose(0, 2, 1) + _DAMPING, e[..., None]))[..., 0]
     Q = Q + np.clip(dq, -0.4, 0.4)
     Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
     return Q
