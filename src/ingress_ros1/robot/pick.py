@@ -161,10 +161,11 @@ def retry(ex: "Executor", image: ImageTarget, feedback: Feedback, cancelled: Can
             return None
     except PlanningError:
         return None
-    t0 = (time.perf_counter(), time.thread_time())  # planning: from the fresh look on (not the moves before it)
     v = ex.view()
     if v is None:
         return None
+    # planning: from the fresh frame on, as for the first try (not the moves before it, nor rendering the frame)
+    t0 = (time.perf_counter(), time.thread_time())
     try:
         est = ex.perceive(PickGoal(image=ImageTarget(image.box, v.depth, v.K, v.T_base_cam)))
         g, approach, lift = plan_pick(ex, est, dict(ex.cfg, preshape_margin=ex.cfg["pick_retry_preshape_margin"]))
