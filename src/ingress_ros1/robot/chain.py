@@ -103,3 +103,17 @@ class Chain:
 
 
 CHAIN = Chain()
+
+
+def rotvecs(R: np.ndarray) -> np.ndarray:
+    """(N, 3) axis * angle of rotation matrices (N, 3, 3); angles near pi get a unit-length axis from the diagonal."""
+    tr = np.clip((R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1) / 2, -1.0, 1.0)
+    ang = np.arccos(tr)
+    v = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], axis=1)
+    s = np.sin(ang)
+    out = v * np.where(ang < 1e-9, 0.5, ang / np.maximum(2 * s, 1e-12))[:, None]
+    flip = ang > math.pi - 1e-3
+    if flip.any():
+        d = np.sqrt(np.maximum(np.stack([R[flip, 0, 0], R[flip, 1, 1], R[flip, 2, 2]], axis=1) + 1, 0) / 2)
+        out[flip] = d * ang[flip, None]
+    return out

@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import paths
 from ..world.bullet import connect_direct, pb
-from .chain import CHAIN, TCP_LINK
+from .chain import CHAIN, TCP_LINK, rotvecs
 
 URDF = paths.data("urdf", "mico.urdf")
 ARM = [f"mico_joint_{i}" for i in range(1, 7)]
@@ -33,20 +33,6 @@ def _dls_step(Q: np.ndarray, F: np.ndarray, ep: np.ndarray, er: np.ndarray) -> n
     Q = Q + np.clip(dq, -0.4, 0.4)
     Q[:, 1:3] = np.clip(Q[:, 1:3], LOWER[1:3], UPPER[1:3])
     return Q
-
-
-def _rotvecs(R: np.ndarray) -> np.ndarray:
-    """(N, 3) axis * angle of rotation matrices (N, 3, 3); angles near pi get a unit-length axis from the diagonal."""
-    tr = np.clip((R[:, 0, 0] + R[:, 1, 1] + R[:, 2, 2] - 1) / 2, -1.0, 1.0)
-    ang = np.arccos(tr)
-    v = np.stack([R[:, 2, 1] - R[:, 1, 2], R[:, 0, 2] - R[:, 2, 0], R[:, 1, 0] - R[:, 0, 1]], axis=1)
-    s = np.sin(ang)
-    out = v * np.where(ang < 1e-9, 0.5, ang / np.maximum(2 * s, 1e-12))[:, None]
-    flip = ang > math.pi - 1e-3
-    if flip.any():
-        d = np.sqrt(np.maximum(np.stack([R[flip, 0, 0], R[flip, 1, 1], R[flip, 2, 2]], axis=1) + 1, 0) / 2)
-        out[flip] = d * ang[flip, None]
-    return out
 
 
 def within_limits(q: Sequence[float], tol: float = 0.0) -> bool:
@@ -218,7 +204,7 @@ class Kinematics:
             F = CHAIN.frames(Q)
             T = F[:, 7]
             ep = Pr - T[:, :3, 3]
-            er = _rotvecs(Rr @ T[:, :3, :3].transpose(0, 2, 1))
+            er = rotvecs(Rr @ T[:, :3, :3].transpose(0, 2, 1))
             if it == iterations:
                 break
             Q = _dls_step(Q, F, ep, er)
@@ -236,7 +222,7 @@ class Kinematics:
             F = CHAIN.frames(Q)
             T = F[:, 7]
             ep = pos - T[:, :3, 3]
-            er = _rotvecs(Rt[None] @ T[:, :3, :3].transpose(0, 2, 1))
+            er = rotvecs(Rt[None] @ T[:, :3, :3].transpose(0, 2, 1))
             npos, nrot = np.sqrt((ep * ep).sum(1)), np.sqrt((er * er).sum(1))
             err = npos + 0.02 * nrot  # 1 degree counts as 0.35 mm
             tight = (npos < 2e-5) & (nrot < 2e-4)
@@ -276,7 +262,7 @@ class Kinematics:
             F = CHAIN.frames(Q)
             T = F[:, 7]
             ep = P - T[:, :3, 3]
-            er = _rotvecs(R @ T[:, :3, :3].transpose(0, 2, 1))
+            er = rotvecs(R @ T[:, :3, :3].transpose(0, 2, 1))
             npos, nrot = np.sqrt((ep * ep).sum(1)), np.sqrt((er * er).sum(1))
             err = npos + 0.02 * nrot
             tight = (npos < 2e-5) & (nrot < 2e-4)
