@@ -72,17 +72,21 @@ def test_silence_reasks_once_then_resets():
     w, m = make(answer_timeout_s=5.0)
     say(m, "pick up the red cup")
     w.t = 4.0
-    m.tick(); m.pump()
+    m.tick()
+    m.pump()
     assert m.state == "waiting_for_answer" and len(w.said) == 1
     w.t = 5.5
-    m.tick(); m.pump()
+    m.tick()
+    m.pump()
     assert w.said[-1] == phrases.ask_again("Do you mean the red cup on the right?")
     assert m.state == "waiting_for_answer"
     w.t = 10.0
-    m.tick(); m.pump()
+    m.tick()
+    m.pump()
     assert m.state == "waiting_for_answer"
     w.t = 11.0
-    m.tick(); m.pump()
+    m.tick()
+    m.pump()
     assert m.state == "idle" and w.said[-1] == phrases.GAVE_UP_SILENT
     say(m, "yes")  # the question is gone
     assert w.said[-1] == phrases.NOTHING_ASKED and not any(k == "pick" for k, _ in w.arm)
@@ -117,7 +121,8 @@ def test_pick_timeout_cancels_and_reports():
     w, m = make(lambda q: GroundAnswer(True, "", 1, False, [1], "", -1, BOXES), auto_arm=False, pick_timeout_s=30)
     say(m, "pick up the bottle")
     w.t = 31
-    m.tick(); m.pump()
+    m.tick()
+    m.pump()
     assert m.state == "error" and w.cancels == 1
     assert w.said[-1] == phrases.pick_failed("the bottle", phrases.took_too_long("pick"))
 

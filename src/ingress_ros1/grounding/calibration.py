@@ -14,7 +14,8 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 log = logging.getLogger("ingress.calibration")
-GROUPS = ("self", "relational", "plain")  # which temperature: the self stage, the relational stage (w = 2), plain (w = 25)
+# which temperature: the self stage, the relational stage (w = 2), plain (w = 25)
+GROUPS = ("self", "relational", "plain")
 
 
 @dataclass

@@ -14,7 +14,8 @@ def _scorer():
 
 
 CACHE_PAIRS = 8192        # (caption, expression) scores kept: a dialogue's repeats, not every expression ever heard
-CACHE_SYNSETS = 8000      # WordNet synsets nltk keeps loaded (~2 kB each); beyond this its cache is emptied (reloaded on demand)
+# WordNet synsets nltk keeps loaded (~2 kB each); beyond this its cache is emptied (reloaded on demand)
+CACHE_SYNSETS = 8000
 _misses = [0]
 
 

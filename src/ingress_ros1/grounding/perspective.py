@@ -18,7 +18,8 @@ def detect(expression: str, cfg: Dict) -> Tuple[str, str]:
     """(viewpoint, expression without the possessive words); viewpoint is "camera" when none is named."""
     words = tokenize(expression)
     user, robot = set(cfg["user_words"]), set(cfg["robot_words"])
-    view = "user_view" if any(w in user for w in words) else "robot_view" if any(w in robot for w in words) else "camera"
+    view = "user_view" if any(w in user for w in words) else \
+        "robot_view" if any(w in robot for w in words) else "camera"
     if view == "camera":
         return view, expression
     kept = [_REPLACE.get(w, w) if w in user | robot else w for w in words]

@@ -32,7 +32,8 @@ class Grounder:
     def __init__(self, cfg: Optional[Dict] = None, slstm_path: Optional[str] = None, rlstm_path: Optional[str] = None,
                  calibration_path: Optional[str] = None):
         self.cfg = cfg or config.load("grounding")
-        self.calibration = calibration.Calibration.load(self._path(calibration_path or self.cfg["decision"]["calibration"]))
+        self.calibration = calibration.Calibration.load(
+            self._path(calibration_path or self.cfg["decision"]["calibration"]))
         torch.set_num_threads(int(self.cfg["threads"]))
         self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
@@ -232,7 +233,8 @@ class Grounder:
         if plain:
             w = rc["self_weight_plain"]  # "the small red cup": nothing for the R-LSTM to add but noise
         else:
-            w = rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
+            has_landmark = landmark_phrases(expr, self.rlstm.landmark_markers)
+            w = rc["self_weight"] if has_landmark else rc["self_weight_no_landmark"]
         pair_prior = None if prior is None else prior[torch.from_numpy(np.array(p.ctxs))]  # -1 (the image) is the last
         cel = pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, expr, pair_prior).numpy() + \
             w * q.cel[np.array(p.refs)]
@@ -253,7 +255,8 @@ class Grounder:
         was trained without one."""
         return self._context_priors(feats, whole, [expr])[0]
 
-    def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor, exprs: List[str]) -> List[Optional[torch.Tensor]]:
+    def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor,
+                        exprs: List[str]) -> List[Optional[torch.Tensor]]:
         """_context_prior of each expression, all in one S-LSTM pass."""
         if self.rlstm.landmark_prior <= 0:
             return [None] * len(exprs)

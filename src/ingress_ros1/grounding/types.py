@@ -30,17 +30,20 @@ class GroundingResult:
     question_idx: int                               # which candidate the question is about (-1 if none)
     boxes: List[List[float]]                        # the boxes used (given or proposed)
     captions: List[str]                             # S-LSTM caption per box
-    cel: List[float]                                # S-LSTM CEL per box of the expression (of its referent phrase, "the red cup", when it has a landmark)
+    # S-LSTM CEL per box of the expression (of its referent phrase, "the red cup", when it has a landmark)
+    cel: List[float]
     meteor: List[float]                             # METEOR(caption, that same phrase) per box
     relevant_idxs: List[int]                        # the relevant cluster R'
     viewpoint: str                                  # "camera", "user_view" or "robot_view"
-    expression_used: str                            # what the networks read: command and perspective words out, unknown words mapped (words.py)
+    # what the networks read: command and perspective words out, unknown words mapped (words.py)
+    expression_used: str
     point: Optional[List[float]] = None             # referred object's 3-D centroid in the camera frame (m)
     message: str = ""
     timings: Dict[str, float] = field(default_factory=dict)  # seconds per stage
     probabilities: List[float] = field(default_factory=list)  # calibrated P(referred = box) per box (calibration.py)
     scores: Dict = field(default_factory=dict)      # the raw stage scores the probabilities come from (for calibrating)
-    words_mapped: Dict[str, str] = field(default_factory=dict)  # unknown word(s) -> the known word(s) read instead (WordNet)
+    # unknown word(s) -> the known word(s) read instead (WordNet)
+    words_mapped: Dict[str, str] = field(default_factory=dict)
     words_unknown: List[str] = field(default_factory=list)  # unknown words WordNet maps to nothing, left out
     question_words: str = ""                        # the asked object's words in the question ("" for the fallback)
 

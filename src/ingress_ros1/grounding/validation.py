@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import unicodedata
-from typing import Dict, Optional
+from typing import Dict
 
 import numpy as np
 
@@ -74,7 +74,8 @@ def check_boxes(boxes, W: int, H: int, cfg: Dict) -> np.ndarray:
         return np.zeros((0, 4), np.float32)
     if b.ndim == 1:
         if len(b) % 4:
-            raise InputError(f"boxes must be a flat list of x1,y1,x2,y2 (a multiple of 4 numbers), got {len(b)} numbers")
+            raise InputError("boxes must be a flat list of x1,y1,x2,y2 (a multiple of 4 numbers), "
+                             f"got {len(b)} numbers")
         b = b.reshape(-1, 4)
     if b.ndim != 2 or b.shape[1] != 4:
         raise InputError(f"boxes must be [x1, y1, x2, y2] each, got shape {b.shape}")

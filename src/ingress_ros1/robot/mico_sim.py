@@ -30,7 +30,8 @@ class MicoSim:
     def __init__(self, world: Any, cfg: Dict[str, Any], world_cfg: Dict[str, Any]):
         self.world, self.cfg, self.client = world, cfg, world.client
         self.dt = 1.0 / float(world_cfg["physics_hz"])
-        self.base_pose = (world_cfg["robot_base_xyz"], pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])]))
+        self.base_pose = (world_cfg["robot_base_xyz"],
+                          pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])]))
         self._load()
         self.target = np.zeros(len(self.names))
         self.target_vel = np.zeros(len(self.names))
@@ -90,7 +91,8 @@ class MicoSim:
         return np.array([s[3] for s in pb.getJointStates(self.body, self.all, physicsClientId=self.client)])
 
     def tcp_world(self) -> np.ndarray:
-        s = pb.getLinkState(self.body, self.links[K.TCP_LINK], computeForwardKinematics=True, physicsClientId=self.client)
+        s = pb.getLinkState(self.body, self.links[K.TCP_LINK], computeForwardKinematics=True,
+                            physicsClientId=self.client)
         return np.array(s[4])
 
     def touching(self, body: int) -> set:
@@ -128,7 +130,8 @@ class MicoSim:
         return self.active is not None
 
     def tick(self) -> None:
-        """Advances the running trajectory by one physics step and sets the motor targets; call before stepSimulation."""
+        """Advances the running trajectory by one physics step and sets the motor targets; call before
+        stepSimulation."""
         a = self.active
         if a is not None:
             a.elapsed += self.dt
@@ -143,12 +146,14 @@ class MicoSim:
     def _apply(self) -> None:
         c = self.cfg
         pb.setJointMotorControlArray(self.body, self.arm, pb.POSITION_CONTROL, targetPositions=self.target[:6].tolist(),
-                                     targetVelocities=self.target_vel[:6].tolist(), forces=list(map(float, c["arm_force"])),
+                                     targetVelocities=self.target_vel[:6].tolist(),
+                                     forces=list(map(float, c["arm_force"])),
                                      positionGains=[float(c["position_gain"])] * 6,
                                      velocityGains=[float(c["velocity_gain"])] * 6, physicsClientId=self.client)
         for k, j in enumerate(self.fingers):  # the gripper: force-limited, so it stalls on the object it grips
             pb.setJointMotorControl2(self.body, j, pb.POSITION_CONTROL, targetPosition=float(self.target[6 + k]),
                                      force=float(c["finger_force"]), maxVelocity=float(c["finger_velocity"]),
                                      physicsClientId=self.client)
-        pb.setJointMotorControlArray(self.body, self.tips, pb.POSITION_CONTROL, targetPositions=self.target[8:10].tolist(),
+        pb.setJointMotorControlArray(self.body, self.tips, pb.POSITION_CONTROL,
+                                     targetPositions=self.target[8:10].tolist(),
                                      forces=[float(c["finger_force"])] * 2, physicsClientId=self.client)

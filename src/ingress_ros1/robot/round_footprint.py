@@ -37,7 +37,8 @@ def _as_round(est: ObjectEstimate, centre_xy: np.ndarray, r: float) -> ObjectEst
                    fill=math.pi / 4)  # a disc
 
 
-def resting_ball(points: np.ndarray, est: ObjectEstimate, width: float, cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
+def resting_ball(points: np.ndarray, est: ObjectEstimate, width: float,
+                 cfg: Dict[str, Any]) -> Optional[ObjectEstimate]:
     """`est` with the centre and width of the sphere that fits its points, if it is a sphere resting on the table
     (its centre as high as its radius) as wide as the object looks across the view (`width`); None otherwise
     (a flat face fits a huge sphere)."""

@@ -97,7 +97,8 @@ def check_points(names: Sequence[str], t: Sequence[float], q: Sequence[Sequence[
         bad = (Q[:, j] < lo - LIMIT_TOLERANCE) | (Q[:, j] > hi + LIMIT_TOLERANCE)
         if bad.any():
             i = int(np.argmax(bad))
-            raise TrajectoryRejected(f"point {i} puts {name} at {Q[i, j]:.3f} rad, outside its limits [{lo:.3f}, {hi:.3f}]")
+            raise TrajectoryRejected(f"point {i} puts {name} at {Q[i, j]:.3f} rad, outside its limits [{lo:.3f}, "
+                                     f"{hi:.3f}]")
     _check_speed(names, tt, Q, qd, start)
 
 

@@ -24,7 +24,8 @@ from .sim_arm import SimArm
 def base_from_world(world_cfg: Dict[str, Any]) -> np.ndarray:
     """4x4 transform taking world points into the robot base frame."""
     T = np.eye(4)
-    T[:3, :3] = np.array(pb.getMatrixFromQuaternion(pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])]))).reshape(3, 3)
+    q = pb.getQuaternionFromEuler([0, 0, float(world_cfg["robot_base_yaw"])])
+    T[:3, :3] = np.array(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
     T[:3, 3] = world_cfg["robot_base_xyz"]
     return np.linalg.inv(T)
 
@@ -98,7 +99,8 @@ class Scenario:
         return np.array(pb.getBasePositionAndOrientation(body, physicsClientId=self.world.client)[0])
 
     def pick(self, index: int, **kw) -> Outcome:
-        """Picks object `index` by its box in the current view; then checks it is lifted and still held after the hold time."""
+        """Picks object `index` by its box in the current view; then checks it is lifted and still held after the
+        hold time."""
         o = self.truth[index]
         z0 = self.position(o.body_id)[2]
         res = self.executor.pick_up(PickGoal(image=self.image_target(o.box)), **kw)

@@ -59,7 +59,8 @@ def _cyl_link(name: str, seg: Sequence[float], r: float, mass: float, rgba: str)
     seg = np.asarray(seg, float)
     length = float(np.linalg.norm(seg))
     xyz, rpy = seg / 2, _rpy_z_to(seg)
-    geo = f'<origin xyz="{_f(xyz)}" rpy="{_f(rpy)}"/><geometry><cylinder radius="{r}" length="{length:.6g}"/></geometry>'
+    geo = (f'<origin xyz="{_f(xyz)}" rpy="{_f(rpy)}"/>'
+           f'<geometry><cylinder radius="{r}" length="{length:.6g}"/></geometry>')
     return (f'  <link name="{name}">\n{_inertial(mass, r, length, xyz, rpy)}'
             f'    <visual>{geo}<material name="{rgba}"/></visual>\n    <collision>{geo}</collision>\n  </link>\n')
 
@@ -113,8 +114,8 @@ def build() -> str:
         out.append(_box_link(tip, TIP_LEN, 0.01))
         out.append(_joint(f"mico_joint_finger_{i}", "mico_end_effector", prox, (px, sign * py, pz),
                           (-FINGER_OPEN_ANGLE, 0, yaw), "revolute", 0.0, FINGER_MAX, axis="1 0 0", effort=2.0, vel=1.0))
-        out.append(_joint(f"mico_joint_finger_tip_{i}", prox, tip, (0, 0, PROX_LEN), (0, 0, 0), "revolute", 0.0, TIP_MAX,
-                          axis="1 0 0", effort=2.0, vel=1.0))
+        out.append(_joint(f"mico_joint_finger_tip_{i}", prox, tip, (0, 0, PROX_LEN), (0, 0, 0), "revolute", 0.0,
+                          TIP_MAX, axis="1 0 0", effort=2.0, vel=1.0))
     out.append("</robot>\n")
     return "".join(out)
 
