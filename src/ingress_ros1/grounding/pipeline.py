@@ -17,7 +17,7 @@ from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
 from ..models.pair_features import pair_features
-from . import calibration, listener, perspective, proposals, questions, referent_phrase, relevancy_clustering
+from . import baseline, calibration, listener, perspective, proposals, questions, referent_phrase, relevancy_clustering
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -120,7 +120,7 @@ class Grounder:
 
     def _relational_stage(self, q: Query) -> None:
         if q.method == "baseline":
-            q.ranked = self._single_stage(q)
+            q.ranked = baseline.single_stage(self, q)
         elif q.method == "s-ingress" or len(q.relevant) == 1:
             q.ranked = q.relevant
         else:
@@ -272,20 +272,6 @@ class Grounder:
             return ctx_set
         best = float(prior[ctx_set].min())
         return [c for c in ctx_set if float(prior[c]) <= best + margin]
-
-    def _single_stage(self, q: Query) -> List[int]:
-        """UMD-Refexp-style baseline: every region is a referent, scored by its best of at most 9 randomly
-        sampled context objects (plus the whole image); no first stage, no clustering."""
-        rng = np.random.default_rng(int(self.cfg["baseline"]["seed"]))
-        best = {}
-        everyone = list(range(len(q.boxes)))
-        for r in q.allowed:
-            others = [c for c in everyone if c != r]
-            ctx = list(rng.choice(others, min(len(others), int(self.cfg["baseline"]["max_contexts"])), replace=False)) \
-                if others else []
-            p = self._pairs(q, [r], [int(c) for c in ctx], everyone)
-            best[r] = float(pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, q.expr).min())
-        return sorted(q.allowed, key=lambda r: best[r])
 
     def _relational_caption(self, q: Query, r: int) -> str:
         """R-LSTM caption of candidate r for the question: of its captions against each other candidate and the
