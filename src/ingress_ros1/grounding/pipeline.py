@@ -37,7 +37,7 @@ class Grounder:
         torch.set_num_threads(int(self.cfg["threads"]))
         self.slstm, _ = checkpoint.load(self._path(slstm_path or self.cfg["slstm_model"]), "slstm")
         self.rlstm, _ = checkpoint.load(self._path(rlstm_path or self.cfg["rlstm_model"]), "rlstm")
-        self.device = device.resolve(self.cfg.get("device", "auto"))  # auto: CUDA when torch sees a GPU
+        self.device = device.resolve(self.cfg["device"])  # auto: CUDA when torch sees a GPU
         self.slstm.to(self.device), self.rlstm.to(self.device)
         wcfg = config.load("words")
         self.commands = wcfg["commands"]

@@ -42,7 +42,7 @@ class Executor:
         self.held_size = 0.0  # the held object's largest footprint extent (m)
         self.held_qs: List[np.ndarray] = []  # the pick's pre-grasp and grasp joints: IK seeds for putting it down
         self.home = np.asarray(cfg["home_q"], float)
-        self.ik_seeds = [np.asarray(q, float) for q in cfg.get("ik_seeds", [])]
+        self.ik_seeds = [np.asarray(q, float) for q in cfg["ik_seeds"]]
         self.tip = float(cfg["tip_angle"])  # finger-tip angle last commanded (the arm interface reports proximals only)
 
     # ---- the three actions --------------------------------------------------------------

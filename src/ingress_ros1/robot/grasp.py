@@ -200,7 +200,7 @@ def _far_pads(est: ObjectEstimate, cfg: Dict[str, Any], down: np.ndarray, radial
     """Far objects: pads closing across the radial direction, so that the hand can lean away from the robot (seen
     from behind the robot, a round object's unseen far half makes its narrow side look radial)."""
     c = est.centroid
-    if math.hypot(c[0], c[1]) < float(cfg["far_reach"]) or not cfg.get("pad_grasps", True):
+    if math.hypot(c[0], c[1]) < float(cfg["far_reach"]) or not cfg["pad_grasps"]:
         return []
     yaw = math.atan2(radial[1], radial[0]) + math.pi / 2
     return _pad_grasps(est, float(est.extents[0]), yaw, down, radial, lift, pre, cfg, [yaw, yaw + math.pi])
@@ -214,11 +214,11 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
     round_ = is_round(est, cfg)
     if round_:  # the far side of a round object is unseen: its across-view spread (the major axis) is the better width
         width = float(est.extents[0])
-    pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg.get("pad_grasps", True) else []
+    pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg["pad_grasps"] else []
     if pads:
         return out + pads
     wide = (_tip_pinch_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg)
-            if cfg.get("tip_pinch_grasps", True) else [])
+            if cfg["tip_pinch_grasps"] else [])
     if wide:
         return out + wide
     width = float(est.extents[1])

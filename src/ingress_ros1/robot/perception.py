@@ -26,7 +26,7 @@ def perceive(ex: "Executor", goal: PickGoal) -> ObjectEstimate:
         pts, around = segment_with_surroundings(im.depth, im.K, im.box, T, ex.cfg, ex.robot_segments(),
                                                 int(ex.cfg["neighbour_window_px"]))
         est = estimate(pts, int(ex.cfg["extent_trim_points"]), float(ex.cfg["rect_axes_ratio"]))
-        if ex.cfg.get("round_completion", True):
+        if ex.cfg["round_completion"]:
             est = complete_round(pts, est, T[:2, 3], ex.cfg) or est
         est.neighbours = around
         check_goal_point(est.centroid, ex.cfg["workspace"], "the object seen in the box")

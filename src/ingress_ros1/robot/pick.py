@@ -181,7 +181,7 @@ def retry(ex: "Executor", image: ImageTarget, feedback: Feedback, cancelled: Can
 def update_held_offset(ex: "Executor", g: Grasp) -> None:
     """Where the held object's centre is from the TCP (hand frame), read again from the fingers' angles."""
     ex.held_offset = ex.grasp_offset.copy()
-    if ex.cfg.get("place_in_hand_offset", True):
+    if ex.cfg["place_in_hand_offset"]:
         f, t = np.asarray(ex.arm.finger_positions(), float), tips(ex, g)
         ex.held_offset[1] += held_offset(f[0], f[1], t[0], t[1])
 

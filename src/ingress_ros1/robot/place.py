@@ -65,7 +65,7 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
         rots = place_rotations(ex, g, target)
         rigid = [(R, k, ex.held_offset, False) for k in (1.0, short, short * short) for R in rots]
         tries = rigid
-        if g.kind == "rim" and ex.cfg.get("rim_hangs", True):
+        if g.kind == "rim" and ex.cfg["rim_hangs"]:
             # two fingers on a thin rim hold no torque: the object hangs with its centre of mass under them; set
             # it down with that point over the target, coming down from high enough that it hangs clear of the
             # table (where that is out of reach, as if it were held rigidly)

@@ -14,7 +14,7 @@ from .node_util import node_config, publish, route_log, run_node
 
 
 def _verifier(cfg: dict):
-    if config.strict_bool(cfg.get("insecure_no_verify", False), "bridge/insecure_no_verify"):  # only true turns it off
+    if config.strict_bool(cfg["insecure_no_verify"], "bridge/insecure_no_verify"):  # only true turns it off
         for _ in range(3):
             rospy.logerr("echo_bridge: REQUEST VERIFICATION IS OFF (insecure_no_verify): anyone who can reach "
                          "this port can command the robot. Development only.")

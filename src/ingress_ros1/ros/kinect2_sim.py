@@ -53,7 +53,7 @@ class Kinect2SimNode:
             from .mico_sim_driver import MicoSimDriver
             self.arm = MicoSimDriver(self.world, self.lock, self.cfg)
         self.mirror, self.arm_model = None, None
-        if self.cfg.get("camera_process", False):
+        if self.cfg["camera_process"]:
             self._start_mirror()
         self.tf_static = tf2_ros.StaticTransformBroadcaster()
         self._publish_static_frames()
