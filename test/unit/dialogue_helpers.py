@@ -60,7 +60,7 @@ def ambiguous(q, candidates=(0, 1), question_idx=0, words="the red cup on the ri
 
 def make(grounder=ambiguous, auto_arm=True, **settings):
     w = FakeWorld(grounder, auto_arm)
-    m = DialogueManager(w.io, Settings(**settings))
+    m = DialogueManager(w.io, Settings.shipped(**settings))
     return w, m
 
 

@@ -104,7 +104,7 @@ class Bridge:
                 threading.Timer(delay, self.replies.push, args=(reply,)).start()
 
         fetch = lambda url: urlopen(cert_base + urlparse(url).path, timeout=2).read()
-        verifier = RequestVerifier(VerifierSettings(application_ids=[APP]), fetch=fetch, roots=[pki.root]) \
+        verifier = RequestVerifier(VerifierSettings.shipped(application_ids=[APP]), fetch=fetch, roots=[pki.root]) \
             if verify else None
         self.cfg = BridgeSettings(port=0, reply_timeout_s=cfg.pop("reply_timeout_s", 2.0), settle_s=0.1,
                                   intents={"CommandIntent": "", "CorrectionIntent": "no,"}, **cfg)

@@ -203,7 +203,8 @@ def test_the_certificate_cache_is_keyed_by_the_normalised_url_and_bounded(pki, c
         fetched.append(url)
         return urlopen(cert_server + urlparse(url).path, timeout=2).read()
 
-    v = RequestVerifier(VerifierSettings(application_ids=[APP], cert_cache_entries=8), fetch=fetch, roots=[pki.root])
+    v = RequestVerifier(VerifierSettings.shipped(application_ids=[APP], cert_cache_entries=8), fetch=fetch,
+                        roots=[pki.root])
     body = envelope()
     for url in ("https://s3.amazonaws.com/echo.api/good.pem", "https://S3.AMAZONAWS.COM/echo.api/good.pem",
                 "https://s3.amazonaws.com:443/echo.api/good.pem", "https://s3.amazonaws.com/echo.api/./good.pem",

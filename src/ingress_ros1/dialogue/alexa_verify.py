@@ -11,7 +11,7 @@ import threading
 import time
 import urllib.request
 from collections import OrderedDict
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, List, Mapping, Optional
 from urllib.parse import urlparse
 
@@ -30,17 +30,24 @@ CERT_DOMAIN = "echo-api.amazon.com"
 
 @dataclass
 class VerifierSettings:
-    """config/dialogue.yaml `bridge.verify` section."""
-    application_ids: List[str] = field(default_factory=list)
-    timestamp_tolerance_s: float = 150.0
-    trusted_ca_file: str = "/etc/ssl/certs/ca-certificates.crt"
-    fetch_timeout_s: float = 3.0
-    cert_cache_s: float = 3600.0
-    cert_cache_entries: int = 8
+    """config/dialogue.yaml's `bridge.verify` section (meanings and units there; no values here)."""
+    application_ids: List[str]
+    timestamp_tolerance_s: float
+    trusted_ca_file: str
+    fetch_timeout_s: float
+    cert_cache_s: float
+    cert_cache_entries: int
 
     @classmethod
     def from_config(cls, d: dict) -> "VerifierSettings":
-        return cls(**{k: v for k, v in d.items() if k in cls.__dataclass_fields__})
+        """From a `bridge.verify` section already checked by config.load."""
+        return cls(**{k: d[k] for k in cls.__dataclass_fields__})
+
+    @classmethod
+    def shipped(cls, **overrides) -> "VerifierSettings":
+        """The shipped config/dialogue.yaml values, with `overrides` (tests)."""
+        from .. import config
+        return cls.from_config({**config.load("dialogue")["bridge"]["verify"], **overrides})
 
 
 def check_cert_url(url: str) -> None:

@@ -20,7 +20,7 @@ class DialogueManager(TableActions):
     """One dialogue at a time; post() from any thread, pump() (or run()) on one thread."""
 
     def __init__(self, io: DialogueIO, settings: Optional[Settings] = None):
-        self.io, self.cfg = io, settings or Settings()
+        self.io, self.cfg = io, settings or Settings.shipped()
         self.queue: "queue.Queue[Event]" = queue.Queue()
         self.job: Optional[Job] = None
         self.holding = ""                 # words for the object in the hand ("" = empty hand)

@@ -64,18 +64,26 @@ class DialogueIO:
 
 @dataclass
 class Settings:
-    """config/dialogue.yaml `manager` section."""
-    answer_timeout_s: float = 15.0
-    max_reasks: int = 1
-    ground_timeout_s: float = 60.0
-    point_timeout_s: float = 20.0
-    pick_timeout_s: float = 120.0
-    put_timeout_s: float = 120.0
-    next_to_relation: str = "right"
+    """What the manager reads of config/dialogue.yaml's `manager` section (meanings and units there); no values
+    here, so that the YAML is the one place they live."""
+    answer_timeout_s: float
+    max_reasks: int
+    ground_timeout_s: float
+    point_timeout_s: float
+    pick_timeout_s: float
+    put_timeout_s: float
+    next_to_relation: str
 
     @classmethod
     def from_config(cls, d: dict) -> "Settings":
-        return cls(**{k: type(getattr(cls, k))(v) for k, v in d.items() if k in cls.__dataclass_fields__})
+        """From a `manager` section already checked by config.load (its other keys belong to the node)."""
+        return cls(**{k: d[k] for k in cls.__dataclass_fields__})
+
+    @classmethod
+    def shipped(cls, **overrides) -> "Settings":
+        """The shipped config/dialogue.yaml values, with `overrides` (tests)."""
+        from .. import config
+        return cls.from_config({**config.load("dialogue")["manager"], **overrides})
 
 
 @dataclass

@@ -20,7 +20,7 @@ def _verifier(cfg: dict):
                          "this port can command the robot. Development only.")
         return None
     rospy.loginfo("echo_bridge: every request is verified (signature, certificate chain, timestamp, application id)")
-    v = VerifierSettings.from_config(cfg.get("verify") or {})
+    v = VerifierSettings.from_config(cfg["verify"])
     if not v.application_ids:
         rospy.logwarn("echo_bridge: bridge/verify/application_ids is empty: every request will be refused")
     return RequestVerifier(v)
