@@ -10,6 +10,9 @@ from __future__ import annotations
 import re
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # doc_refresh beside this script
+from doc_refresh import refresh  # noqa: E402
 from typing import Dict, List, Tuple
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -89,15 +92,8 @@ def render(text: str) -> str:
 
 
 def main(argv) -> int:
-    old = DOC.read_text()
-    new = render(old)
-    if "--check" in argv:
-        if new != old:
-            print("docs/ARCHITECTURE.md: the interface tables are out of date; run python3 scripts/interfaces_doc.py")
-            return 1
-        return 0
-    DOC.write_text(new)
-    return 0
+    return refresh(DOC, render, argv,
+                   "docs/ARCHITECTURE.md: the interface tables are out of date; run python3 scripts/interfaces_doc.py")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,9 @@ import re
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # doc_refresh beside this script
+from doc_refresh import refresh  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "NODES.md"
 # node -> (config file, top-level sections it reads; None = all)
@@ -109,15 +112,8 @@ def render(text: str) -> str:
 
 
 def main(argv) -> int:
-    old = DOC.read_text()
-    new = render(old)
-    if "--check" in argv:
-        if new != old:
-            print("docs/NODES.md: the parameter tables are out of date; run python3 scripts/nodes_doc.py")
-            return 1
-        return 0
-    DOC.write_text(new)
-    return 0
+    return refresh(DOC, render, argv,
+                   "docs/NODES.md: the parameter tables are out of date; run python3 scripts/nodes_doc.py")
 
 
 if __name__ == "__main__":
