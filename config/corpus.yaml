@@ -43,6 +43,7 @@ looks:  # how scenes are drawn (./ingress dataset --look NAME; corpus/looks.py, 
     shade_saturation: [0.85, 1.1]    # object colour's saturation factor, per object
     shade_value: [0.85, 1.1]         # object colour's brightness factor, per object
     proportion: [0.9, 1.1]  # height factor of each object but the duck and the teddy, per object
+    shape_variant: [0, 2]   # shape of each object, a whole number lo..hi (world/variants.py; standard 0, its own)
     noise_std: [0.0, 4.0]            # Gaussian sensor noise on the colour image (std, 0-255 levels)
     blur_sigma_px: [0.0, 0.8]  # Gaussian blur of the colour image (std, pixels; under 0.3: none)
   heldout:                      # for testing only: every range lies outside the varied look's
@@ -63,5 +64,6 @@ looks:  # how scenes are drawn (./ingress dataset --look NAME; corpus/looks.py, 
     shade_saturation: [0.65, 0.8]
     shade_value: [1.12, 1.25]
     proportion: [1.15, 1.25]
+    shape_variant: [3, 3]
     noise_std: [5.0, 7.0]
     blur_sigma_px: [0.9, 1.3]

@@ -1,6 +1,7 @@
 """Looks of the corpus renderer: the standard look is the renderer's own, the held-out look's settings are never
 drawn for training, every drawn setting is recorded in scene.json and renders again alike."""
 import json
+import math
 import subprocess
 
 import numpy as np
@@ -9,7 +10,9 @@ import pytest
 from ingress_ros1 import config
 from ingress_ros1.corpus.dataset import Job, build
 from ingress_ros1.errors import InputError
-from ingress_ros1.world import looks
+from ingress_ros1.world import looks, variants
+from ingress_ros1.world.bullet import pb
+from ingress_ros1.world.catalog import CATEGORIES
 from ingress_ros1.world.scene import SceneSpec, sample_scene
 from ingress_ros1.world.sim_world import SimWorld
 
@@ -47,6 +50,59 @@ def test_training_looks_never_draw_a_heldout_setting():
     assert all(_inside(v, cc["looks"]["heldout"][k]) for k in cc["looks"]["heldout"] for v in looks.values(look, k))
 
 
+def test_shape_variants_are_whole_numbers_and_the_kept_back_ones_only_in_the_heldout_look():
+    cc = config.load("corpus")
+    vlo, vhi = cc["looks"]["varied"]["shape_variant"]
+    hlo, hhi = cc["looks"]["heldout"]["shape_variant"]
+    assert vhi < hlo and hhi < variants.COUNT
+    seen = {"varied": set(), "heldout": set()}
+    for name in seen:
+        for i in range(200):
+            drawn = looks.sample(name, cc, 6, np.random.default_rng([7, i]))["shape_variant"]
+            assert len(drawn) == 6 and all(isinstance(v, int) for v in drawn)
+            seen[name] |= set(drawn)
+    assert seen["varied"] == set(range(vlo, vhi + 1)) and seen["heldout"] == set(range(hlo, hhi + 1))
+
+
+def test_every_variant_is_its_own_shape_within_the_category_footprint_and_variant_0_is_todays():
+    for cat, options in variants.VARIANTS.items():
+        assert len(options) == variants.COUNT, cat
+        c = CATEGORIES[cat]
+        objs = [variants.build(cat, 1.0, v).to_obj() for v in range(variants.COUNT)]
+        assert objs[0] == c.build(1.0).to_obj() and len(set(objs)) == variants.COUNT, cat
+        for v in range(variants.COUNT):
+            m = variants.build(cat, 1.0, v)
+            assert max(math.hypot(x, y) for x, y, _ in m.v) <= c.footprint + 0.0015, (cat, v)
+            assert min(z for _, _, z in m.v) >= 0.0, (cat, v)
+            assert (variants.collision(cat, 1.0, v) is None) == (c.collision is None), (cat, v)
+    assert variants.build("ball", 1.0, 3).to_obj() == CATEGORIES["ball"].build(1.0).to_obj()  # one shape
+    with pytest.raises(InputError, match="shape_variant 4 of a cup"):
+        variants.build("cup", 1.0, 4)
+
+
+def test_every_variant_settles_on_the_table(tmp_path):
+    """Each variant of each built category, dropped on the table alone, comes to rest upright on it near where it
+    was put (collision shapes sane: no explosion, no sinking through the table)."""
+    from ingress_ros1.world.scene import ObjectSpec
+    wcfg = config.load("world")
+    w = SimWorld(wcfg)
+    try:
+        for cat in variants.VARIANTS:
+            for v in range(variants.COUNT):
+                spec = sample_scene(1, 1, wcfg)
+                x0, y0 = spec.objects[0].x, spec.objects[0].y
+                spec.objects = [ObjectSpec(cat, CATEGORIES[cat].colours[0], "medium", x0, y0, 0.3)]
+                spec.look = {"name": "varied", "seed": 1, "shape_variant": [v]}
+                w.load(spec)
+                w.step(240)
+                (x, y, z), q = pb.getBasePositionAndOrientation(w.bodies[0], physicsClientId=w.client)
+                up = pb.getMatrixFromQuaternion(q)[8]
+                assert math.hypot(x - x0, y - y0) < 0.02 and up > 0.95, (cat, v, x, y, up)
+                assert abs(z - wcfg["table_top_z"]) < 0.03, (cat, v, z)
+    finally:
+        w.close()
+
+
 def test_unknown_look_is_a_one_line_error(tmp_path):
     with pytest.raises(InputError, match="unknown look 'shiny'.*standard, varied, heldout"):
         looks.check("shiny", config.load("corpus"))
@@ -78,6 +134,7 @@ def test_a_heldout_setting_never_appears_in_a_training_scene_json(corpora):
     for f in files:
         look = json.loads(f.read_text())["look"]
         assert look["name"] == "varied" and not _heldout_values(look), f
+        assert len(look["shape_variant"]) == len(json.loads(f.read_text())["objects"]), f
     for f in _scene_files(corpora["heldout"]):
         look = json.loads(f.read_text())["look"]
         assert look["name"] == "heldout" and len(_heldout_values(look)) > 0

@@ -64,6 +64,7 @@ class Look:
     shade_saturation: Optional[Range] = None  # object colour's saturation factor, per object
     shade_value: Optional[Range] = None  # object colour's brightness factor, per object
     proportion: Optional[Range] = None  # height factor of each object but the duck and the teddy, per object
+    shape_variant: Optional[Tuple[int, int]] = None  # shape of each object, whole numbers lo..hi (world/variants.py)
     noise_std: Optional[Range] = None  # Gaussian sensor noise on the colour image (std, 0-255 levels)
     blur_sigma_px: Optional[Range] = None  # Gaussian blur of the colour image (std, pixels; under 0.3: none)
 

@@ -1,4 +1,4 @@
-"""Looks: how a scene is drawn (light, camera, table, colour shades, proportions, sensor noise and blur).
+"""Looks: how a scene is drawn (light, camera, table, colour shades, proportions, shapes, sensor noise and blur).
 
 A look in config/corpus.yaml names a range per setting; each scene draws its own values from a seeded stream and
 records them in scene.json, so a scene renders again exactly. `standard` has no settings: the renderer's own look,
@@ -13,7 +13,8 @@ import numpy as np
 
 from ..errors import InputError
 
-PER_OBJECT = ("shade_hue_deg", "shade_saturation", "shade_value", "proportion")
+PER_OBJECT = ("shade_hue_deg", "shade_saturation", "shade_value", "proportion", "shape_variant")
+WHOLE = ("shape_variant",)  # drawn as whole numbers, lo..hi inclusive (world/variants.py)
 STANDARD_LIGHT = (0.4, -0.6, 1.0)  # the renderer's own light direction
 
 
@@ -36,7 +37,9 @@ def sample(name: str, corpus_cfg: Dict[str, Any], n_objects: int, rng: np.random
     out: Dict[str, Any] = {"name": name, "seed": int(rng.integers(2 ** 31))}
     for key in sorted(ranges):
         lo, hi = (float(v) for v in ranges[key])
-        if key in PER_OBJECT:
+        if key in WHOLE:
+            out[key] = [int(rng.integers(int(lo), int(hi) + 1)) for _ in range(n_objects)]
+        elif key in PER_OBJECT:
             out[key] = [round(float(rng.uniform(lo, hi)), 4) for _ in range(n_objects)]
         elif key == "light_colour":
             out[key] = [round(float(rng.uniform(lo, hi)), 4) for _ in range(3)]

@@ -14,7 +14,7 @@ from .bullet import connect_direct, pb, pybullet_data
 
 from .. import geometry as G
 from . import camera as C
-from . import looks
+from . import looks, variants
 from .catalog import BRANDS, CATEGORIES, COLOURS, SIZES
 from .meshes import hulls_obj, revolved_hulls
 from .scene import ObjectSpec, SceneSpec, validate
@@ -113,10 +113,11 @@ class SimWorld:
                                                physicsClientId=cid)
             pb.changeVisualShape(body, -1, rgbaColor=rgba, textureUniqueId=-1, physicsClientId=cid)
         else:
-            path = self._mesh_file(o.category, o.size)
+            v = variants.variant_of(look, i)  # 0: the category's own shape
+            path = self._mesh_file(o.category, o.size, v)
             # hollow shapes (bowls, plates) collide as a compound of convex pieces that keeps their inside; the rest
             # as the convex hull of the visual mesh (what pybullet does with a moving mesh)
-            col_path = self._collision_file(o.category, o.size) if cat.collision else path
+            col_path = self._collision_file(o.category, o.size, v) if cat.collision else path
             scale = {"meshScale": [1, 1, look["proportion"][i]]} if look and "proportion" in look else {}
             col = pb.createCollisionShape(pb.GEOM_MESH, fileName=str(col_path), physicsClientId=cid, **scale)
             vis = pb.createVisualShape(pb.GEOM_MESH, fileName=str(path), physicsClientId=cid, **scale)
@@ -130,13 +131,15 @@ class SimWorld:
                           physicsClientId=cid)
         return body
 
-    def _mesh_file(self, category: str, size: str) -> Path:
-        return self._cached_obj(category, size, CATEGORIES[category].build(SIZES[size]).to_obj())
+    def _mesh_file(self, category: str, size: str, variant: int = 0) -> Path:
+        tag = size if variant == 0 else f"{size}_v{variant}"
+        return self._cached_obj(category, tag, variants.build(category, SIZES[size], variant).to_obj())
 
-    def _collision_file(self, category: str, size: str) -> Path:
+    def _collision_file(self, category: str, size: str, variant: int = 0) -> Path:
         """OBJ with one object per convex piece of the category's collision cross-sections (pybullet: a compound)."""
-        pieces = revolved_hulls(CATEGORIES[category].collision(SIZES[size]))
-        return self._cached_obj(category, size + "_collision", hulls_obj(pieces))
+        pieces = revolved_hulls(variants.collision(category, SIZES[size], variant))
+        tag = size if variant == 0 else f"{size}_v{variant}"
+        return self._cached_obj(category, tag + "_collision", hulls_obj(pieces))
 
     def _cached_obj(self, category: str, size: str, obj: str) -> Path:
         path = CACHE / f"{category.replace(' ', '_')}_{size}_{hashlib.sha1(obj.encode()).hexdigest()[:8]}.obj"
