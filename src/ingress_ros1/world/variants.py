@@ -83,7 +83,7 @@ def _mug_d_handle(s: float) -> M.Mesh:
 def _mug_tapered_loop(s: float) -> M.Mesh:
     body, r, h = _mug_body(s, 0.0, -0.12)  # wider at the foot
     body.v = [(x * 0.9, y * 0.9, z) for x, y, z in body.v]
-    return body.merge(_loop(0.012 * s, h * 0.3, 0.004 * s, r * 0.9 - 0.002 * s, h * 0.5))
+    return body.merge(_loop(0.0125 * s, h * 0.3, 0.0045 * s, r * 0.9 - 0.001 * s, h * 0.5))
 
 
 def _cup(s: float, bottom: float, flare: float) -> M.Mesh:
