@@ -10,7 +10,20 @@ slstm:
   weight_decay: 0.00001      # Adam L2
   variants_per_region: 2     # paraphrases per region per epoch, besides the canonical description
   depth_dropout: 0.2         # share of samples with depth features zeroed, so RGB-only input works
-  shift_px: 3                # random crop shift (pixels) for augmentation
+  augment:                   # crop augmentation of training steps only (training/augment.py), drawn per sample
+    box_scale: [0.85, 1.0]   # box jitter: side of the window cut from the crop and resized back to 64x64
+                             # (share of the crop side; 1 = the whole crop)
+    box_shift: 0.06          # box jitter: the window's centre moves up to this share of the crop side in x and y
+                             # (outside the crop is grey, as the crop's own padding)
+    brightness: 0.15         # pixel values x (1 + u), u uniform in +-this (share)
+    contrast: 0.15           # deviation from the crop's mean grey x (1 + u), u uniform in +-this (share)
+    saturation: 0.15         # deviation from each pixel's grey x (1 + u), u uniform in +-this (share)
+    hue_deg: 4.0             # hue rotated by up to +-this (degrees; small, so a colour keeps its name)
+    blur_prob: 0.3           # share of samples blurred
+    blur_sigma: [0.4, 1.2]   # Gaussian blur sigma of those (pixels of the 64x64 crop)
+    noise_std: [0.0, 0.03]   # per-pixel Gaussian sensor noise, std drawn per sample (share of the 0-255 range)
+    cutout_prob: 0.3         # share of samples with a grey rectangle over part of the crop
+    cutout_size: [0.15, 0.35] # sides of that rectangle, each drawn apart (share of the crop side)
   feat_dim: 256              # region feature size
   hidden: 256                # LSTM hidden size
 rlstm:

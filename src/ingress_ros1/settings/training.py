@@ -6,6 +6,24 @@ from typing import Tuple
 
 
 @dataclass(frozen=True)
+class Augment:
+    """slstm/augment: crop augmentation of S-LSTM training steps (training/augment.py), drawn per sample."""
+    # box jitter: side of the window cut from the crop and resized back to 64x64 (share of the crop side; 1 = whole)
+    box_scale: Tuple[float, float]
+    # box jitter: the window's centre moves up to this share of the crop side in x and y (outside the crop is grey)
+    box_shift: float
+    brightness: float  # pixel values x (1 + u), u uniform in +-this (share)
+    contrast: float  # deviation from the crop's mean grey x (1 + u), u uniform in +-this (share)
+    saturation: float  # deviation from each pixel's grey x (1 + u), u uniform in +-this (share)
+    hue_deg: float  # hue rotated by up to +-this (degrees; small, so a colour keeps its name)
+    blur_prob: float  # share of samples blurred
+    blur_sigma: Tuple[float, float]  # Gaussian blur sigma of those (pixels of the 64x64 crop)
+    noise_std: Tuple[float, float]  # per-pixel Gaussian sensor noise, std drawn per sample (share of the 0-255 range)
+    cutout_prob: float  # share of samples with a grey rectangle over part of the crop
+    cutout_size: Tuple[float, float]  # sides of that rectangle, each drawn apart (share of the crop side)
+
+
+@dataclass(frozen=True)
 class Slstm:
     """slstm: training of the S-LSTM (region encoder + captioner)."""
     epochs: int  # passes over the training regions (the last at the lower lr below)
@@ -16,7 +34,7 @@ class Slstm:
     weight_decay: float  # Adam L2
     variants_per_region: int  # paraphrases per region per epoch, besides the canonical description
     depth_dropout: float  # share of samples with depth features zeroed, so RGB-only input works
-    shift_px: int  # random crop shift (pixels) for augmentation
+    augment: Augment  # crop augmentation of training steps only (training/augment.py), drawn per sample
     feat_dim: int  # region feature size
     hidden: int  # LSTM hidden size
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Dict, List, Tuple
+from typing import Dict, List, Optional, Tuple
 
 import numpy as np
 import torch
@@ -14,7 +14,7 @@ from ..models.caption_lstm import pad_batch
 from ..models.region_features import normalise_crops
 from ..models.slstm import SLSTM
 from ..models.vocab import Vocab
-from . import loop, region_captions
+from . import augment, loop, region_captions
 from .regions import RegionSet, load
 
 
@@ -32,15 +32,16 @@ def examples(rs: RegionSet, rng: np.random.Generator, variants: int) -> List[Tup
     return sorted(texts.items())
 
 
-def batch_inputs(rs: RegionSet, idx: np.ndarray, rng, shift: int = 0, depth_dropout: float = 0.0):
-    c = rs.crops[idx]
-    if shift:
-        dx, dy = rng.integers(-shift, shift + 1, 2)
-        c = np.roll(c, (int(dy), int(dx)), axis=(1, 2))
+def batch_inputs(rs: RegionSet, idx: np.ndarray, rng, aug: Optional[Dict] = None, depth_dropout: float = 0.0):
+    """(crops, geometry) tensors of regions `idx`; with `aug` (training steps only) the crops augmented per sample
+    (augment.py) and a `depth_dropout` share of the samples without depth features."""
+    c = torch.from_numpy(normalise_crops(rs.crops[idx]))
+    if aug is not None:
+        c = augment.apply(c, rng, aug)
     g = rs.geom[idx].copy()
     if depth_dropout:
         g[rng.random(len(g)) < depth_dropout, 5:] = 0
-    return torch.from_numpy(normalise_crops(c)), torch.from_numpy(g)
+    return c, torch.from_numpy(g)
 
 
 def _epoch_loss(model: SLSTM, rs: RegionSet, ex, cfg, rng, opt=None, progress=True, desc="") -> float:
@@ -52,7 +53,7 @@ def _epoch_loss(model: SLSTM, rs: RegionSet, ex, cfg, rng, opt=None, progress=Tr
     for s in bar:
         chunk = [ex[i] for i in order[s:s + cfg["batch"]]]
         idx = np.array([r for r, _ in chunk])
-        crops, geom = batch_inputs(rs, idx, rng, cfg["shift_px"] if opt else 0, cfg["depth_dropout"] if opt else 0)
+        crops, geom = batch_inputs(rs, idx, rng, cfg["augment"] if opt else None, cfg["depth_dropout"] if opt else 0)
         owner = torch.tensor([k for k, (_, texts) in enumerate(chunk) for _ in texts])
         inp, tgt = pad_batch([model.vocab.encode(t) for _, texts in chunk for t in texts], model.vocab.bos)
         with torch.set_grad_enabled(opt is not None):
