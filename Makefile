@@ -13,11 +13,11 @@ test: setup
 demo: setup
 	@./ingress demo --out $(OUT)
 
-# Rebuilds the shipped checkpoints from nothing: render the corpus, train both networks, measure them, calibrate
+# Rebuilds the shipped checkpoints from nothing: render the corpus (varied look), train both networks, measure them, calibrate
 # the grounding probabilities and the ask threshold on val.
 CORPUS ?= data/corpus
 models: setup
-	./ingress dataset --scenes 1600 --seed 1 --out $(CORPUS) --workers 2
+	./ingress dataset --scenes 1600 --seed 1 --look varied --out $(CORPUS) --workers 2
 	./ingress train slstm --data $(CORPUS) --out models/slstm.pt --fresh
 	./ingress train rlstm --data $(CORPUS) --slstm models/slstm.pt --out models/rlstm.pt --fresh
 	./ingress model-report --data $(CORPUS) --out models/README.md
