@@ -5,7 +5,7 @@ import os
 import platform
 import re
 from pathlib import Path
-from typing import Dict
+from typing import Dict, Optional
 
 BEGIN, END = "<!-- grounding-benchmarks:begin -->", "<!-- grounding-benchmarks:end -->"
 
@@ -70,7 +70,33 @@ def _acc(res: Dict, key: str) -> str:
     return f"{100 * v['accuracy']:.1f} % ({v['count']})" if v else "-"
 
 
-def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str], bench_set: str) -> str:
+def heldout_rows(held: Dict[str, Dict], acc: Dict[str, Dict], held_set: str) -> list:
+    """Markdown rows: the full model on the held-out look (`held`: "given boxes" / "auto proposals" -> result of the
+    same benchmark scenes drawn in a look training never uses) beside the standard look (`acc`)."""
+    L = [f"Held-out look: the same scenes (seed, splits) drawn in a look no training corpus uses (`{held_set}`; "
+         "config/corpus.yaml looks, docs/CORPUS.md).", "",
+         "| method | look | testA | testB | self | relational | all |", "|---|---|---|---|---|---|---|"]
+    for props in ("given boxes", "auto proposals"):
+        for look, res in (("standard", acc.get(f"ingress ({props})")), ("held-out", held.get(props))):
+            if res:
+                L.append(f"| ingress ({props}) | {look} | {_acc(res, 'testA/all')} | {_acc(res, 'testB/all')} | "
+                         f"{_acc(res, 'all/self')} | {_acc(res, 'all/relational')} | {_acc(res, 'all/all')} |")
+    return L
+
+
+def heldout_gaps(held: Dict[str, Dict], full: Dict) -> Dict[str, float]:
+    """Points the held-out look loses (testA and testB together, given boxes) against the standard look, and auto
+    proposals against given boxes on the held-out look."""
+    pct = lambda res, key: 100 * res["accuracy"][key]["accuracy"]  # noqa: E731
+    given = pct(held["given boxes"], "all/all")
+    out = {"look": pct(full, "all/all") - given}
+    if "auto proposals" in held:
+        out["auto"] = given - pct(held["auto proposals"], "all/all")
+    return out
+
+
+def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str], bench_set: str,
+            held: Optional[Dict[str, Dict]] = None, held_set: str = "") -> str:
     full, s_only = acc["ingress (given boxes)"], acc["s-ingress (given boxes)"]
     auto = acc.get("ingress (auto proposals)")
     rel_gap = 100 * (full["accuracy"]["all/relational"]["accuracy"] - s_only["accuracy"]["all/relational"]["accuracy"])
@@ -81,6 +107,8 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     for name, res in acc.items():
         L.append(f"| {name} | {_acc(res, 'testA/all')} | {_acc(res, 'testB/all')} | {_acc(res, 'all/self')} | "
                  f"{_acc(res, 'all/relational')} | {_acc(res, 'all/all')} | {res['time_ms']['p50']:.1f} |")
+    if held:
+        L += [""] + heldout_rows(held, acc, held_set)
     L += ["", "![accuracy](figures/accuracy.png)", "", "### Against the targets", "",
           "| target | goal | measured | met? |", "|---|---|---|---|"]
     def row(name, goal, value, ok):
@@ -93,6 +121,13 @@ def section(acc: Dict[str, Dict], dis: Dict, lat: Dict, commands: Dict[str, str]
     if auto:
         gap = 100 * (full["accuracy"]["all/all"]["accuracy"] - auto["accuracy"]["all/all"]["accuracy"])
         row("auto proposals within 3 points of given boxes", "<= 3 points", f"{gap:.1f} points lower", gap <= 3)
+    if held:
+        gaps = heldout_gaps(held, full)
+        row("held-out look within 5 points of the standard look (testA + testB, given boxes)", "<= 5 points",
+            f"{gaps['look']:.1f} points lower", gaps["look"] <= 5)
+        if "auto" in gaps:
+            row("auto proposals within 3 points of given boxes on the held-out look", "<= 3 points",
+                f"{gaps['auto']:.1f} points lower", gaps["auto"] <= 3)
     mq = dis["ingress"]["mean_questions"]
     row("mean questions with the full model", "<= 1.16", f"{mq:.2f}", mq <= 1.16)
     row("fewer questions than the pointing baseline", "clearly fewer",
