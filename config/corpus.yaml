@@ -39,6 +39,7 @@ looks:  # how scenes are drawn (./ingress dataset --look NAME; corpus/looks.py, 
     focal_scale: [0.95, 1.05]        # focal length factor (field of view; standard 1)
     table_hue_deg: [-15, 15]         # table colour's hue turned (deg)
     table_brightness: [0.85, 1.15]   # table colour's brightness factor
+    table_texture: [0, 2]  # table texture, a whole number lo..hi: 0 wood (standard), 1 plain, 2 cloth, 3 gingham
     shade_hue_deg: [-6, 6]  # object colour's hue turned, per object (deg; the name stays true)
     shade_saturation: [0.85, 1.1]    # object colour's saturation factor, per object
     shade_value: [0.85, 1.1]         # object colour's brightness factor, per object
@@ -60,6 +61,7 @@ looks:  # how scenes are drawn (./ingress dataset --look NAME; corpus/looks.py, 
     focal_scale: [0.88, 0.92]
     table_hue_deg: [150, 210]
     table_brightness: [0.65, 0.8]
+    table_texture: [3, 3]
     shade_hue_deg: [7, 10]
     shade_saturation: [0.65, 0.8]
     shade_value: [1.12, 1.25]

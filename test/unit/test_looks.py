@@ -64,6 +64,33 @@ def test_shape_variants_are_whole_numbers_and_the_kept_back_ones_only_in_the_hel
     assert seen["varied"] == set(range(vlo, vhi + 1)) and seen["heldout"] == set(range(hlo, hhi + 1))
 
 
+def test_table_textures_are_drawn_per_scene_and_a_later_standard_scene_gets_the_wood_back():
+    cc = config.load("corpus")
+    drawn = {name: {looks.sample(name, cc, 3, np.random.default_rng([9, i]))["table_texture"] for i in range(100)}
+             for name in ("varied", "heldout")}
+    vlo, vhi = cc["looks"]["varied"]["table_texture"]
+    assert drawn["varied"] == set(range(vlo, vhi + 1)) and drawn["heldout"] == {3}
+    wcfg = config.load("world")
+    w = SimWorld(wcfg)
+    try:
+        w.load(sample_scene(3, 4, wcfg))
+        plain = w.render().rgb
+        pictures = []
+        for k in range(len(looks.TABLE_TEXTURES)):
+            spec = sample_scene(3, 4, wcfg)
+            spec.look = {"name": "varied", "seed": 1, "table_texture": k}
+            w.load(spec)
+            pictures.append(w.render().rgb)
+        w.load(sample_scene(3, 4, wcfg))
+        again = w.render().rgb
+    finally:
+        w.close()
+    assert np.array_equal(plain, again) and np.array_equal(plain, pictures[0])
+    assert all(np.abs(p.astype(int) - plain).mean() > 3 for p in pictures[1:])
+    with pytest.raises(InputError, match="table_texture 4"):
+        looks.table_texture({"table_texture": 4})
+
+
 def test_every_variant_is_its_own_shape_within_the_category_footprint_and_variant_0_is_todays():
     for cat, options in variants.VARIANTS.items():
         assert len(options) == variants.COUNT, cat

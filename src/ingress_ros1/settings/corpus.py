@@ -60,6 +60,7 @@ class Look:
     focal_scale: Optional[Range] = None  # focal length factor (field of view; standard 1)
     table_hue_deg: Optional[Range] = None  # table colour's hue turned (deg)
     table_brightness: Optional[Range] = None  # table colour's brightness factor
+    table_texture: Optional[Tuple[int, int]] = None  # table texture, whole numbers lo..hi (looks.TABLE_TEXTURES)
     shade_hue_deg: Optional[Range] = None  # object colour's hue turned, per object (deg; the name stays true)
     shade_saturation: Optional[Range] = None  # object colour's saturation factor, per object
     shade_value: Optional[Range] = None  # object colour's brightness factor, per object

@@ -14,7 +14,8 @@ import numpy as np
 from ..errors import InputError
 
 PER_OBJECT = ("shade_hue_deg", "shade_saturation", "shade_value", "proportion", "shape_variant")
-WHOLE = ("shape_variant",)  # drawn as whole numbers, lo..hi inclusive (world/variants.py)
+WHOLE = ("shape_variant", "table_texture")  # drawn as whole numbers, lo..hi inclusive
+TABLE_TEXTURES = ("wood", "plain", "cloth", "gingham")  # table_texture 0 .. 3; 0 is pybullet_data's own wood
 STANDARD_LIGHT = (0.4, -0.6, 1.0)  # the renderer's own light direction
 
 
@@ -38,7 +39,8 @@ def sample(name: str, corpus_cfg: Dict[str, Any], n_objects: int, rng: np.random
     for key in sorted(ranges):
         lo, hi = (float(v) for v in ranges[key])
         if key in WHOLE:
-            out[key] = [int(rng.integers(int(lo), int(hi) + 1)) for _ in range(n_objects)]
+            drawn = [int(rng.integers(int(lo), int(hi) + 1)) for _ in range(n_objects if key in PER_OBJECT else 1)]
+            out[key] = drawn if key in PER_OBJECT else drawn[0]
         elif key in PER_OBJECT:
             out[key] = [round(float(rng.uniform(lo, hi)), 4) for _ in range(n_objects)]
         elif key == "light_colour":
@@ -76,6 +78,32 @@ def table_colour(rgb: Sequence[float], look: Optional[Dict]) -> List[float]:
     if not look:
         return list(rgb)
     return shade(rgb, look.get("table_hue_deg", 0.0), 1.0, look.get("table_brightness", 1.0))
+
+
+def table_texture(look: Optional[Dict]) -> int:
+    """The table's texture in a recorded look: an index of TABLE_TEXTURES (0, the wood, without one)."""
+    k = int(look["table_texture"]) if look and "table_texture" in look else 0
+    if not 0 <= k < len(TABLE_TEXTURES):
+        raise InputError(f"table_texture {k}: the table textures are 0..{len(TABLE_TEXTURES) - 1} "
+                         f"({', '.join(TABLE_TEXTURES)})")
+    return k
+
+
+def table_image(k: int) -> np.ndarray:
+    """Texture k > 0 of the table (BGR, 256 x 256; near white, so the table colour tints it): plain (faint grain-free
+    mottling), cloth (a fine weave) or gingham (two-tone checks). Drawn from a fixed seed: alike on every machine."""
+    rng = np.random.default_rng(k)
+    yy, xx = np.mgrid[0:256, 0:256].astype(np.float32)
+    if TABLE_TEXTURES[k] == "plain":
+        img = 235 + rng.normal(0, 2.0, (256, 256))
+    elif TABLE_TEXTURES[k] == "cloth":
+        weave = np.where((xx // 2 + yy // 2) % 2 == 0, np.sin(xx * 1.6), np.sin(yy * 1.6))
+        img = 215 + 18 * weave + rng.normal(0, 5.0, (256, 256))
+    else:
+        checks = ((xx // 32) % 2) + ((yy // 32) % 2)  # 0, 1 or 2 stripes crossing
+        img = 250 - 55 * checks + rng.normal(0, 3.0, (256, 256))
+    grey = np.clip(img, 0, 255).astype(np.uint8)
+    return np.stack([grey] * 3, axis=-1)
 
 
 def shade(rgb: Sequence[float], hue_deg: float, saturation: float, value: float) -> List[float]:

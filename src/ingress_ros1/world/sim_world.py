@@ -61,6 +61,7 @@ class SimWorld:
         self.bodies: List[int] = []
         self.spec: Optional[SceneSpec] = None
         self._textures: Dict[str, int] = {}
+        self._table_tex = 0  # the table's texture now (world/looks.py TABLE_TEXTURES; 0: the URDF's wood)
 
     def close(self) -> None:
         if pb.isConnected(self.client):
@@ -87,6 +88,10 @@ class SimWorld:
         self.bodies = []
         pb.changeVisualShape(self.table, -1, rgbaColor=looks.table_colour(spec.table_rgb, spec.look) + [1],
                              physicsClientId=self.client)
+        tex = looks.table_texture(spec.look)
+        if tex or self._table_tex:  # a standard scene's table is never touched, unless an earlier scene changed it
+            pb.changeVisualShape(self.table, -1, textureUniqueId=self._table_texture(tex), physicsClientId=self.client)
+            self._table_tex = tex
         for i, o in enumerate(spec.objects):
             self.bodies.append(self._spawn(o, spec.look, i))
         for _ in range(int(self.cfg["settle_steps"])):
@@ -161,6 +166,14 @@ class SimWorld:
                 os.replace(tmp, path)
             self._textures[name] = pb.loadTexture(str(path), physicsClientId=self.client)
         return self._textures[name]
+
+    def _table_texture(self, k: int) -> int:
+        if k == 0:
+            if "table_wood" not in self._textures:
+                path = Path(pybullet_data.getDataPath()) / Path(self.cfg["table_urdf"]).parent / "table.png"
+                self._textures["table_wood"] = pb.loadTexture(str(path), physicsClientId=self.client)
+            return self._textures["table_wood"]
+        return self._texture(f"table_{looks.TABLE_TEXTURES[k]}", lambda: looks.table_image(k))
 
     def _label_texture(self, colour: str, brand: str) -> int:
         """The object's colour with a band of the brand's colours and its word printed twice round it."""
