@@ -1,0 +1,67 @@
+"""Whether to act without asking: the confidence that acting on the referred object is right AND that the expression
+singles it out, from more than its calibrated probability.
+
+- Does the expression single the object out? "the cup" among three cups can get a confident single pick from the
+  networks, yet a person would ask. An expression that neither places nor compares the object (none of
+  `decision.relation_words`: "left", "nearest", "bigger", ...) is a bare noun phrase; when the S-LSTM's total loss of
+  its words on another allowed object is within `near_nats` of the referred object's, those words fit that object
+  as well and the expression does not single one out. `near_nats` is fitted on val (val's ambiguous items against
+  its unambiguous ones).
+- Is the referred object right? A logistic model on val of P(right) from the calibrated probability, the margin to
+  the runner-up, the kind of expression and the number of objects.
+
+The confidence is P(right) when the expression singles the object out, else 0; the robot asks when it is below
+`decision.ask_below`, chosen on val for the stated risk. Both are fitted by `ingress calibrate`
+(evaluation/calibration_fit.py) and stored in models/calibration.json ("act")."""
+from __future__ import annotations
+
+from typing import Dict, Optional, Sequence
+
+import numpy as np
+
+# the correctness model's features, in the order of the fitted weights (calibration.json "act")
+FEATURES = ("logit_top", "log_margin", "relational", "plain", "clusters", "log_allowed")
+MAX_GAPS = 8  # the closest other objects whose loss gaps are kept
+
+
+def raw(cel: np.ndarray, own: str, expr: str, top: int, allowed: Sequence[int], group: str, clusters: bool,
+        relation_words: Sequence[str]) -> Dict:
+    """What the decision needs besides the probabilities, fixed before calibrating: the S-LSTM's total loss of the
+    referent's own words `own` on the closest other allowed objects minus the referred object's (nats, ascending;
+    `cel` is per word), whether `expr` places or compares the object (a landmark phrase split off its own words, or
+    one of `relation_words`), the group, the paper's verdict, the count."""
+    others = [i for i in allowed if i != top]
+    words = len(own.split()) + 1  # the words and the end of the expression
+    gaps = np.sort((np.asarray(cel, float)[others] - float(cel[top])) * words) if others else np.zeros(0)
+    relational = own != expr or bool(set(expr.lower().split()) & set(relation_words))
+    return {"gaps": [round(float(v), 4) for v in gaps[:MAX_GAPS]], "relation": relational, "group": group,
+            "clusters": bool(clusters), "allowed": len(allowed)}
+
+
+def singles_out(r: Dict, near_nats: float) -> bool:
+    """False when the expression is a bare noun phrase that fits another object within `near_nats` (raw())."""
+    return r["relation"] or not (r["gaps"] and r["gaps"][0] <= near_nats)
+
+
+def features(p: np.ndarray, top: int, r: Dict) -> np.ndarray:
+    """The correctness model's features (FEATURES): `p` the calibrated distribution, `r` from raw()."""
+    p = np.asarray(p, float)
+    pt = float(np.clip(p[top], 1e-6, 1 - 1e-6))
+    rest = np.delete(p, top)
+    second = float(np.clip(rest.max() if len(rest) else 0.0, 1e-6, 1.0))
+    return np.array([np.log(pt / (1 - pt)), np.log(pt / second), float(r["group"] == "relational"),
+                     float(r["group"] == "plain"), float(r["clusters"]), np.log(max(r["allowed"], 1))])
+
+
+def p_right(x: np.ndarray, act: Dict) -> float:
+    w = np.array([act["weights"][f] for f in FEATURES], float)
+    return float(1.0 / (1.0 + np.exp(-float(x @ w + act["bias"]))))
+
+
+def confidence(p: np.ndarray, top: int, r: Dict, act: Optional[Dict]) -> float:
+    """P(acting is right and the expression singles the object out) by the fitted model `act` ({"weights": per
+    feature, "bias", "near_nats"}); without one (a calibration file from before the model) the referred object's
+    probability."""
+    if not act:
+        return float(p[top])
+    return p_right(features(p, top, r), act) if singles_out(r, float(act["near_nats"])) else 0.0

@@ -1,0 +1,68 @@
+"""The ask-or-act decision (grounding/decision.py) and its fit on val (evaluation/calibration_fit.py): a bare noun
+phrase that fits another object nearly as well is not acted on however sure the networks are, a placed or compared
+object is judged by its probability, and calibrate fits the margin and the model from val items."""
+import numpy as np
+import pytest
+
+from ingress_ros1 import config
+from ingress_ros1.evaluation import calibration_fit
+from ingress_ros1.grounding import decision
+from ingress_ros1.grounding.calibration import Calibration
+
+WORDS = config.load("grounding")["decision"]["relation_words"]
+ACT = {"weights": {f: 0.0 for f in decision.FEATURES} | {"logit_top": 1.0}, "bias": 0.0, "near_nats": 1.0}
+
+
+def _raw(expr, cel, own=None, top=0):
+    return decision.raw(np.array(cel), own or expr, expr, top, list(range(len(cel))), "plain", False, WORDS)
+
+
+def test_a_bare_noun_phrase_that_fits_another_object_is_not_acted_on():
+    p = np.array([0.97, 0.02, 0.01])
+    cups = _raw("the cup", [1.0, 1.1, 4.0])  # the second cup: 0.1 nats per word from the first, 0.3 in all
+    assert cups["gaps"][0] == pytest.approx(0.3) and not cups["relation"]
+    assert not decision.singles_out(cups, 1.0) and decision.confidence(p, 0, cups, ACT) == 0.0
+    assert decision.singles_out(cups, 0.2)  # closer than the fitted margin only
+    red = _raw("the red cup", [1.0, 3.0, 4.0])  # its words fit no other object nearly as well
+    assert decision.confidence(p, 0, red, ACT) == pytest.approx(1 / (1 + np.exp(-np.log(0.97 / 0.03))))
+
+
+def test_a_placed_or_compared_object_is_judged_by_its_probability():
+    p = np.array([0.9, 0.1])
+    for expr, own in (("the cup on the left", None), ("the bigger cup", None),
+                      ("the cup near the bowl", "the cup")):  # a landmark phrase split off the referent's words
+        r = _raw(expr, [1.0, 1.0], own)
+        assert r["relation"] and decision.singles_out(r, 5.0), expr
+        assert decision.confidence(p, 0, r, ACT) > 0.5
+    assert decision.confidence(p, 0, _raw("the cup", [1.0, 1.0]), None) == pytest.approx(0.9)  # a file without it
+
+
+def _item(kind, referred, target, p_top, gap, expr="the cup"):
+    """A calibrate item (collect's format) over two boxes whose self-stage scores give p_top at temperature 1."""
+    s = np.log(p_top / (1 - p_top))
+    scores = [s, 0.0] if referred == 0 else [0.0, s]
+    cel = [1.0, 1.0 + gap / 3] if referred == 0 else [1.0 + gap / 3, 1.0]
+    return {"id": f"{kind}{len(expr)}", "kind": kind, "target": target, "fits": [target], "n": 2, "referred": referred,
+            "relevant": [referred], "scores": {"self": scores, "allowed": [0, 1], "group": "self",
+                                               "clusters_ambiguous": False, "relational": {},
+                                               "decision": decision.raw(np.array(cel), expr, expr, referred, [0, 1],
+                                                                        "self", False, WORDS)}}
+
+
+def test_calibrate_fits_the_margin_and_the_model_on_val_items():
+    rng = np.random.default_rng(0)
+    items = []
+    for _ in range(120):  # unambiguous: right when sure; the other object far from the words
+        p = float(rng.uniform(0.5, 0.99))
+        items.append(_item("self", 0, 0 if rng.random() < p else 1, p, float(rng.uniform(2.5, 8.0))))
+    for _ in range(30):  # ambiguous "the cup": another cup within a nat in all, however sure the pick
+        items.append(_item("ambiguous", 0, int(rng.integers(2)), float(rng.uniform(0.5, 0.99)),
+                           float(rng.uniform(0.0, 1.0))))
+    cal = Calibration(1.0, 1.0, 1.0)
+    cal.act = calibration_fit.fit_act(items, cal)
+    assert 1.0 <= cal.act["near_nats"] < 2.5  # between the ambiguous items' gaps and the unambiguous ones'
+    assert cal.act["weights"]["logit_top"] > 0  # surer picks are righter
+    tau = calibration_fit.threshold(items, cal, 0.02)
+    f = calibration_fit.figures(items, cal, tau)
+    assert f["ambiguous_asked"] == 1.0 and f["wrong_without_asking"] <= 0.02
+    assert 0 < f["asked"] < 1
