@@ -54,9 +54,20 @@ relational_stage:
   meteor_weight: 1.0                  # as self_stage
   min_cluster_gap: 0.35               # as self_stage
 decision:                             # ask or act (grounding/calibration.py)
-  rule: calibrated  # calibrated: ask when P(best) < ask_below; clusters: the paper's rule
-  ask_below: 0.8272  # ask when the referred object's calibrated probability is below this
+  rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
+  # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
+  # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
+  ask_below: 0.8272
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
+  # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
+  # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as
+  # well (grounding/decision.py; how nearly is fitted on val)
+  relation_words: [left, right, leftmost, rightmost, front, back, behind, frontmost, backmost, rearmost, foremost,
+                   near, nearest, nearer, closest, closer, far, farthest, furthest, farther, further, next, beside,
+                   adjacent, alongside, between, beyond, first, second, third, fourth, last, middle, central,
+                   end, side, edge, corner, big, bigger, biggest, large, larger, largest, little, small, smaller,
+                   smallest, tall, taller, tallest, short, shorter, shortest, only, distant, distance, greatest,
+                   least, most, background, foreground, away, opposite, towards, toward]
   calibration: models/calibration.json  # temperatures and candidate share fitted on val (calibrate)
 questions:
   method: listener  # listener: a description the networks ground back to the asked object; paper

@@ -11,7 +11,7 @@ from ingress_ros1.corpus.reading import read
 from ingress_ros1.dialogue import phrases
 from ingress_ros1.dialogue.manager import DialogueManager
 from ingress_ros1.dialogue.types import DialogueIO, GroundAnswer, Outcome
-from ingress_ros1.grounding import calibration, listener
+from ingress_ros1.grounding import calibration, decision, listener
 from ingress_ros1.grounding.calibration import Calibration
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
@@ -44,20 +44,37 @@ def _req(demo, expr, cands=(), excl=()):
 def test_the_threshold_comes_from_config_and_decides(grounder, demo):
     assert grounder.cfg["decision"]["ask_below"] == config.load("grounding")["decision"]["ask_below"]
     assert grounder.calibration.fitted, "the shipped models/calibration.json is loaded"
-    res = grounder.ground(_req(demo, "the cup"))
-    p = res.probabilities[res.referred_idx]
-    assert abs(sum(res.probabilities) - 1) < 1e-6 and max(res.probabilities) == pytest.approx(p)
+    res = grounder.ground(_req(demo, "the red cup on the left"))
+    p = res.scores["confidence"]  # the decision's (decision.py); the referred object's probability without a model
+    assert abs(sum(res.probabilities) - 1) < 1e-6
+    assert max(res.probabilities) == pytest.approx(res.probabilities[res.referred_idx])
     assert res.is_ambiguous == (p < grounder.cfg["decision"]["ask_below"])
     old = grounder.cfg["decision"]["ask_below"]
     try:
         for tau, asks in ((p + 1e-3, True), (p - 1e-3, False)):
             grounder.cfg["decision"]["ask_below"] = tau
-            r = grounder.ground(_req(demo, "the cup"))
+            r = grounder.ground(_req(demo, "the red cup on the left"))
             assert r.is_ambiguous == asks and r.candidate_idxs[0] == res.referred_idx
             assert len(r.candidate_idxs) >= 2 or not asks
             assert r.referred_idx == res.referred_idx and bool(r.question) == asks
     finally:
         grounder.cfg["decision"]["ask_below"] = old
+
+
+def test_a_bare_noun_phrase_among_look_alikes_is_asked_however_sure(grounder, demo):
+    """With a decision model that is sure of every pick: "the cup" among three cups is still asked (its words fit
+    another cup within the model's margin), "the red cup on the left" is acted on."""
+    d, old = grounder.cfg["decision"], (grounder.calibration.act, grounder.cfg["decision"]["ask_below"])
+    gap = grounder.ground(_req(demo, "the cup")).scores["decision"]["gaps"][0]
+    grounder.calibration.act = {"weights": {f: 0.0 for f in decision.FEATURES}, "bias": 10.0, "near_nats": gap + 0.01}
+    d["ask_below"] = 0.5
+    try:
+        res = grounder.ground(_req(demo, "the cup"))
+        assert res.is_ambiguous and res.scores["confidence"] == 0.0 and len(res.candidate_idxs) >= 2
+        res = grounder.ground(_req(demo, "the red cup on the left"))
+        assert not res.is_ambiguous and res.scores["confidence"] > 0.99
+    finally:
+        grounder.calibration.act, d["ask_below"] = old
 
 
 def test_distribution_and_prediction_set():

@@ -60,3 +60,21 @@ def test_relational_descriptions_come_from_the_pair_table(setup):
     texts = listener.descriptions(g, q, table, 4, 1, relational=True, own=q.captions[q.ranked[0]])
     assert texts and all(kind == "relational" and listener.usable(t) for t, kind in texts)
     assert len(texts) <= 5  # four likeliest contexts and the image, distinct
+
+
+def test_positional_descriptions_say_where_the_asked_object_lies_among_those_its_words_fit(setup):
+    g, q, _ = setup
+    x = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2
+    order = [int(i) for i in np.argsort(x)]
+    old = q.ranked
+    try:
+        for r, side in ((order[0], "left"), (order[-1], "right"), (order[len(order) // 2], None)):
+            q.ranked = [r] + [c for c in old if c != r]
+            # every allowed region counts (no margin): only the leftmost / rightmost of them all gets a position
+            texts = listener.positional(g, q, ["the object", "the object on the left"], None)  # placed: left out
+            assert texts == ([(f"the object on the {side}", "relational")] if side else []), (r, texts)
+        q.ranked = [order[len(order) // 2]] + [c for c in old if c != order[len(order) // 2]]
+        # a margin below every other region's loss gap: no region the words fit as well, so nothing to place among
+        assert listener.positional(g, q, ["the object"], -1e9) == []
+    finally:
+        q.ranked = old

@@ -55,6 +55,8 @@ def run(args: argparse.Namespace) -> int:
           f"candidate share {cal.candidate_share:.3f} (coverage {args.coverage:.2f})")
     print(f"ECE on {f['unambiguous']} unambiguous {args.split} items: {f['ece_before']:.3f} -> {f['ece_after']:.3f}; "
           f"NLL {f['nll_before']:.3f} -> {f['nll_after']:.3f}")
+    print("decision model: " + ", ".join(f"{k} {v:+.2f}" for k, v in cal.act["weights"].items()) +
+          f", bias {cal.act['bias']:+.2f}")
     print(f"ask below {f['ask_below']:.4f} (acting wrongly <= {100 * risk:.1f} %): asked {100 * at['asked']:.1f} %, "
           f"right without asking {100 * at['right_without_asking']:.1f} %, wrong without asking "
           f"{100 * at['wrong_without_asking']:.1f} %, ambiguous asked {100 * at['ambiguous_asked']:.1f} %")

@@ -15,6 +15,8 @@ def add_parser(subs) -> str:
     p.add_argument("--limit", type=int, default=None, help="at most N unambiguous and N ambiguous items")
     p.add_argument("--correction-share", type=float, default=0.79,
                    help="share of the simulated user's 'no' answers with a correction")
+    p.add_argument("--splits", default="testA,testB",
+                   help="the splits to study, comma-separated (val to study the set the threshold is chosen on)")
     p.add_argument("--json", default=None, help="write every figure here")
     p.add_argument("--report", default=None, help="also rewrite the Interaction section of this BENCHMARKS.md")
     p.add_argument("--no-progress", action="store_true")
@@ -30,8 +32,13 @@ def run(args: argparse.Namespace) -> int:
     from ..evaluation.interaction import study
     from ..evaluation.samples import read_dataset
     from ..grounding.pipeline import Grounder
-    read_dataset(args.dataset)
-    r = study(Grounder(), args.dataset, (args.correction_share, 0.0), args.limit, progress=not args.no_progress)
+    splits = tuple(s for s in args.splits.split(",") if s)
+    _, records = read_dataset(args.dataset)
+    missing = [s for s in splits if not any(r.split == s for r in records)]
+    if not splits or missing:
+        raise InputError(f"{args.dataset} has no records of split(s) {', '.join(missing) or '(none given)'}")
+    r = study(Grounder(), args.dataset, (args.correction_share, 0.0), args.limit, progress=not args.no_progress,
+              splits=splits)
     print(summary_lines(r))
     if args.json:
         Path(args.json).write_text(json.dumps(r, indent=1))

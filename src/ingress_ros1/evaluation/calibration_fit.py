@@ -10,6 +10,7 @@ from scipy.optimize import minimize
 from tqdm import tqdm
 
 from ..errors import InputError
+from ..grounding import decision
 from ..grounding.calibration import Calibration, distribution, ece, prediction_set
 from ..grounding.types import GroundingRequest
 from .samples import ImageStore, read_dataset
@@ -62,6 +63,7 @@ def fit(items: List[Dict], max_wrong_share: float, coverage: float, command: str
     t = np.exp(np.clip(best.x, -5, 5))
     cal = Calibration(float(t[0]), float(t[1]), float(t[2]))
     cal.candidate_share = conformal_share(plain, cal, coverage)
+    cal.act = fit_act(items, cal)
     before = figures(items, Calibration(), 0.5)
     tau = threshold(items, cal, max_wrong_share)
     after = figures(items, cal, tau)
@@ -86,10 +88,61 @@ def conformal_share(items: List[Dict], cal: Calibration, coverage: float) -> flo
     return float(min(1.0, np.quantile(mass, q, method="higher") + 1e-6))
 
 
+def act_features(item: Dict, cal: Calibration) -> np.ndarray:
+    """The correctness model's features (decision.FEATURES) of one item under the calibration's temperatures."""
+    return decision.features(probs(item, cal), item["referred"], item["scores"]["decision"])
+
+
+NEAR_GRID = tuple(np.round(np.arange(0.0, 6.01, 0.25), 2))  # candidate near_nats (total nats)
+
+
+def fit_near(items: List[Dict]) -> float:
+    """decision's near_nats: of NEAR_GRID, the margin that best tells val's ambiguous items from its unambiguous ones
+    (the largest share of ambiguous ones found not singling out, less the share of unambiguous ones; the smaller
+    margin on a tie); 0 when val has no ambiguous item."""
+    amb = [it["scores"]["decision"] for it in items if it["kind"] == "ambiguous"]
+    plain = [it["scores"]["decision"] for it in items if it["kind"] != "ambiguous"]
+    if not amb:
+        return 0.0
+
+    def j(d):
+        return np.mean([not decision.singles_out(r, d) for r in amb]) - \
+            np.mean([not decision.singles_out(r, d) for r in plain])
+    return float(max(NEAR_GRID, key=lambda d: (round(j(d), 9), -d)))
+
+
+def fit_act(items: List[Dict], cal: Calibration, l2: float = 1.0) -> Dict:
+    """The decision (grounding/decision.py): near_nats (fit_near), and the logistic model of P(the referred object is
+    the target) on the unambiguous items from act_features, by least L2-penalised log loss on standardised features
+    (penalty `l2` per unit weight), stored in the features' own units."""
+    plain = [it for it in items if it["kind"] != "ambiguous"]
+    X = np.array([act_features(it, cal) for it in plain])
+    y = np.array([it["referred"] == it["target"] for it in plain], float)
+    mu, sd = X.mean(0), X.std(0)
+    sd[sd < 1e-9] = 1.0
+    Z = np.hstack([(X - mu) / sd, np.ones((len(X), 1))])
+
+    def loss(w):
+        z = Z @ w
+        g = Z.T @ (1 / (1 + np.exp(-z)) - y)
+        return (np.logaddexp(0, z) - y * z).sum() + 0.5 * l2 * (w[:-1] ** 2).sum(), g + l2 * np.r_[w[:-1], 0.0]
+    w = minimize(loss, np.zeros(Z.shape[1]), jac=True, method="L-BFGS-B").x
+    weights = w[:-1] / sd
+    return {"weights": {f: float(v) for f, v in zip(decision.FEATURES, weights)},
+            "bias": float(w[-1] - (mu * weights).sum()), "near_nats": fit_near(items), "l2": l2}
+
+
 def decisions(items: List[Dict], cal: Calibration) -> List[Dict]:
-    """Per item: the referred object's probability, whether it is right, whether the expression is ambiguous."""
-    return [{"conf": float(probs(it, cal)[it["referred"]]), "right": it["referred"] == it["target"],
-             "ambiguous": it["kind"] == "ambiguous"} for it in items]
+    """Per item: the referred object's probability, the decision's confidence, whether the referred object is right,
+    whether the expression is ambiguous."""
+    out = []
+    for it in items:
+        p = float(probs(it, cal)[it["referred"]])
+        conf = decision.confidence(probs(it, cal), it["referred"], it["scores"]["decision"], cal.act) \
+            if "decision" in it["scores"] else p
+        out.append({"p": p, "conf": conf, "right": it["referred"] == it["target"],
+                    "ambiguous": it["kind"] == "ambiguous"})
+    return out
 
 
 def figures(items: List[Dict], cal: Calibration, tau: float) -> Dict:
@@ -97,7 +150,8 @@ def figures(items: List[Dict], cal: Calibration, tau: float) -> Dict:
     u = [x for x in d if not x["ambiguous"]]
     a = [x for x in d if x["ambiguous"]]
     share = lambda xs, f: float(np.mean([f(x) for x in xs])) if xs else float("nan")
-    return {"ece": ece([x["conf"] for x in u], [x["right"] for x in u]),
+    return {"ece": ece([x["p"] for x in u], [x["right"] for x in u]),
+            "ece_confidence": ece([x["conf"] for x in u], [x["right"] for x in u]),
             "asked": share(u, lambda x: x["conf"] < tau),
             "right_without_asking": share(u, lambda x: x["conf"] >= tau and x["right"]),
             "wrong_without_asking": share(u, lambda x: x["conf"] >= tau and not x["right"]),

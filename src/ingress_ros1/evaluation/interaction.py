@@ -139,7 +139,7 @@ def study(g, dataset: str, shares=(0.79, 0.0), limit: Optional[int] = None, seed
             right = res.referred_idx == r.target
             items["calibrated"].append({
                 "asked": res.is_ambiguous, "right": right, "kind": r.kind, "question": res.question,
-                "conf": res.probabilities[res.referred_idx] if res.referred_idx >= 0 else 0.0,
+                "conf": res.scores["confidence"] if res.referred_idx >= 0 else 0.0,
                 "truth": judge(res.question, res.question_idx, res.candidate_idxs, scenes[r.image],
                                g.cfg["questions"]["template"], rel) if res.is_ambiguous else None})
             items["paper"].append({"asked": bool(res.scores.get("clusters_ambiguous")), "right": right, "kind": r.kind,

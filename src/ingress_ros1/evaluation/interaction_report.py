@@ -47,7 +47,9 @@ def section(r: Dict, command: str, figure: str = "figures/risk_coverage.png") ->
     L = [BEGIN, "## Interaction", "",
          f"Benchmark set `{r['dataset']}`, test splits, given boxes: {r['unambiguous_items']} unambiguous expressions "
          f"and {r['ambiguous_items']} ambiguous ones (kind `ambiguous`: they fit several objects; the user means the "
-         f"manifest's target). Calibrated rule: ask when the referred object's calibrated probability is below "
+         f"manifest's target). Calibrated rule: ask when the decision's confidence (that acting on the referred object "
+         "is right and the expression singles it out: a model on val of its calibrated probability, the margin to the "
+         "runner-up and how many objects the referent's words fit nearly as well) is below "
          f"{r['ask_below']:.3f} (`decision.ask_below`, chosen on val), offer the conformal candidate set, ask with the "
          "description the listener brings back to the asked object. Paper's rule: ask when the relational stage's top "
          "cluster holds several objects, ask with the most informative caption. Dialogues are played as the dialogue "

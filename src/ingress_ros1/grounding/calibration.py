@@ -26,6 +26,7 @@ class Calibration:
     t_plain: float = 1.0
     candidate_share: float = 0.95  # smallest prefix of candidates (most probable first) holding this share
     fitted: Dict = None  # what it was fitted on and its figures (ECE before and after, items, command)
+    act: Dict = None  # the decision's logistic model (decision.py): {"weights": feature -> weight, "bias"}
 
     def temperature(self, group: str) -> float:
         return {"self": self.t_self, "relational": self.t_relational, "plain": self.t_plain}[group]
@@ -40,8 +41,11 @@ class Calibration:
             log.warning("no calibration file at %s: temperatures 1 (run ./ingress calibrate)", path)
             return Calibration(fitted={})
         d = json.loads(Path(path).read_text())
+        if not d.get("act"):
+            log.warning("%s has no decision model: the robot asks by the referred object's probability alone "
+                        "(re-run ./ingress calibrate)", path)
         return Calibration(float(d["t_self"]), float(d["t_relational"]), float(d["t_plain"]),
-                           float(d["candidate_share"]), d.get("fitted") or {})
+                           float(d["candidate_share"]), d.get("fitted") or {}, d.get("act") or None)
 
 
 def softmax(s: np.ndarray, t: float) -> np.ndarray:

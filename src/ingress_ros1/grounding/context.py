@@ -49,6 +49,8 @@ class Query:
     group: str = "self"                     # which temperature calibrates the answer (calibration.GROUPS)
     self_scores: Optional[np.ndarray] = None  # (N,) self-stage score per region
     probs: Optional[np.ndarray] = None      # (N,) calibrated P(referred = box)
+    decision: Dict = field(default_factory=dict)  # the decision's inputs fixed before calibrating (decision.raw)
+    confidence: float = 0.0                 # P(acting is right and the expression singles the object out)
     question: str = ""
     question_words: str = ""                # the asked object's words in the question ("" for the fallback)
     q_idx: int = -1                         # the candidate the question is about
@@ -78,7 +80,8 @@ class Query:
         """The answer from the filled-in stages; the total time ends here."""
         self.timings["total"] = time.perf_counter() - self.t0
         scores = {"self": self.self_scores.tolist(), "allowed": [int(i) for i in self.allowed], "group": self.group,
-                  "clusters_ambiguous": self.clusters_ambiguous,
+                  "clusters_ambiguous": self.clusters_ambiguous, "decision": self.decision,
+                  "confidence": float(self.confidence),
                   "relational": {int(k): float(v) for k, v in (self.rel_scores or {}).items()}}
         return GroundingResult(int(self.ranked[0]), bool(self.ambiguous), [int(i) for i in self.ranked],
                                self.question, int(self.q_idx), self.boxes.tolist(), self.captions, self.cel.tolist(),

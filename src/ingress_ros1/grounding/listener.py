@@ -14,6 +14,7 @@ import torch
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
 _FUNCTION = {"the", "a", "of", "to", "on", "in", "from", "and", "is", "that", "which", "at", "one"}
+_POSITION = {"left", "right", "leftmost", "rightmost", "front", "back", "behind", "near", "nearest", "between"}
 
 
 @dataclass
@@ -50,6 +51,29 @@ def descriptions(g, q, table, contexts: int, beam: int, relational: bool = False
     fit = g.rlstm.cel(cond, own[0]).numpy()  # contexts that best fit this object first (the image is the last)
     keep = sorted(np.argsort(fit, kind="stable")[:contexts].tolist() + [len(rows) - 1])
     return _distinct([(c, "relational") for c in g.rlstm.captions(cond[keep])])
+
+
+def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, str]]:
+    """(text, "relational"): "<phrase> on the left" ("... on the right") for each noun phrase of `phrases` (the asked
+    object's caption, the user's own bare words) when the asked region q.ranked[0] lies left (right) of every other
+    allowed region that the phrase fits nearly as well: the S-LSTM's total loss of it within `near_nats` of the asked
+    one's (decision.py's margin; None: every allowed region), so the position is said among the objects the phrase
+    names, as the corpus means "the red cup on the left"."""
+    r, allowed = q.ranked[0], list(q.allowed)
+    x = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # centres as the viewpoint sees them
+    phrases = [t for t in dict.fromkeys(phrases) if t and not set(t.split()) & _POSITION]
+    if not phrases or len(allowed) < 2:
+        return []
+    loss = _per_candidate(g.slstm, q.feats[allowed], phrases) * np.array([len(t.split()) + 1 for t in phrases])[:, None]
+    out = []
+    for t, row in zip(phrases, loss):
+        mine = row[allowed.index(r)]
+        pool = [c for c, v in zip(allowed, row) if c != r and (near_nats is None or v - mine <= near_nats)]
+        if pool and all(x[r] < x[c] for c in pool):
+            out.append((f"{t} on the left", "relational"))
+        elif pool and all(x[r] > x[c] for c in pool):
+            out.append((f"{t} on the right", "relational"))
+    return _distinct(out)
 
 
 def _distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:

@@ -17,7 +17,8 @@ from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
 from ..models.pair_features import pair_features
-from . import baseline, calibration, listener, perspective, proposals, questions, referent_phrase, relevancy_clustering
+from . import (baseline, calibration, decision, listener, perspective, proposals, questions, referent_phrase,
+               relevancy_clustering)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -132,8 +133,12 @@ class Grounder:
         q.self_scores = relevancy_clustering.score(q.cel, q.met, sc["cel_scale"], sc["meteor_weight"])
         q.probs = calibration.distribution(len(q.boxes), q.allowed, q.self_scores, q.relevant, q.rel_scores, q.group,
                                            self.calibration)
+        top = q.ranked[0]
+        q.decision = decision.raw(q.cel, q.own, q.expr, top, q.allowed, q.group, q.clusters_ambiguous,
+                                  dc["relation_words"])
+        q.confidence = decision.confidence(q.probs, top, q.decision, self.calibration.act)
         if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
-            q.ambiguous = bool(q.probs[q.ranked[0]] < float(dc["ask_below"]) and len(q.allowed) > 1)
+            q.ambiguous = bool(q.confidence < float(dc["ask_below"]) and len(q.allowed) > 1)
             q.ranked = calibration.prediction_set(q.probs, self.calibration.candidate_share, q.ranked[0],
                                                   2 if q.ambiguous else 1)
 
@@ -172,6 +177,9 @@ class Grounder:
                 table = self._pairs(q, list(q.ranked), list(range(len(q.boxes))), list(range(len(q.boxes))))
             texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]), int(qc["listener_beam"]),
                                           relational, own)
+            if relational:  # and "<its caption / the user's bare words> on the left" where it is the leftmost of them
+                texts += listener.positional(self, q, [q.captions[asked], "" if q.decision["relation"] else q.own],
+                                             (self.calibration.act or {}).get("near_nats"))
             if not texts:
                 continue
             scores = listener.listen(self, q, texts, table, float(self.cfg["relational_stage"]["self_weight"]))

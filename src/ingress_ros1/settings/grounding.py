@@ -62,9 +62,10 @@ class RelationalStage:
 @dataclass(frozen=True)
 class Decision:
     """decision: ask or act (grounding/calibration.py)."""
-    rule: str  # calibrated: ask when P(best) < ask_below; clusters: the paper's rule
-    ask_below: float  # ask when the referred object's calibrated probability is below this
+    rule: str  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
+    ask_below: float  # ask when the decision's confidence (grounding/decision.py, fitted on val) is below this
     max_wrong_share: float  # ask_below's risk: share of unambiguous val items acted on wrongly
+    relation_words: Tuple[str, ...]  # words that place or compare the object (else a bare noun phrase: decision.py)
     calibration: str  # temperatures and candidate share fitted on val (calibrate)
 
 
