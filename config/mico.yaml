@@ -52,6 +52,7 @@ rim_round_width: 0.13                 # round objects this wide get the rim gras
 rim_round_ratio: 1.15                 # ... round: footprint at most this elongated (ratio)
 pad_grasps: true                      # objects the upright pads span are pinched between them
 pad_min_overlap: 0.028                # pads cover this much of the object below its top (m)
+palm_clearance: 0.005                 # pads: the palm's end stays this far above the object's top (m)
 pad_sweep_slack: 0.25                 # fingertip floor allows closing this far past contact (rad)
 finger_table_clearance: 0.004         # the fingers' lowest point stays this far above the table (m)
 tip_pinch_grasps: true                # objects too wide for the pads: tip links alone, hand open
@@ -63,6 +64,7 @@ preshape_margin: 0.015                # top grasp: the hand opens this far outsi
 pick_retry: true                      # PickUp: fingers closed on nothing: look again, try once more
 pick_retry_preshape_margin: 0.025     # ... the retry's preshape_margin (m)
 round_ratio: 1.35                     # footprints at most this elongated: gripped from any side
+minor_pad_ratio: 1.15                 # ... too wide for the pads, this elongated: pads across its short side
 flat_box_height: 0.035                # ... unless lower than this (m)
 box_fill: 0.9                         # ... and filling this share of their extents' box (a book)
 neighbour_window_px: 60               # points this far round the box are checked for fingers (px)

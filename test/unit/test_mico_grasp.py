@@ -80,3 +80,45 @@ def test_far_round_object_also_gets_pads_closing_across_the_radial_direction():
     assert across and any(g.approach[:2] @ radial > 0.3 for g in across)  # leaning away from the robot
     near = E.ObjectEstimate(c * 0.6, est.extents, est.yaw, est.top, 700)
     assert not [g for g in G.candidates(near, cfg) if g.kind == "pad"]  # near: only the usual fingertip grasps
+
+
+def test_palm_low_is_the_palm_end_over_the_object():
+    z = 0.2
+    assert H.palm_low(np.array([0.3, 0.0, z]), np.array([0.0, 0.0, -1.0]), np.array([0.3, 0.0]), 0.03) \
+        == pytest.approx(z + H.PALM_BEHIND_TCP)
+    # leaning: the palm end's lowest edge over the object is lower than its centre
+    a = np.array([math.sin(0.35), 0.0, -math.cos(0.35)])
+    assert H.palm_low(np.array([0.3, 0.0, z]), a, np.array([0.3, 0.0]), 0.04) < z + H.PALM_BEHIND_TCP * math.cos(0.35)
+    # the palm 10 cm beside a 3 cm object does not come over it
+    assert H.palm_low(np.array([0.3, 0.0, z]), np.array([0.0, 0.0, -1.0]), np.array([0.4, 0.0]), 0.03) is None
+
+
+def test_pads_on_a_tall_bottle_keep_the_palm_above_its_neck():
+    """A 25 cm bottle is widest low down: pads there would put the palm into its neck (the arm then stalls against
+    it). The pads go up until the palm's end clears the top; a can's pads stay where it is widest."""
+    cfg = config.load("mico")
+    c = np.array([0.3, 0.1, 0.126])
+    bottle = E.ObjectEstimate(c, np.array([0.075, 0.074, 0.252]), 0.0, 0.252, 3000, wide_z=0.1625)
+    pads = [g for g in G.candidates(bottle, cfg) if g.kind == "pad"]
+    assert pads
+    for g in pads:
+        low = H.palm_low(g.position, g.approach, c[:2], 0.0375)
+        assert low is None or low >= bottle.top + cfg["palm_clearance"] - 1e-6
+    below = H.PALM_BEHIND_TCP - cfg["palm_clearance"]  # vertical pads: TCP this far under the top at most
+    assert max(g.position[2] for g in pads if g.approach[2] < -0.999) >= bottle.top - below - 1e-6
+    can = E.ObjectEstimate(np.array([0.3, 0.1, 0.06]), np.array([0.066, 0.065, 0.12]), 0.0, 0.12, 3000, wide_z=0.1)
+    as_before = G.candidates(can, dict(cfg, palm_clearance=-1.0))  # the palm can never be in the way
+    assert [g.position.tolist() for g in G.candidates(can, cfg)] == [g.position.tolist() for g in as_before]
+
+
+def test_long_wide_round_object_gets_pads_across_its_short_side():
+    """A large teddy bear (14 x 11.4 cm seen) is too wide for the pads along its long side and has no rim for a tip
+    pinch to hold: pads close across its short side. A bowl seen 14 x 13.8 cm still gets the tip pinch."""
+    cfg = config.load("mico")
+    yaw = 0.4
+    bear = E.ObjectEstimate(np.array([0.27, -0.28, 0.053]), np.array([0.139, 0.114, 0.105]), yaw, 0.105, 3000,
+                            wide_z=0.04)
+    g = G.candidates(bear, cfg)[0]
+    assert g.kind == "pad"
+    assert abs(g.closing[:2] @ np.array([-math.sin(yaw), math.cos(yaw)])) > 0.999  # along the short side
+    assert H.pad_shape(0.114 / 2) is not None and H.pad_shape(0.139 / 2) is None

@@ -11,8 +11,8 @@ import numpy as np
 from . import urdf_gen as U
 from .estimate import ObjectEstimate, is_round
 from .failures import TooLarge
-from .hand import depth_limit, pad_below_tcp, pad_open_angle, pad_shape, preshape_angle, tip_drop, tip_inner, \
-    hand_span, finger_face
+from .hand import depth_limit, pad_below_tcp, pad_open_angle, pad_shape, palm_low, preshape_angle, tip_drop, \
+    tip_inner, hand_span, finger_face
 
 
 @dataclass
@@ -101,11 +101,19 @@ def _pad_grasps(est: ObjectEstimate, width: float, minor_yaw: float, down: np.nd
     pc = np.array([est.centroid[0], est.centroid[1], zc])
     yaws = _clear_yaws(est, minor_yaw, width, q_open, zc, cfg) if yaws is None else yaws
     out = []
+    lim = top + U.TIP_LEN / 2 - float(cfg["pad_min_overlap"])  # higher, the pads would not cover enough of it
+    r = float(max(est.extents[:2])) / 2
     for tilt in cfg["top_tilts"]:
         for yaw in yaws:
             closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
             a = tilted(down, closing, radial, float(tilt))
             p = pc - a * below
+            # a tall object (a bottle) would meet the palm before the pads reach its widest part: the pads go higher
+            low = palm_low(p, a, pc, r)
+            if low is not None and low < top + float(cfg["palm_clearance"]):
+                p = p + [0.0, 0.0, top + float(cfg["palm_clearance"]) - low]
+                if p[2] + a[2] * below > lim:
+                    continue
             out.append(Grasp("pad", p, a, closing, p - a * pre, p + lift, width, q_open, tip, floor))
     return out
 
@@ -215,6 +223,12 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
     if round_:  # the far side of a round object is unseen: its across-view spread (the major axis) is the better width
         width = float(est.extents[0])
     pads = _pad_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg) if cfg["pad_grasps"] else []
+    if not pads and round_ and cfg["pad_grasps"] \
+            and est.extents[0] >= float(cfg["minor_pad_ratio"]) * max(float(est.extents[1]), 1e-6):
+        # too wide for the pads along its long side, but clearly longer than wide (a large teddy bear, not a bowl
+        # whose far half is unseen): the pads across its short side
+        pads = _pad_grasps(est, float(est.extents[1]), minor_yaw, down, radial, lift, pre, cfg,
+                           [minor_yaw, minor_yaw + math.pi])
     if pads:
         return out + pads
     wide = (_tip_pinch_grasps(est, width, minor_yaw, down, radial, lift, pre, cfg)

@@ -11,6 +11,28 @@ import numpy as np
 from . import urdf_gen as U
 
 
+PALM_RADIUS = U.RADII["mico_link_6"]
+PALM_BEHIND_TCP = U.TCP_Z - U.EE_JOINT[0][2] - U.HAND_LEN  # the palm's flat end lies this far behind the TCP (m)
+
+
+def palm_low(tcp: np.ndarray, approach: np.ndarray, centre: np.ndarray, radius: float) -> Optional[float]:
+    """Height of the lowest point of the palm's flat end that lies within `radius` of `centre` (xy) seen from above,
+    the TCP at `tcp` and the hand's approach axis `approach` (unit); None if none of it does (the palm passes beside
+    the object)."""
+    z = np.asarray(approach, float)
+    x = np.cross(z, [0.0, 0.0, 1.0]) if abs(z[2]) < 0.999 else np.array([1.0, 0.0, 0.0])
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    c = np.asarray(tcp, float) - z * PALM_BEHIND_TCP
+    pts = c + PALM_RADIUS * (_DISC[:, :1] * x + _DISC[:, 1:] * y)
+    inside = np.hypot(pts[:, 0] - centre[0], pts[:, 1] - centre[1]) <= radius
+    return float(pts[inside, 2].min()) if inside.any() else None
+
+
+_DISC = np.array([[0.0, 0.0]] + [[f * math.cos(a), f * math.sin(a)] for f in (0.5, 1.0)
+                                 for a in np.linspace(0, 2 * math.pi, 16, endpoint=False)])
+
+
 def finger_face(q: float, tip: float, n: int = 12) -> np.ndarray:
     """(n, 2) points on the inner face of one finger in its closing plane, end-effector frame: (offset from the hand's
     centre line towards its own side, depth along the approach). q = proximal angle, tip = tip joint angle (rad)."""

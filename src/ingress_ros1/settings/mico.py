@@ -72,6 +72,7 @@ class MicoSettings:
     rim_round_ratio: float  # ... round: footprint at most this elongated (ratio)
     pad_grasps: bool  # objects the upright pads span are pinched between them
     pad_min_overlap: float  # pads cover this much of the object below its top (m)
+    palm_clearance: float  # pads: the palm's end stays this far above the object's top (m)
     pad_sweep_slack: float  # fingertip floor allows closing this far past contact (rad)
     finger_table_clearance: float  # the fingers' lowest point stays this far above the table (m)
     tip_pinch_grasps: bool  # objects too wide for the pads: tip links alone, hand open
@@ -83,6 +84,7 @@ class MicoSettings:
     pick_retry: bool  # PickUp: fingers closed on nothing: look again, try once more
     pick_retry_preshape_margin: float  # ... the retry's preshape_margin (m)
     round_ratio: float  # footprints at most this elongated: gripped from any side
+    minor_pad_ratio: float  # ... too wide for the pads, this elongated: pads across its short side
     flat_box_height: float  # ... unless lower than this (m)
     box_fill: float  # ... and filling this share of their extents' box (a book)
     neighbour_window_px: int  # points this far round the box are checked for fingers (px)
