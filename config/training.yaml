@@ -24,6 +24,8 @@ slstm:
     noise_std: [0.0, 0.03]   # per-pixel Gaussian sensor noise, std drawn per sample (share of the 0-255 range)
     cutout_prob: 0.3         # share of samples with a grey rectangle over part of the crop
     cutout_size: [0.15, 0.35] # sides of that rectangle, each drawn apart (share of the crop side)
+  mask_height_m: 0.002       # crop pixels nearer the camera than the crop's table plane by less than
+                             # this are greyed, in training and use (crop_mask.py; m; 0 = off)
   feat_dim: 256              # region feature size
   hidden: 256                # LSTM hidden size
 rlstm:

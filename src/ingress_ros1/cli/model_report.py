@@ -29,9 +29,9 @@ def run(args: argparse.Namespace) -> int:
     r, r_extra = checkpoint.load(Path(args.rlstm), "rlstm")
     rows = {}
     for split in ("testA", "testB"):
-        rs = load(args.data, [split], progress=False)
+        rs = load(args.data, [split], progress=False, mask_height_m=s.mask_height_m)
         rows[split] = {**metrics.slstm_metrics(s, rs), **metrics.rlstm_metrics(s, r, rs)}
-    both = load(args.data, ["testA", "testB"], progress=False)
+    both = load(args.data, ["testA", "testB"], progress=False, mask_height_m=s.mask_height_m)
     rows["testA+testB"] = {**metrics.slstm_metrics(s, both), **metrics.rlstm_metrics(s, r, both)}
     info_path = Path(args.data) / "info.json"
     info = json.loads(info_path.read_text()) if info_path.exists() else {}

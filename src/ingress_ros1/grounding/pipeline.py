@@ -103,7 +103,8 @@ class Grounder:
         """Region features (one batched CNN pass), the S-LSTM's CEL of the referent's own phrase and its captions."""
         req, (W, H) = q.req, q.size
         fx, fy = (req.camera.fx, req.camera.fy) if req.camera else (None, None)
-        crops = RF.normalise_crops(RF.crops(req.rgb, q.boxes))
+        crops = RF.crops(req.rgb, q.boxes, depth=req.depth, mask_height_m=self.slstm.mask_height_m)
+        crops = RF.normalise_crops(crops)
         q.geom = RF.geometry(q.geo_boxes, W, H, req.depth, fx, fy)
         q.feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(q.geom))
         q.own = self._own_phrase(q.expr)

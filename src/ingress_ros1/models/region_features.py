@@ -6,13 +6,20 @@ from typing import Optional, Sequence
 import cv2
 import numpy as np
 
+from . import crop_mask
+
 CROP = 64          # crop side in pixels fed to the CNN
 MARGIN = 0.15      # context margin around the box, as a share of its larger side
 GEOM_DIM = 8
 
 
-def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP) -> np.ndarray:
-    """(N, size, size, 3) uint8 square crops centred on each box, padded with grey outside the image."""
+def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[np.ndarray] = None,
+          mask_height_m: float = 0.0) -> np.ndarray:
+    """(N, size, size, 3) uint8 square crops centred on each box, padded with grey outside the image.
+
+    With depth and mask_height_m > 0 the table around each object is greyed (crop_mask.py), so the encoder sees
+    the object and not the table's colour, texture or light."""
+    masking = depth is not None and mask_height_m > 0
     H, W = rgb.shape[:2]
     out = np.empty((len(boxes), size, size, 3), np.uint8)
     for i, (x1, y1, x2, y2) in enumerate(np.asarray(boxes, float)):
@@ -23,6 +30,10 @@ def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP) -> np.ndarray:
         M = np.array([[s, 0, size / 2 - s * cx], [0, s, size / 2 - s * cy]], np.float32)
         out[i] = cv2.warpAffine(rgb, M, (size, size), flags=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR,
                                 borderMode=cv2.BORDER_CONSTANT, borderValue=(128, 128, 128))
+        if masking:
+            d = cv2.warpAffine(np.asarray(depth, np.float32), M, (size, size), flags=cv2.INTER_NEAREST,
+                               borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
+            out[i] = crop_mask.apply(out[i], d, mask_height_m)
     return out
 
 

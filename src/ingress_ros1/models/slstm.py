@@ -12,9 +12,10 @@ from .vocab import Vocab
 
 
 class SLSTM(nn.Module):
-    def __init__(self, vocab: Vocab, feat_dim: int = 256, hidden: int = 256):
+    def __init__(self, vocab: Vocab, feat_dim: int = 256, hidden: int = 256, mask_height_m: float = 0.0):
         super().__init__()
         self.vocab = vocab
+        self.mask_height_m = mask_height_m  # crops' table greyed from depth (crop_mask.py); 0 = not
         self.encoder = RegionEncoder(feat_dim)
         self.lm = CaptionLSTM(len(vocab), feat_dim, hidden=hidden)
 

@@ -35,6 +35,9 @@ class Slstm:
     variants_per_region: int  # paraphrases per region per epoch, besides the canonical description
     depth_dropout: float  # share of samples with depth features zeroed, so RGB-only input works
     augment: Augment  # crop augmentation of training steps only (training/augment.py), drawn per sample
+    # crop pixels less than this nearer the camera than the table plane fitted to the crop's depth are greyed, in
+    # training and in use (models/crop_mask.py; stored in the checkpoint; m, 0 = off)
+    mask_height_m: float
     feat_dim: int  # region feature size
     hidden: int  # LSTM hidden size
 

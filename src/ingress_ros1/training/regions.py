@@ -70,7 +70,9 @@ def _notes_for(img_path: Path) -> Dict[str, Dict]:
     return {e["id"]: e for e in json.loads(p.read_text())} if p.exists() else {}
 
 
-def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, progress: bool = True) -> RegionSet:
+def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, progress: bool = True,
+         mask_height_m: float = 0.0) -> RegionSet:
+    """The regions of a manifest's images; crops with their table greyed when mask_height_m > 0 (crop_mask.py)."""
     root = Path(data_dir)
     mpath = root / "manifest.jsonl"
     if not mpath.exists():
@@ -83,7 +85,8 @@ def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, 
     by_image: Dict[str, List[manifest.Record]] = {}
     for r in records:
         by_image.setdefault(r.image, []).append(r)
-    key = hashlib.sha1((str(mpath.stat().st_mtime_ns) + "|" + ",".join(sorted(by_image))).encode()).hexdigest()[:12]
+    key = hashlib.sha1((str(mpath.stat().st_mtime_ns) + "|" + ",".join(sorted(by_image)) +
+                        (f"|mask{mask_height_m}" if mask_height_m else "")).encode()).hexdigest()[:12]
     cache_path = root / ".cache" / f"regions_{key}.npz"
     images: List[ImageRegions] = []
     first = 0
@@ -108,7 +111,7 @@ def load(data_dir: str, splits: Optional[List[str]] = None, cache: bool = True, 
         depth = np.load(root / rec.depth) if rec.depth else None
         fx = rec.camera["fx"] if rec.camera else None
         fy = rec.camera["fy"] if rec.camera else None
-        crops.append(RF.crops(rgb, im.boxes))
+        crops.append(RF.crops(rgb, im.boxes, depth=depth, mask_height_m=mask_height_m))
         geom.append(RF.geometry(im.boxes, im.width, im.height, depth, fx, fy))
         whole.append(RF.whole_image(rgb))
         whole_geom.append(RF.geometry(np.array([[0, 0, im.width, im.height]]), im.width, im.height))

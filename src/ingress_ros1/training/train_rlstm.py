@@ -148,7 +148,8 @@ def train(data_dir: str, out: Path, slstm_path: Path, cfg: Dict, seed: int, prog
     loop.seed_everything(seed)
     rng = np.random.default_rng(seed)
     slstm, _ = checkpoint.load(slstm_path, "slstm")
-    train_rs, val_rs = load(data_dir, ["train"], progress=progress), load(data_dir, ["val"], progress=progress)
+    train_rs, val_rs = (load(data_dir, [s], progress=progress, mask_height_m=slstm.mask_height_m)
+                        for s in ("train", "val"))
     if max_images:
         train_rs.images = train_rs.images[:max_images]
     items, val_items = relational_items(train_rs), relational_items(val_rs)

@@ -70,14 +70,14 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
           max_images: int = None, fresh: bool = False) -> Dict:
     loop.seed_everything(seed)
     rng = np.random.default_rng(seed)
-    train_rs = load(data_dir, ["train"], progress=progress)
-    val_rs = load(data_dir, ["val"], progress=progress)
+    train_rs = load(data_dir, ["train"], progress=progress, mask_height_m=cfg["mask_height_m"])
+    val_rs = load(data_dir, ["val"], progress=progress, mask_height_m=cfg["mask_height_m"])
     if max_images:
         train_rs.images = train_rs.images[:max_images]
     ex = examples(train_rs, rng, cfg["variants_per_region"])
     val_ex = examples(val_rs, np.random.default_rng(0), 1)
     vocab = Vocab.build([t for _, texts in ex for t in texts])
-    model = SLSTM(vocab, cfg["feat_dim"], cfg["hidden"])
+    model = SLSTM(vocab, cfg["feat_dim"], cfg["hidden"], cfg["mask_height_m"])
     opt = torch.optim.Adam(model.parameters(), lr=cfg["lr"], weight_decay=cfg["weight_decay"])
     state, fingerprint, start, history = loop.start_run(out, fresh, model, opt, vocab, cfg, seed, data_dir)
     n_epochs = epochs or cfg["epochs"]
@@ -91,7 +91,7 @@ def train(data_dir: str, out: Path, cfg: Dict, seed: int, progress: bool = True,
         history.append({"epoch": ep, "train_loss": tl, "val_loss": vl, "seconds": round(time.time() - t_ep, 1)})
         print(f"S-LSTM epoch {ep + 1}/{n_epochs}: train loss {tl:.4f}, val loss {vl:.4f}", flush=True)
         loop.save_state(state, model, opt, ep, history, {"fingerprint": fingerprint})
-    arch = {"feat_dim": cfg["feat_dim"], "hidden": cfg["hidden"]}
+    arch = {"feat_dim": cfg["feat_dim"], "hidden": cfg["hidden"], "mask_height_m": cfg["mask_height_m"]}
     extra = {"arch": arch, "history": history, "train_regions": len(ex), "vocab_size": len(vocab), "seed": seed,
              "train_seconds": loop.train_seconds(history, time.time() - t_start)}
     checkpoint.save(out, model, "slstm", extra)
