@@ -18,13 +18,14 @@ apt_pkgs=(catkin ros-message-generation ros-std-msgs ros-geometry-msgs ros-senso
   python3-message-filters python3-image-geometry python3-cv-bridge python3-venv
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libactionlib-msgs-dev libtrajectory-msgs-dev
   libvisualization-msgs-dev libstd-srvs-dev librostest-dev
-  ros-robot-state-publisher rosbash rospack-tools wordnet-base wordnet-sense-index)
+  ros-robot-state-publisher rosbash rospack-tools wordnet-base wordnet-sense-index
+  libjemalloc2)  # grounding_server's malloc (launch/grounding.launch: glibc's arenas fragment there)
 missing=()
 for p in "${apt_pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
-  say "apt: installing ${#missing[@]} Debian packages (ROS 1, WordNet)"
+  say "apt: installing ${#missing[@]} Debian packages (ROS 1, WordNet, jemalloc)"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

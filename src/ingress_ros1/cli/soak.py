@@ -19,6 +19,8 @@ def add_parser(subs) -> str:
     p.add_argument("--json", default="build/soak.json", help="figures as JSON here")
     p.add_argument("--report", default=None, help="write the Reliability section into this BENCHMARKS.md")
     p.add_argument("--log", default="build/soak_roslaunch.log", help="the roslaunch output")
+    p.add_argument("--malloc", choices=("jemalloc", "glibc"), default="jemalloc",
+                   help="grounding_server's malloc (grounding.launch's jemalloc arg): glibc's to compare")
     return "soak"
 
 
@@ -31,7 +33,8 @@ def run(args: argparse.Namespace) -> int:
     templates = R.scene_templates()
     cases = R.schedule(templates, args.requests + args.warmup, args.seed, args.good_share, ros=True)
     Path(args.log).parent.mkdir(parents=True, exist_ok=True)
-    with Launch("grounding.launch", ["respawn:=false"], log=Path(args.log)):
+    launch_args = ["respawn:=false", f"jemalloc:={str(args.malloc == 'jemalloc').lower()}"]
+    with Launch("grounding.launch", launch_args, log=Path(args.log)):
         import rospy
         rospy.init_node("ingress_fuzz", anonymous=True, disable_signals=True)
         from ..ros.fuzz_client import FuzzClient, rss_or_none
