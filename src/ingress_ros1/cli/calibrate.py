@@ -71,9 +71,12 @@ def run(args: argparse.Namespace) -> int:
 def write_threshold(path: Path, value: float) -> None:
     """Replaces the number of `ask_below:` in the YAML, keeping its comment and every other line."""
     text = path.read_text()
-    def put(m):  # the number in the same width as before where it fits, so the comment stays in its column
+    def put(m):  # the number in the same width as before where it fits, so a comment stays in its column
+        if not m.group(3):
+            return m.group(1) + f"{value:.4f}"
         return m.group(1) + f"{value:.4f}".ljust(len(m.group(2) + m.group(3)) - 1) + " "
-    new, n = re.subn(r"^(\s*ask_below:\s*)([0-9.eE+-]+)(\s*)", put, text, count=1, flags=re.M)
+    # [ \t], not \s: the line's end and the next line are not the number's padding
+    new, n = re.subn(r"^([ \t]*ask_below:[ \t]*)([0-9.eE+-]+)([ \t]*)", put, text, count=1, flags=re.M)
     if n != 1:
         raise InputError(f"{path} has no decision.ask_below line to write")
     path.write_text(new)
