@@ -215,7 +215,8 @@ def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scen
     every region stays. The prior of a region is the S-LSTM's loss of the landmark phrase on it."""
     f, boxes, truth, _ = scene
     H, W = f.rgb.shape[:2]
-    feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(RF.crops(f.rgb, boxes))),
+    crops = RF.crops(f.rgb, boxes, depth=f.depth, mask_height_m=grounder.slstm.mask_height_m)  # as the pipeline
+    feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(crops)),
                                     torch.from_numpy(RF.geometry(boxes, W, H, f.depth, f.K.fx, f.K.fy)))
     whole = grounder._whole(f.rgb, W, H)
     everyone = list(range(len(boxes)))
@@ -258,7 +259,8 @@ def test_both_stages_score_the_referent_phrase_of_a_landmark_expression(grounder
     those words fit; without one (or with referent_phrase.use: none) the whole expression."""
     f, boxes, truth, _ = scene
     H, W = f.rgb.shape[:2]
-    feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(RF.crops(f.rgb, boxes))),
+    crops = RF.crops(f.rgb, boxes, depth=f.depth, mask_height_m=grounder.slstm.mask_height_m)  # as the pipeline
+    feats = grounder.slstm.features(torch.from_numpy(RF.normalise_crops(crops)),
                                     torch.from_numpy(RF.geometry(boxes, W, H, f.depth, f.K.fx, f.K.fy)))
     s_cel = lambda text: grounder.slstm.cel(feats, text).detach().numpy()
     expr = f"the {truth[0].colour} {truth[0].category} left of the {truth[1].category}"
