@@ -19,6 +19,11 @@ MIN_OBJECT_SHARE = 0.01  # a mask keeping less than this share of the crop is no
 GREY = 128             # value of masked-out pixels (the crops' padding grey)
 
 
+def _plane(A: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Least-squares (a, b, c) of w = a u + b v + c, by the 3x3 normal equations (an SVD per crop costs more)."""
+    return np.linalg.solve(A.T @ A, A.T @ w)
+
+
 def foreground(depth: np.ndarray, min_height_m: float) -> Optional[np.ndarray]:
     """(S, S) bool: pixels of the object in a crop's depth window (0 or non-finite = no reading); None = no mask."""
     S = depth.shape[0]
@@ -31,10 +36,10 @@ def foreground(depth: np.ndarray, min_height_m: float) -> Optional[np.ndarray]:
     # a plane's inverse depth is linear in image coordinates
     A = np.column_stack([uu, vv, np.ones(len(uu))]).astype(np.float64)
     z = depth[vv, uu].astype(np.float64)
-    coef = np.linalg.lstsq(A, 1.0 / z, rcond=None)[0]
+    coef = _plane(A, 1.0 / z)
     inl = np.abs(1.0 / np.maximum(A @ coef, 1e-6) - z) < INLIER_M
     if inl.sum() >= MIN_RING_POINTS:
-        coef = np.linalg.lstsq(A[inl], 1.0 / z[inl], rcond=None)[0]
+        coef = _plane(A[inl], 1.0 / z[inl])
     gv, gu = np.mgrid[0:S, 0:S]
     plane = 1.0 / np.maximum(coef[0] * gu + coef[1] * gv + coef[2], 1e-6)
     with np.errstate(invalid="ignore"):
