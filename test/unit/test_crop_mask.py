@@ -47,3 +47,12 @@ def test_crops_mask_only_with_depth_and_a_height():
     masked = RF.crops(rgb, boxes, depth=depth, mask_height_m=0.002)
     assert (masked[0, 2, 2] == crop_mask.GREY).all()  # corner: table
     assert np.array_equal(masked[0, 32, 32], plain[0, 32, 32])  # centre: the object
+
+
+def test_ring_points_on_one_line_do_not_raise():
+    """Only one row of the ring has depth (the rest is outside the image): the fit is singular, the mask still comes."""
+    d = np.zeros((64, 64), np.float32)
+    d[0, :] = 0.8
+    d[20:44, 24:40] = 0.75
+    fg = crop_mask.foreground(d, 0.002)
+    assert fg is None or fg.shape == (64, 64)

@@ -20,8 +20,12 @@ GREY = 128             # value of masked-out pixels (the crops' padding grey)
 
 
 def _plane(A: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """Least-squares (a, b, c) of w = a u + b v + c, by the 3x3 normal equations (an SVD per crop costs more)."""
-    return np.linalg.solve(A.T @ A, A.T @ w)
+    """Least-squares (a, b, c) of w = a u + b v + c, by the 3x3 normal equations (an SVD per crop costs more);
+    points on one line (a ring cut by the image edge) make them singular: then the SVD's minimum-norm answer."""
+    try:
+        return np.linalg.solve(A.T @ A, A.T @ w)
+    except np.linalg.LinAlgError:
+        return np.linalg.lstsq(A, w, rcond=None)[0]
 
 
 def foreground(depth: np.ndarray, min_height_m: float) -> Optional[np.ndarray]:
