@@ -20,6 +20,7 @@ def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[
     With depth and mask_height_m > 0 the table around each object is greyed (crop_mask.py), so the encoder sees
     the object and not the table's colour, texture or light."""
     masking = depth is not None and mask_height_m > 0
+    depth32 = np.asarray(depth, np.float32) if masking else None  # once, not per box
     H, W = rgb.shape[:2]
     out = np.empty((len(boxes), size, size, 3), np.uint8)
     for i, (x1, y1, x2, y2) in enumerate(np.asarray(boxes, float)):
@@ -31,7 +32,7 @@ def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[
         out[i] = cv2.warpAffine(rgb, M, (size, size), flags=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR,
                                 borderMode=cv2.BORDER_CONSTANT, borderValue=(128, 128, 128))
         if masking:
-            d = cv2.warpAffine(np.asarray(depth, np.float32), M, (size, size), flags=cv2.INTER_NEAREST,
+            d = cv2.warpAffine(depth32, M, (size, size), flags=cv2.INTER_NEAREST,
                                borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
             out[i] = crop_mask.apply(out[i], d, mask_height_m)
     return out
