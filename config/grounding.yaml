@@ -1,7 +1,8 @@
 # INGRESS grounding pipeline (./ingress ground, grounding_server node). (paper): from the paper.
 slstm_model: models/slstm.pt          # S-LSTM checkpoint (relative to the package root)
 rlstm_model: models/rlstm.pt          # R-LSTM checkpoint (it carries its landmark-prior weight)
-threads: 2                            # torch CPU threads
+threads: 1                            # torch CPU threads per query: 1, because the networks' many small steps
+                                      # stall when a second thread waits on a core another process holds
 device: auto  # auto | cpu | cuda: where the networks run (auto: CUDA when torch sees a GPU)
 max_expression_chars: 300             # longer expressions are refused (characters)
 max_proposals: 100                    # more boxes than this are refused
