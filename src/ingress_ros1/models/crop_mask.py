@@ -7,7 +7,8 @@ whose ring has too little depth, or whose object would be under 1 % of the crop,
 """
 from __future__ import annotations
 
-from typing import Optional
+from functools import lru_cache
+from typing import Optional, Tuple
 
 import cv2
 import numpy as np
@@ -28,12 +29,23 @@ def _plane(A: np.ndarray, w: np.ndarray) -> np.ndarray:
         return np.linalg.lstsq(A, w, rcond=None)[0]
 
 
+@lru_cache(maxsize=4)
+def _layout(S: int) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The outer-ring mask and the pixel grid (v, u) of an S x S crop: the same for every crop of a size, so made
+    once (read-only)."""
+    ring = np.zeros((S, S), bool)
+    ring[:RING_PX], ring[-RING_PX:], ring[:, :RING_PX], ring[:, -RING_PX:] = True, True, True, True
+    gv, gu = np.mgrid[0:S, 0:S]
+    for a in (ring, gv, gu):
+        a.setflags(write=False)
+    return ring, gv, gu
+
+
 def foreground(depth: np.ndarray, min_height_m: float) -> Optional[np.ndarray]:
     """(S, S) bool: pixels of the object in a crop's depth window (0 or non-finite = no reading); None = no mask."""
     S = depth.shape[0]
     valid = np.isfinite(depth) & (depth > 0)
-    ring = np.zeros_like(valid)
-    ring[:RING_PX], ring[-RING_PX:], ring[:, :RING_PX], ring[:, -RING_PX:] = True, True, True, True
+    ring, gv, gu = _layout(S)
     vv, uu = np.nonzero(ring & valid)
     if len(uu) < MIN_RING_POINTS:
         return None
@@ -44,7 +56,6 @@ def foreground(depth: np.ndarray, min_height_m: float) -> Optional[np.ndarray]:
     inl = np.abs(1.0 / np.maximum(A @ coef, 1e-6) - z) < INLIER_M
     if inl.sum() >= MIN_RING_POINTS:
         coef = _plane(A[inl], 1.0 / z[inl])
-    gv, gu = np.mgrid[0:S, 0:S]
     plane = 1.0 / np.maximum(coef[0] * gu + coef[1] * gv + coef[2], 1e-6)
     with np.errstate(invalid="ignore"):
         fg = ~valid | (plane - depth >= min_height_m)

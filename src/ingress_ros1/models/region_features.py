@@ -30,7 +30,7 @@ def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[
         s = size / side
         M = np.array([[s, 0, size / 2 - s * cx], [0, s, size / 2 - s * cy]], np.float32)
         out[i] = cv2.warpAffine(rgb, M, (size, size), flags=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR,
-                                borderMode=cv2.BORDER_CONSTANT, borderValue=(128, 128, 128))
+                                borderMode=cv2.BORDER_CONSTANT, borderValue=(crop_mask.GREY,) * 3)
         if masking:
             d = cv2.warpAffine(depth32, M, (size, size), flags=cv2.INTER_NEAREST,
                                borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
