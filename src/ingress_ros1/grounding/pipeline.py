@@ -154,7 +154,8 @@ class Grounder:
         qb, ranked = self.cfg["questions"]["beam"], q.ranked
         caps = [q.captions[i] for i in ranked] if qb == self.cfg["self_stage"]["beam"] else \
             self.slstm.captions(q.feats[ranked], qb)  # the self stage's captions, where decoded alike
-        q.question_words, q.q_idx, _ = questions.ask_words(ranked, caps, lambda r: self._relational_caption(q, r), qc)
+        relational = lambda r: questions.relational_caption(self, q, r)  # noqa: E731
+        q.question_words, q.q_idx, _ = questions.ask_words(ranked, caps, relational, qc)
         q.question = qc["template"].format(q.question_words)
 
     def _point(self, q: Query) -> Optional[List[float]]:
@@ -281,17 +282,3 @@ class Grounder:
             return ctx_set
         best = float(prior[ctx_set].min())
         return [c for c in ctx_set if float(prior[c]) <= best + margin]
-
-    def _relational_caption(self, q: Query, r: int) -> str:
-        """R-LSTM caption of candidate r for the question: of its captions against each other candidate and the
-        whole image, the first that names the object as the S-LSTM does (same noun); else the S-LSTM caption."""
-        others = [c for c in q.ranked if c != r]
-        cond = self._pairs(q, [r], others, q.ranked).cond
-        caps = self.rlstm.captions(cond, self.cfg["questions"]["beam"])
-        own = self.slstm.captions(q.feats[[r]], self.cfg["questions"]["beam"])[0]
-        noun = own.split()[-1] if own.split() else ""
-        order = np.argsort(self.rlstm.cel(cond, own).numpy())  # contexts that best fit this object first
-        for k in order:
-            if noun and noun in caps[k].split() and caps[k] != own:
-                return caps[k]
-        return own

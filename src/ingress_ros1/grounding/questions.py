@@ -34,3 +34,19 @@ def ask(candidates: List[int], self_captions: List[str], relational_caption: Cal
     """(question, the candidate it is about, "self" or "relational"): ask_words in the question template."""
     words, idx, kind = ask_words(candidates, self_captions, relational_caption, cfg)
     return cfg["template"].format(words), idx, kind
+
+
+def relational_caption(g, q, r: int) -> str:
+    """The paper rule's R-LSTM caption of candidate r for the question (g a Grounder, q its Query): of its captions
+    against each other candidate and the whole image, the first that names the object as the S-LSTM does (same
+    noun); else the S-LSTM caption."""
+    others = [c for c in q.ranked if c != r]
+    cond = g._pairs(q, [r], others, q.ranked).cond
+    caps = g.rlstm.captions(cond, g.cfg["questions"]["beam"])
+    own = g.slstm.captions(q.feats[[r]], g.cfg["questions"]["beam"])[0]
+    noun = own.split()[-1] if own.split() else ""
+    order = np.argsort(g.rlstm.cel(cond, own).numpy())  # contexts that best fit this object first
+    for k in order:
+        if noun and noun in caps[k].split() and caps[k] != own:
+            return caps[k]
+    return own
