@@ -45,12 +45,12 @@ def descriptions(g, q, table, contexts: int, beam: int, relational: bool = False
     if not relational:
         if beam > 1:
             own += g.slstm.captions(q.feats[[r]], beam)
-        return _distinct([(c, "self") for c in own])
+        return distinct([(c, "self") for c in own])
     rows = [k for k, x in enumerate(table.refs) if x == r]  # r against every other region, then the image
     cond = table.cond[rows]
     fit = g.rlstm.cel(cond, own[0]).numpy()  # contexts that best fit this object first (the image is the last)
     keep = sorted(np.argsort(fit, kind="stable")[:contexts].tolist() + [len(rows) - 1])
-    return _distinct([(c, "relational") for c in g.rlstm.captions(cond[keep])])
+    return distinct([(c, "relational") for c in g.rlstm.captions(cond[keep])])
 
 
 def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, str]]:
@@ -73,10 +73,11 @@ def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List
             out.append((f"{t} on the left", "relational"))
         elif pool and all(x[r] > x[c] for c in pool):
             out.append((f"{t} on the right", "relational"))
-    return _distinct(out)
+    return distinct(out)
 
 
-def _distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:
+def distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:
+    """The usable descriptions of `out`, each once, in order."""
     seen, res = set(), []
     for text, kind in out:
         if text not in seen and usable(text):

@@ -18,7 +18,7 @@ from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
 from ..models.pair_features import pair_features
 from . import (baseline, calibration, decision, listener, perspective, proposals, questions, referent_phrase,
-               relevancy_clustering)
+               relevancy_clustering, user_noun)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -182,6 +182,9 @@ class Grounder:
             if relational:  # and "<its caption / the user's bare words> on the left" where it is the leftmost of them
                 texts += listener.positional(self, q, [q.captions[asked], "" if q.decision["relation"] else q.own],
                                              (self.calibration.act or {}).get("near_nats"))
+            if qc["keep_user_noun"]:  # the user's name for the object, not the networks' guess of another
+                stops = self.cfg["referent_phrase"]["stop_words"]
+                texts = listener.distinct([(user_noun.keep(t, q.own, stops), kind) for t, kind in texts])
             if not texts:
                 continue
             scores = listener.listen(self, q, texts, table, float(self.cfg["relational_stage"]["self_weight"]))

@@ -76,6 +76,7 @@ class Questions:
     listener_beam: int  # beam width of an extra S-LSTM description (1 = greedy only)
     listener_contexts: int  # R-LSTM descriptions against this many likeliest contexts (+ image)
     listener_margin: float  # a description is asked only if it fits the asked object by more (nats)
+    keep_user_noun: bool  # listener: a description says the user's noun where it names another category
     fallback: str  # when no description comes back to the asked object
     informative_meteor: float  # paper rule: informative below this mean METEOR to the others
     beam: int  # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
