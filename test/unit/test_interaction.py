@@ -98,6 +98,15 @@ def test_a_description_the_listener_sends_elsewhere_is_never_asked():
     assert not listener.usable("the brown brown drink bottle") and listener.usable("the brown drink bottle")
 
 
+def test_a_placed_description_is_asked_before_a_relational_one_and_a_self_one_before_both():
+    texts = [("the cup left of the bowl", "relational"), ("the red cup on the left", "positional"),
+             ("the red cup", "self")]
+    scores = np.array([[-0.1, -3.0], [-1.0, -1.6], [-1.0, -1.2]])  # all come back to 4; the relational one by most
+    assert listener.choose(texts, scores, [4, 7], 4, 0.1)[1] == 2
+    assert listener.choose(texts[:2], scores[:2], [4, 7], 4, 0.1)[1] == 1
+    assert listener.choose(texts[:1], scores[:1], [4, 7], 4, 0.1)[1] == 0
+
+
 def test_questions_come_back_to_the_asked_object(grounder, demo):
     """With the real networks: the asked description, grounded over the offered candidates, picks the asked one."""
     old = grounder.cfg["decision"]["ask_below"]

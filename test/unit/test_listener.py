@@ -72,7 +72,7 @@ def test_positional_descriptions_say_where_the_asked_object_lies_among_those_its
             q.ranked = [r] + [c for c in old if c != r]
             # every allowed region counts (no margin): only the leftmost / rightmost of them all gets a position
             texts = listener.positional(g, q, ["the object", "the object on the left"], None)  # placed: left out
-            assert texts == ([(f"the object on the {side}", "relational")] if side else []), (r, texts)
+            assert texts == ([(f"the object on the {side}", "positional")] if side else []), (r, texts)
         q.ranked = [order[len(order) // 2]] + [c for c in old if c != order[len(order) // 2]]
         # a margin below every other region's loss gap: no region the words fit as well, so nothing to place among
         assert listener.positional(g, q, ["the object"], -1e9) == []

@@ -1,7 +1,7 @@
 """Questions that are true of the asked object: several generated descriptions of it, each "listened to" by grounding
 it over the candidates with the project's own networks; of those that come back to the asked object, a
-self-referential one before a relational one, then the largest margin; never one the listener sends to another
-object, never one with a doubled word ("brown brown")."""
+self-referential one, then one placing it ("on the left"), then a relational one, then the largest margin; never
+one the listener sends to another object, never one with a doubled word ("brown brown")."""
 from __future__ import annotations
 
 import re
@@ -14,6 +14,7 @@ import torch
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
 _FUNCTION = {"the", "a", "of", "to", "on", "in", "from", "and", "is", "that", "which", "at", "one"}
+PREFERENCE = {"self": 2, "positional": 1, "relational": 0}  # which kind of description is asked first
 _POSITION = {"left", "right", "leftmost", "rightmost", "front", "back", "behind", "near", "nearest", "between"}
 
 
@@ -21,7 +22,7 @@ _POSITION = {"left", "right", "leftmost", "rightmost", "front", "back", "behind"
 class Heard:
     """One description of the asked object and how the listener took it."""
     text: str
-    kind: str                 # self | relational
+    kind: str                 # self | positional | relational (PREFERENCE)
     scores: List[float]       # listener's score per candidate (higher = better fit: -loss)
     margin: float             # asked object's score minus the best other candidate's
 
@@ -54,7 +55,7 @@ def descriptions(g, q, table, contexts: int, beam: int, relational: bool = False
 
 
 def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, str]]:
-    """(text, "relational"): "<phrase> on the left" ("... on the right") for each noun phrase of `phrases` (the asked
+    """(text, "positional"): "<phrase> on the left" ("... on the right") for each noun phrase of `phrases` (the asked
     object's caption, the user's own bare words) when the asked region q.ranked[0] lies left (right) of every other
     allowed region that the phrase fits nearly as well: the S-LSTM's total loss of it within `near_nats` of the asked
     one's (decision.py's margin; None: every allowed region), so the position is said among the objects the phrase
@@ -70,9 +71,9 @@ def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List
         mine = row[allowed.index(r)]
         pool = [c for c, v in zip(allowed, row) if c != r and (near_nats is None or v - mine <= near_nats)]
         if pool and all(x[r] < x[c] for c in pool):
-            out.append((f"{t} on the left", "relational"))
+            out.append((f"{t} on the left", "positional"))
         elif pool and all(x[r] > x[c] for c in pool):
-            out.append((f"{t} on the right", "relational"))
+            out.append((f"{t} on the right", "positional"))
     return distinct(out)
 
 
@@ -95,7 +96,7 @@ def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.n
     cands, feats = list(q.ranked), q.feats
     out = np.zeros((len(texts), len(cands)))
     selfs = [k for k, (_, kind) in enumerate(texts) if kind == "self"]
-    rel = [k for k, (_, kind) in enumerate(texts) if kind == "relational"]
+    rel = [k for k, (_, kind) in enumerate(texts) if kind != "self"]  # relational and positional: by pairs
     if selfs:
         out[selfs] = -_per_candidate(g.slstm, feats[cands], [texts[k][0] for k in selfs])
     if not rel:
@@ -150,5 +151,6 @@ def choose(texts: Sequence[Tuple[str, str]], scores: np.ndarray, cands: List[int
         other = max((v for j, v in enumerate(s) if j != a), default=-np.inf)
         heard.append(Heard(text, kind, [float(v) for v in s], float(s[a] - other)))
     ok = [k for k, h in enumerate(heard) if h.margin > min_margin]
-    # a self description when one comes back (fewer words to get wrong), else the best relational one
-    return heard, (max(ok, key=lambda k: (heard[k].kind == "self", heard[k].margin)) if ok else -1)
+    # a self description when one comes back (fewer words to get wrong), then one placing it among the objects its
+    # words fit, then the best relational one
+    return heard, (max(ok, key=lambda k: (PREFERENCE[heard[k].kind], heard[k].margin)) if ok else -1)
