@@ -76,6 +76,9 @@ questions:
   listener_contexts: 4  # R-LSTM descriptions against this many likeliest contexts (+ image)
   listener_margin: 0.5  # a description is asked only if it fits the asked object by more (nats)
   keep_user_noun: true  # a description says the user's noun where it names another category (user_noun.py)
+  # "<its caption> nearest to <a landmark's caption>" is offered when the asked object is closer to that landmark
+  # than every other object its caption fits, by at least this (m, between depth centroids)
+  nearest_margin_m: 0.06
   fallback: "Do you mean this one?"  # when no description comes back to the asked object
   informative_meteor: 0.25  # paper rule: informative below this mean METEOR to the others
   beam: 1  # paper rule: decoding width for the captions used in questions (1 = greedy, batched)

@@ -78,3 +78,28 @@ def test_positional_descriptions_say_where_the_asked_object_lies_among_those_its
         assert listener.positional(g, q, ["the object"], -1e9) == []
     finally:
         q.ranked = old
+
+
+def test_nearest_names_a_landmark_the_asked_object_is_clearly_closest_to(setup):
+    g, q, _ = setup
+    pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])
+    caps, old, said, near = q.captions, q.ranked, 0, float(g.calibration.act["near_nats"])
+    try:
+        for r in range(len(q.boxes)):  # each region asked about in turn, by its own caption
+            q.ranked = [r] + [c for c in old if c != r]
+            (_, pool), = listener._pools(g, q, [caps[r]], near)
+            for text, kind in listener.nearest(g, q, [caps[r]], near, 0.06):
+                said += 1
+                assert kind == "positional" and text.startswith(f"{caps[r]} nearest to ")
+                m = caps.index(text[len(f"{caps[r]} nearest to "):])
+                assert caps.count(caps[m]) == 1 and m != r and m not in pool and pool
+                d = np.linalg.norm(pts - pts[m], axis=1)
+                assert all(d[c] - d[r] >= 0.06 for c in pool), (text, d[r], min(d[pool]))
+            # a margin no two objects on a table have: nothing is clearly nearest
+            assert listener.nearest(g, q, [caps[r]], near, 5.0) == []
+    finally:
+        q.ranked = old
+    assert said > 0
+    depthless = Query(type(q.req)(q.req.rgb, q.req.expression, None, None, q.req.boxes), "ingress")
+    depthless.ranked, depthless.allowed, depthless.captions = q.ranked, q.allowed, q.captions
+    assert listener.nearest(g, depthless, [caps[q.ranked[0]]], near, 0.06) == []

@@ -11,6 +11,8 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 import torch
 
+from . import perspective
+
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
 _FUNCTION = {"the", "a", "of", "to", "on", "in", "from", "and", "is", "that", "which", "at", "one"}
@@ -57,11 +59,43 @@ def descriptions(g, q, table, contexts: int, beam: int, relational: bool = False
 def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, str]]:
     """(text, "positional"): "<phrase> on the left" ("... on the right") for each noun phrase of `phrases` (the asked
     object's caption, the user's own bare words) when the asked region q.ranked[0] lies left (right) of every other
-    allowed region that the phrase fits nearly as well: the S-LSTM's total loss of it within `near_nats` of the asked
-    one's (decision.py's margin; None: every allowed region), so the position is said among the objects the phrase
+    allowed region that the phrase fits nearly as well (_pools), so the position is said among the objects the phrase
     names, as the corpus means "the red cup on the left"."""
-    r, allowed = q.ranked[0], list(q.allowed)
+    r = q.ranked[0]
     x = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # centres as the viewpoint sees them
+    out = []
+    for t, pool in _pools(g, q, phrases, near_nats):
+        if pool and all(x[r] < x[c] for c in pool):
+            out.append((f"{t} on the left", "positional"))
+        elif pool and all(x[r] > x[c] for c in pool):
+            out.append((f"{t} on the right", "positional"))
+    return distinct(out)
+
+
+def nearest(g, q, phrases: Sequence[str], near_nats: Optional[float], margin_m: float) -> List[Tuple[str, str]]:
+    """(text, "positional"): "<phrase> nearest to <landmark>" for each noun phrase of `phrases` when the asked region
+    q.ranked[0] is closer, by at least `margin_m` (3-D centroids from depth), to another region than every other
+    allowed region the phrase fits nearly as well (_pools) is; the landmark is named by its caption, which no other
+    region shares, and is the closest such region. None without depth."""
+    if q.req.depth is None or q.req.camera is None:
+        return []
+    r, caps = q.ranked[0], q.captions
+    pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])
+    dist = lambda a, b: float(np.linalg.norm(pts[a] - pts[b]))  # noqa: E731  (NaN without depth: never closer)
+    out = []
+    for t, pool in _pools(g, q, phrases, near_nats):
+        marks = [m for m in range(len(caps)) if m != r and m not in pool and caps[m] and caps.count(caps[m]) == 1
+                 and pool and all(dist(c, m) - dist(r, m) >= margin_m for c in pool)]
+        if marks:
+            out.append((f"{t} nearest to {caps[min(marks, key=lambda m: dist(r, m))]}", "positional"))
+    return distinct(out)
+
+
+def _pools(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, List[int]]]:
+    """(phrase, the other allowed regions it fits nearly as well as the asked one q.ranked[0]: the S-LSTM's total loss
+    of it within `near_nats` of the asked one's, decision.py's margin; None: every allowed region) for each distinct
+    phrase of `phrases` that does not place the object already."""
+    r, allowed = q.ranked[0], list(q.allowed)
     phrases = [t for t in dict.fromkeys(phrases) if t and not set(t.split()) & _POSITION]
     if not phrases or len(allowed) < 2:
         return []
@@ -69,12 +103,8 @@ def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List
     out = []
     for t, row in zip(phrases, loss):
         mine = row[allowed.index(r)]
-        pool = [c for c, v in zip(allowed, row) if c != r and (near_nats is None or v - mine <= near_nats)]
-        if pool and all(x[r] < x[c] for c in pool):
-            out.append((f"{t} on the left", "positional"))
-        elif pool and all(x[r] > x[c] for c in pool):
-            out.append((f"{t} on the right", "positional"))
-    return distinct(out)
+        out.append((t, [c for c, v in zip(allowed, row) if c != r and (near_nats is None or v - mine <= near_nats)]))
+    return out
 
 
 def distinct(out: List[Tuple[str, str]]) -> List[Tuple[str, str]]:

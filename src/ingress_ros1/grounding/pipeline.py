@@ -180,8 +180,10 @@ class Grounder:
             texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]), int(qc["listener_beam"]),
                                           relational, own)
             if relational:  # and "<its caption / the user's bare words> on the left" where it is the leftmost of them
-                texts += listener.positional(self, q, [q.captions[asked], "" if q.decision["relation"] else q.own],
-                                             (self.calibration.act or {}).get("near_nats"))
+                near = (self.calibration.act or {}).get("near_nats")
+                phrases = [q.captions[asked], "" if q.decision["relation"] else q.own]
+                texts += listener.positional(self, q, phrases, near) + \
+                    listener.nearest(self, q, phrases, near, float(qc["nearest_margin_m"]))
             if qc["keep_user_noun"]:  # the user's name for the object, not the networks' guess of another
                 stops = self.cfg["referent_phrase"]["stop_words"]
                 texts = listener.distinct([(user_noun.keep(t, q.own, stops), kind) for t, kind in texts])
