@@ -87,7 +87,7 @@ def test_nearest_names_a_landmark_the_asked_object_is_clearly_closest_to(setup):
     try:
         for r in range(len(q.boxes)):  # each region asked about in turn, by its own caption
             q.ranked = [r] + [c for c in old if c != r]
-            (_, pool), = listener._pools(g, q, [caps[r]], near)
+            (_, pool), = listener.pools_of(g, q, [caps[r]], near)
             for text, kind in listener.nearest(g, q, [caps[r]], near, 0.06):
                 said += 1
                 assert kind == "positional" and text.startswith(f"{caps[r]} nearest to ")

@@ -56,15 +56,15 @@ def descriptions(g, q, table, contexts: int, beam: int, relational: bool = False
     return distinct([(c, "relational") for c in g.rlstm.captions(cond[keep])])
 
 
-def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, str]]:
+def positional(g, q, phrases: Sequence[str], near_nats: Optional[float], pools=None) -> List[Tuple[str, str]]:
     """(text, "positional"): "<phrase> on the left" ("... on the right") for each noun phrase of `phrases` (the asked
     object's caption, the user's own bare words) when the asked region q.ranked[0] lies left (right) of every other
-    allowed region that the phrase fits nearly as well (_pools), so the position is said among the objects the phrase
-    names, as the corpus means "the red cup on the left"."""
+    allowed region that the phrase fits nearly as well (pools_of), so the position is said among the objects the phrase
+    names, as the corpus means "the red cup on the left". `pools`: pools_of the same phrases, where already made."""
     r = q.ranked[0]
     x = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # centres as the viewpoint sees them
     out = []
-    for t, pool in _pools(g, q, phrases, near_nats):
+    for t, pool in pools_of(g, q, phrases, near_nats) if pools is None else pools:
         if pool and all(x[r] < x[c] for c in pool):
             out.append((f"{t} on the left", "positional"))
         elif pool and all(x[r] > x[c] for c in pool):
@@ -72,18 +72,19 @@ def positional(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List
     return distinct(out)
 
 
-def nearest(g, q, phrases: Sequence[str], near_nats: Optional[float], margin_m: float) -> List[Tuple[str, str]]:
+def nearest(g, q, phrases: Sequence[str], near_nats: Optional[float], margin_m: float,
+            pools=None) -> List[Tuple[str, str]]:
     """(text, "positional"): "<phrase> nearest to <landmark>" for each noun phrase of `phrases` when the asked region
     q.ranked[0] is closer, by at least `margin_m` (3-D centroids from depth), to another region than every other
-    allowed region the phrase fits nearly as well (_pools) is; the landmark is named by its caption, which no other
-    region shares, and is the closest such region. None without depth."""
+    allowed region the phrase fits nearly as well (pools_of) is; the landmark is named by its caption, which no other
+    region shares, and is the closest such region. None without depth. `pools` as for positional."""
     if q.req.depth is None or q.req.camera is None:
         return []
     r, caps = q.ranked[0], q.captions
     pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])
     dist = lambda a, b: float(np.linalg.norm(pts[a] - pts[b]))  # noqa: E731  (NaN without depth: never closer)
     out = []
-    for t, pool in _pools(g, q, phrases, near_nats):
+    for t, pool in pools_of(g, q, phrases, near_nats) if pools is None else pools:
         marks = [m for m in range(len(caps)) if m != r and m not in pool and caps[m] and caps.count(caps[m]) == 1
                  and pool and all(dist(c, m) - dist(r, m) >= margin_m for c in pool)]
         if marks:
@@ -91,7 +92,7 @@ def nearest(g, q, phrases: Sequence[str], near_nats: Optional[float], margin_m: 
     return distinct(out)
 
 
-def _pools(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, List[int]]]:
+def pools_of(g, q, phrases: Sequence[str], near_nats: Optional[float]) -> List[Tuple[str, List[int]]]:
     """(phrase, the other allowed regions it fits nearly as well as the asked one q.ranked[0]: the S-LSTM's total loss
     of it within `near_nats` of the asked one's, decision.py's margin; None: every allowed region) for each distinct
     phrase of `phrases` that does not place the object already."""

@@ -182,8 +182,9 @@ class Grounder:
             if relational:  # and "<its caption / the user's bare words> on the left" where it is the leftmost of them
                 near = (self.calibration.act or {}).get("near_nats")
                 phrases = [q.captions[asked], "" if q.decision["relation"] else q.own]
-                texts += listener.positional(self, q, phrases, near) + \
-                    listener.nearest(self, q, phrases, near, float(qc["nearest_margin_m"]))
+                pools = listener.pools_of(self, q, phrases, near)  # the objects each phrase fits, for both
+                texts += listener.positional(self, q, phrases, near, pools) + \
+                    listener.nearest(self, q, phrases, near, float(qc["nearest_margin_m"]), pools)
             if qc["keep_user_noun"]:  # the user's name for the object, not the networks' guess of another
                 stops = self.cfg["referent_phrase"]["stop_words"]
                 texts = listener.distinct([(user_noun.keep(t, q.own, stops), kind) for t, kind in texts])
