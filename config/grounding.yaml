@@ -79,6 +79,9 @@ questions:
   # "<its caption> nearest to <a landmark's caption>" is offered when the asked object is closer to that landmark
   # than every other object its caption fits, by at least this (m, between depth centroids)
   nearest_margin_m: 0.06
+  # the R-LSTM's own relational captions may be asked when nothing simpler comes back; false: the arm points instead
+  # ("Do you mean this one?"): on val they were true of the asked object in only about a quarter of the questions
+  relational_captions: false
   fallback: "Do you mean this one?"  # when no description comes back to the asked object
   informative_meteor: 0.25  # paper rule: informative below this mean METEOR to the others
   beam: 1  # paper rule: decoding width for the captions used in questions (1 = greedy, batched)

@@ -103,3 +103,22 @@ def test_nearest_names_a_landmark_the_asked_object_is_clearly_closest_to(setup):
     depthless = Query(type(q.req)(q.req.rgb, q.req.expression, None, None, q.req.boxes), "ingress")
     depthless.ranked, depthless.allowed, depthless.captions = q.ranked, q.allowed, q.captions
     assert listener.nearest(g, depthless, [caps[q.ranked[0]]], near, 0.06) == []
+
+
+def test_without_relational_captions_the_r_lstm_is_never_asked_to_describe(setup, monkeypatch):
+    g, q, _ = setup
+    q.decision, q.own = {"relation": False}, q.expr
+    asked = []
+    real = listener.descriptions
+
+    def spy(g_, q_, table, contexts, beam, relational=False, own=None):
+        asked.append(relational)
+        return real(g_, q_, table, contexts, beam, relational, own)
+    monkeypatch.setattr(listener, "descriptions", spy)
+    monkeypatch.setitem(g.cfg["questions"], "listener_margin", 1e9)  # nothing comes back: every stage is tried
+    monkeypatch.setitem(g.cfg["questions"], "relational_captions", False)
+    assert g._listened_question(q) == (None, q.ranked[0]) and asked == [False]
+    monkeypatch.setitem(g.cfg["questions"], "relational_captions", True)
+    asked.clear()
+    g._listened_question(q)
+    assert asked == [False, True]

@@ -178,7 +178,7 @@ class Grounder:
             if relational:  # every candidate against every region and the image, once for both steps
                 table = self._pairs(q, list(q.ranked), list(range(len(q.boxes))), list(range(len(q.boxes))))
             texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]), int(qc["listener_beam"]),
-                                          relational, own)
+                                          relational, own) if qc["relational_captions"] or not relational else []
             if relational:  # and "<its caption / the user's bare words> on the left" where it is the leftmost of them
                 near = (self.calibration.act or {}).get("near_nats")
                 phrases = [q.captions[asked], "" if q.decision["relation"] else q.own]

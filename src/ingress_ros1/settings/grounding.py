@@ -78,6 +78,7 @@ class Questions:
     listener_margin: float  # a description is asked only if it fits the asked object by more (nats)
     keep_user_noun: bool  # listener: a description says the user's noun where it names another category
     nearest_margin_m: float  # "<caption> nearest to <landmark>": the asked object closer to it than the rest by (m)
+    relational_captions: bool  # listener: the R-LSTM's captions may be asked too (else the arm points instead)
     fallback: str  # when no description comes back to the asked object
     informative_meteor: float  # paper rule: informative below this mean METEOR to the others
     beam: int  # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
