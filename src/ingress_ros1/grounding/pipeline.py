@@ -175,16 +175,21 @@ class Grounder:
         own = q.captions[asked] if self.cfg["self_stage"]["beam"] <= 1 else None
         k, heard, table = -1, [], None
         for relational in (False, True):  # relational descriptions only when no self-referential one comes back
-            if relational:  # every candidate against every region and the image, once for both steps
-                table = self._pairs(q, list(q.ranked), list(range(len(q.boxes))), list(range(len(q.boxes))))
-            texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]), int(qc["listener_beam"]),
-                                          relational, own) if qc["relational_captions"] or not relational else []
-            if relational:  # and "<its caption / the user's bare words> on the left" where it is the leftmost of them
+            if not relational:
+                texts = listener.descriptions(self, q, None, 0, int(qc["listener_beam"]), False, own)
+            else:  # "<its caption / the user's bare words> on the left|right", "... nearest to <landmark>"
                 near = (self.calibration.act or {}).get("near_nats")
                 phrases = [q.captions[asked], "" if q.decision["relation"] else q.own]
                 pools = listener.pools_of(self, q, phrases, near)  # the objects each phrase fits, for both
-                texts += listener.positional(self, q, phrases, near, pools) + \
+                texts = listener.positional(self, q, phrases, near, pools) + \
                     listener.nearest(self, q, phrases, near, float(qc["nearest_margin_m"]), pools)
+                if not texts and not qc["relational_captions"]:
+                    continue  # nothing to listen to: the pair table is not needed
+                # every candidate against every region and the image: the listener's pairs (and R-LSTM captions')
+                table = self._pairs(q, list(q.ranked), list(range(len(q.boxes))), list(range(len(q.boxes))))
+                if qc["relational_captions"]:
+                    texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]),
+                                                  int(qc["listener_beam"]), True, own) + texts
             if qc["keep_user_noun"]:  # the user's name for the object, not the networks' guess of another
                 stops = self.cfg["referent_phrase"]["stop_words"]
                 texts = listener.distinct([(user_noun.keep(t, q.own, stops), kind) for t, kind in texts])
