@@ -33,6 +33,10 @@ class BlockedByTable(PlanningError):
     """A path on which a link, the palm or the fingertips would come too near the table."""
 
 
+class BlockedByObject(PlanningError):
+    """A path on which a link would come too near another object seen round the target."""
+
+
 class Failure(enum.Enum):
     """What kind of failure ended an action (Result.failure) or stopped the arm (Stop.kind)."""
     BAD_GOAL = "bad goal"            # GoalError: nothing was tried
