@@ -37,6 +37,8 @@ short_approach_ratio: 0.5             # out of reach, a straight approach this f
 lift_height: 0.15                     # lift the object by this much after closing (m)
 lift_back: 0.05                       # ... while moving this far back towards the robot (m)
 top_tilts: [0.0, 0.35, 0.7, 1.0]           # top grasps lean this far from the robot if needed (rad)
+lean_out_tilts: [0.35, 0.7, 1.0]      # far objects (far_reach): top grasps also turned out this far about the
+                                      # axis across the line of reach, closing axis with them (rad)
 grasp_depth: 0.035                    # top-down: TCP goes this far below the object's top (m)
 min_tcp_height: 0.028                 # TCP stays this far above the table top (m)
 low_object_height: 0.06               # lower objects: fingertips just above half height (m)

@@ -11,6 +11,7 @@ import numpy as np
 from . import urdf_gen as U
 from .estimate import ObjectEstimate, is_round
 from .failures import TooLarge
+from .lean_out import leaned_out
 from .hand import depth_limit, pad_below_tcp, pad_open_angle, pad_shape, palm_low, preshape_angle, tip_drop, \
     tip_inner, hand_span, finger_face
 
@@ -253,6 +254,9 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
                 closing = np.array([math.cos(yaw), math.sin(yaw), 0.0])
                 out.append(Grasp("top", p, tilted(down, closing, radial, float(tilt)), closing,
                                  p - tilted(down, closing, radial, float(tilt)) * pre, p + lift, width, opening))
+        if math.hypot(c[0], c[1]) >= float(cfg["far_reach"]):  # far: the whole hand leaned out (robot/lean_out.py)
+            out += leaned_out([Grasp("top", p, down, np.array([math.cos(y), math.sin(y), 0.0]), p - down * pre,
+                                     p + lift, width, opening) for y in yaws], radial, cfg)
     if out and out[-1].kind == "top":
         return out
     r = float(max(est.extents[:2])) / 2

@@ -57,6 +57,9 @@ class MicoSettings:
     lift_height: float  # lift the object by this much after closing (m)
     lift_back: float  # ... while moving this far back towards the robot (m)
     top_tilts: Tuple[float, ...]  # top grasps lean this far from the robot if needed (rad)
+    # far objects (far_reach): top grasps also turned out this far about the axis across the line of reach,
+    # closing axis with them (rad)
+    lean_out_tilts: Tuple[float, ...]
     grasp_depth: float  # top-down: TCP goes this far below the object's top (m)
     min_tcp_height: float  # TCP stays this far above the table top (m)
     low_object_height: float  # lower objects: fingertips just above half height (m)

@@ -1,0 +1,69 @@
+"""Grasps near the edge of the arm's reach and beside other objects: far side-on objects picked with the whole
+hand leaned out, and side grasps dropped when their way in passes another object."""
+import math
+
+import numpy as np
+import pytest
+
+from ingress_ros1 import config
+from ingress_ros1.robot import grasp as G
+from ingress_ros1.robot.estimate import ObjectEstimate
+from ingress_ros1.robot.failures import Failure
+from ingress_ros1.robot.lean_out import lowest_below_tcp
+from ingress_ros1.robot.scenario import Scenario
+
+CFG = config.load("mico")
+BANANA = 7054  # a medium banana 0.55 m out, lying across the line of reach: no top-down or tilted grasp reaches it
+BOTTLE = 7053  # a small bottle with a cup between it and the robot: the side grasp's wrist comes down on the cup
+
+
+def _pick(sc, seed):
+    sc.load_seed(seed, fresh=True)
+    i = seed % len(sc.truth)
+    return sc.truth[i], sc.pick(i)
+
+
+def test_far_top_grasps_lean_out_with_their_closing_axis():
+    c = np.array([0.50, 0.20, 0.02])
+    est = ObjectEstimate(c, np.array([0.15, 0.03, 0.04]), math.atan2(c[1], c[0]) + math.pi / 2, 0.04)
+    cands = G.candidates(est, CFG)
+    radial = G.radial_of(c)
+    leaned = [g for g in cands if g.kind == "top" and abs(g.closing[2]) > 1e-6]
+    assert len(leaned) == 2 * len(CFG["lean_out_tilts"])
+    for g in leaned:
+        assert g.approach @ radial > 0.3 and abs(g.approach @ g.closing) < 1e-9  # away from the robot
+        lean = math.acos(-g.approach[2])
+        assert g.position[2] >= g.tcp_floor >= lowest_below_tcp(g.open_angle, lean)
+    near = ObjectEstimate(c * 0.8, est.extents, est.yaw, 0.04)
+    assert not [g for g in G.candidates(near, CFG) if abs(g.closing[2]) > 1e-6]  # only beyond far_reach
+
+
+@pytest.mark.parametrize("leaned", [True, False])
+def test_a_far_side_on_banana_is_reached_only_leaned_out(leaned):
+    cfg = dict(CFG, lean_out_tilts=CFG["lean_out_tilts"] if leaned else [])
+    sc = Scenario(cfg=cfg)
+    try:
+        o, out = _pick(sc, BANANA)
+    finally:
+        sc.close()
+    assert o.category == "banana"
+    if leaned:
+        assert out.result.success and out.held, out.result.message
+        assert abs(out.result.grasp.closing[2]) > 0.2
+    else:
+        assert out.result.failure is Failure.UNREACHABLE
+
+
+@pytest.mark.parametrize("checked", [True, False])
+def test_a_side_grasp_that_would_hit_a_neighbour_is_not_tried(checked):
+    cfg = dict(CFG) if checked else dict(CFG, side_clearance=0.0, side_finger_clearance=0.0)
+    sc = Scenario(cfg=cfg)
+    try:
+        o, out = _pick(sc, BOTTLE)
+    finally:
+        sc.close()
+    assert o.category == "bottle"
+    if checked:
+        assert out.result.success and out.held and out.result.grasp.kind != "side", out.result.message
+    else:
+        assert out.result.grasp.kind == "side" and out.result.failure is Failure.BLOCKED
