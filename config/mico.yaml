@@ -46,9 +46,10 @@ side_grasp_min_height: 0.14           # objects taller than this are grasped fro
 side_grasp_fallback_height: 0.07     # this tall: a side grasp as the last candidate (m)
 side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
-side_clearance: 0.045                 # side grasp: every link's axis stays this far from the depth points seen
-                                      # round the object on the way in, else the next grasp is tried (m)
-side_finger_clearance: 0.02           # ... and each open finger this far (m)
+clearance_grasps: [side, rim]         # these grasps are dropped for the next candidate where their way in passes
+                                      # the depth points seen round the object (robot/clearance.py):
+link_clearance: 0.045                 # ... every link's axis stays this far from them (m)
+finger_clearance: 0.014               # ... and each finger's centre line (m; it is 2.2 x 1 cm across)
 max_grasp_width: 0.15                 # the open hand spans this; wider objects: rim grasp (m)
 rim_inset: 0.006                      # rim grasps close this far inside the object's outer edge (m)
 rim_angles: [0.0, 0.7, -0.7, 1.4, -1.4, 3.1416] # rim grasps: angles from its nearest point (rad)

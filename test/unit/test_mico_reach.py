@@ -1,5 +1,5 @@
 """Grasps near the edge of the arm's reach and beside other objects: far side-on objects picked with the whole
-hand leaned out, and side grasps dropped when their way in passes another object."""
+hand leaned out, and side and rim grasps dropped when their way in passes another object."""
 import math
 
 import numpy as np
@@ -15,6 +15,7 @@ from ingress_ros1.robot.scenario import Scenario
 CFG = config.load("mico")
 BANANA = 7054  # a medium banana 0.55 m out, lying across the line of reach: no top-down or tilted grasp reaches it
 BOTTLE = 7053  # a small bottle with a cup between it and the robot: the side grasp's wrist comes down on the cup
+PLATE = 7006  # a medium plate with a block at its rim's nearest point: a finger of that rim grasp lands on the block
 
 
 def _pick(sc, seed):
@@ -56,7 +57,7 @@ def test_a_far_side_on_banana_is_reached_only_leaned_out(leaned):
 
 @pytest.mark.parametrize("checked", [True, False])
 def test_a_side_grasp_that_would_hit_a_neighbour_is_not_tried(checked):
-    cfg = dict(CFG) if checked else dict(CFG, side_clearance=0.0, side_finger_clearance=0.0)
+    cfg = dict(CFG) if checked else dict(CFG, clearance_grasps=[])
     sc = Scenario(cfg=cfg)
     try:
         o, out = _pick(sc, BOTTLE)
@@ -67,3 +68,21 @@ def test_a_side_grasp_that_would_hit_a_neighbour_is_not_tried(checked):
         assert out.result.success and out.held and out.result.grasp.kind != "side", out.result.message
     else:
         assert out.result.grasp.kind == "side" and out.result.failure is Failure.BLOCKED
+
+
+@pytest.mark.parametrize("checked", [True, False])
+def test_a_rim_grasp_whose_finger_would_land_on_a_neighbour_takes_another_part_of_the_rim(checked):
+    cfg = dict(CFG) if checked else dict(CFG, clearance_grasps=[], pick_retry=False)
+    sc = Scenario(cfg=cfg)
+    try:
+        o, out = _pick(sc, PLATE)
+    finally:
+        sc.close()
+    assert o.category == "plate" and out.result.grasp.kind == "rim"
+    c = out.result.estimate.centroid[:2]
+    nearest = c - c / np.linalg.norm(c) * np.linalg.norm(out.result.grasp.position[:2] - c)
+    off = float(np.linalg.norm(out.result.grasp.position[:2] - nearest))
+    if checked:
+        assert out.result.success and out.held and off > 0.03, out.result.message
+    else:
+        assert off < 0.01 and out.result.failure is Failure.MISSED

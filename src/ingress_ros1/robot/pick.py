@@ -71,9 +71,9 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
             approach = Plan()
             M.transit(ex, approach, "moving to pre-grasp", q0, line[0], g.tcp_floor)
             M.timed(ex, approach, "approaching", line, g.tcp_floor)
-            if g.kind == "side" and est.neighbours is not None:  # low beside a tall object: what stands near it
-                check_clear([t for _, t in approach.steps], est.neighbours, float(ex.cfg["side_clearance"]),
-                            float(ex.cfg["side_finger_clearance"]), g.open_angle, float(ex.cfg["table_band"]))
+            if g.kind in ex.cfg["clearance_grasps"] and est.neighbours is not None:
+                check_clear([t for _, t in approach.steps], est.neighbours, float(ex.cfg["link_clearance"]),
+                            float(ex.cfg["finger_clearance"]), g.open_angle, float(ex.cfg["table_band"]))
             lift = Plan()
             M.timed(ex, lift, "lifting", lift_line(ex, line[-1], g, R), g.tcp_floor)
             ex.held_qs = [line[-1], line[0]]

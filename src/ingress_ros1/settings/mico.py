@@ -67,10 +67,11 @@ class MicoSettings:
     side_grasp_fallback_height: float  # this tall: a side grasp as the last candidate (m)
     side_grasp_height_ratio: float  # side grasp at this fraction of the object's height
     side_standoff: float  # side grasp: straight approach of this length (m)
-    # side grasp: every link's axis stays this far from the depth points seen round the object on the way in,
-    # else the next grasp is tried (m)
-    side_clearance: float
-    side_finger_clearance: float  # ... and each open finger this far (m)
+    # these grasps are dropped for the next candidate where their way in passes the depth points seen round the
+    # object (robot/clearance.py):
+    clearance_grasps: Tuple[str, ...]
+    link_clearance: float  # ... every link's axis stays this far from them (m)
+    finger_clearance: float  # ... and each finger's centre line (m; it is 2.2 x 1 cm across)
     max_grasp_width: float  # the open hand spans this; wider objects: rim grasp (m)
     rim_inset: float  # rim grasps close this far inside the object's outer edge (m)
     rim_angles: Tuple[float, ...]  # rim grasps: angles from its nearest point (rad)
