@@ -31,8 +31,8 @@ def nearest(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
 def check_clear(trajs: Sequence[Trajectory], points: np.ndarray, radius: float, finger_radius: float,
                 finger_angle: float, table_band: float) -> None:
     """Raises BlockedByObject if any link axis of the arm comes within `radius`, or a finger's centre line (at
-    proximal angle `finger_angle`, tips straight) within `finger_radius`, of a point higher than `table_band` above the table, at
-    any checked point of `trajs`."""
+    proximal angle `finger_angle`, tips straight) within `finger_radius`, of a point higher than `table_band`
+    above the table, at any checked point of `trajs`."""
     pts = np.asarray(points, float).reshape(-1, 3)
     pts = pts[pts[:, 2] > table_band]
     if not len(pts):
