@@ -19,7 +19,7 @@ def still(q: np.ndarray) -> Trajectory:
 
 
 def check(points) -> None:
-    check_clear([still(Q)], np.asarray(points, float), 0.045, 0.02, 0.0, float(CFG["table_band"]))
+    check_clear([still(Q)], np.asarray(points, float), 0.045, 0.02, 0.0, 0.0, float(CFG["table_band"]))
 
 
 def test_a_point_on_a_link_axis_blocks_and_a_far_one_does_not():
@@ -43,6 +43,6 @@ def test_an_open_fingertip_is_checked_with_its_own_radius():
 def test_points_no_higher_than_the_table_band_are_left_out():
     F = CHAIN.frames(Q)[0]
     p = (F[2, :3, 3] + F[3, :3, 3]) / 2
-    check_clear([still(Q)], p[None], 0.045, 0.02, 0.0, float(p[2]) + 0.01)  # counted as table: passes
+    check_clear([still(Q)], p[None], 0.045, 0.02, 0.0, 0.0, float(p[2]) + 0.01)  # counted as table: passes
     with pytest.raises(BlockedByObject):
-        check_clear([still(Q)], p[None], 0.045, 0.02, 0.0, float(p[2]) - 0.01)
+        check_clear([still(Q)], p[None], 0.045, 0.02, 0.0, 0.0, float(p[2]) - 0.01)

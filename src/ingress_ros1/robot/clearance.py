@@ -29,15 +29,15 @@ def nearest(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
 
 
 def check_clear(trajs: Sequence[Trajectory], points: np.ndarray, radius: float, finger_radius: float,
-                finger_angle: float, table_band: float) -> None:
+                finger_angle: float, tip_angle: float, table_band: float) -> None:
     """Raises BlockedByObject if any link axis of the arm comes within `radius`, or a finger's centre line (at
-    proximal angle `finger_angle`, tips straight) within `finger_radius`, of a point higher than `table_band`
+    proximal angle `finger_angle`, tips at `tip_angle`) within `finger_radius`, of a point higher than `table_band`
     above the table, at any checked point of `trajs`."""
     pts = np.asarray(points, float).reshape(-1, 3)
     pts = pts[pts[:, 2] > table_band]
     if not len(pts):
         return
-    face = finger_face(finger_angle, 0.0)  # inner face: (offset from the hand's centre line, depth), EE frame
+    face = finger_face(finger_angle, tip_angle)  # inner face: (offset from the hand's centre line, depth), EE frame
     mid = face[:, 0] + U.FINGER_T / 2  # the finger's own centre line, half its thickness outside that face
     ends = [np.array([0.0, side * mid[k], face[k, 1], 1.0]) for side in (1, -1) for k in (0, -1)]
     lo, hi = pts.min(axis=0) - radius, pts.max(axis=0) + radius

@@ -73,7 +73,7 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
             M.timed(ex, approach, "approaching", line, g.tcp_floor)
             if g.kind in ex.cfg["clearance_grasps"] and est.neighbours is not None:
                 check_clear([t for _, t in approach.steps], est.neighbours, float(ex.cfg["link_clearance"]),
-                            float(ex.cfg["finger_clearance"]), g.open_angle, float(ex.cfg["table_band"]))
+                            float(ex.cfg["finger_clearance"]), g.open_angle, g.tip_angle, float(ex.cfg["table_band"]))
             lift = Plan()
             M.timed(ex, lift, "lifting", lift_line(ex, line[-1], g, R), g.tcp_floor)
             ex.held_qs = [line[-1], line[0]]
