@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from ingress_ros1 import config
-from ingress_ros1.robot import grasp as G
+from ingress_ros1.robot import grasp as G, hand as H, urdf_gen as U
 from ingress_ros1.robot.estimate import ObjectEstimate
 from ingress_ros1.robot.failures import Failure
 from ingress_ros1.robot.lean_out import lowest_below_tcp
@@ -37,6 +37,20 @@ def test_far_top_grasps_lean_out_with_their_closing_axis():
         assert g.position[2] >= g.tcp_floor >= lowest_below_tcp(g.open_angle, lean)
     near = ObjectEstimate(c * 0.8, est.extents, est.yaw, 0.04)
     assert not [g for g in G.candidates(near, CFG) if abs(g.closing[2]) > 1e-6]  # only beyond far_reach
+
+
+
+def test_a_leaned_grasp_whose_fingers_would_meet_over_a_flat_object_is_left_out():
+    c = np.array([0.50, 0.20, 0.006])
+    flat = ObjectEstimate(c, np.array([0.13, 0.008, 0.012]), math.atan2(c[1], c[0]) + math.pi / 2, 0.012)
+    tall = ObjectEstimate(c, np.array([0.13, 0.03, 0.05]), flat.yaw, 0.05)
+    n = {}
+    for name, est in (("flat", flat), ("tall", tall)):
+        leaned = [g for g in G.candidates(est, CFG) if abs(g.closing[2]) > 1e-6]
+        for g in leaned:  # where the fingertips meet, along the leaned approach
+            assert g.position[2] + g.approach[2] * H.tip_drop(g.width / 2) <= est.top + U.FINGER_T / 2 + 1e-9
+        n[name] = len(leaned)
+    assert n["flat"] < n["tall"] == 2 * len(CFG["lean_out_tilts"])
 
 
 @pytest.mark.parametrize("leaned", [True, False])

@@ -256,7 +256,7 @@ def _top_candidates(est: ObjectEstimate, cfg: Dict[str, Any], out: List[Grasp], 
                                  p - tilted(down, closing, radial, float(tilt)) * pre, p + lift, width, opening))
         if math.hypot(c[0], c[1]) >= float(cfg["far_reach"]):  # far: the whole hand leaned out (robot/lean_out.py)
             out += leaned_out([Grasp("top", p, down, np.array([math.cos(y), math.sin(y), 0.0]), p - down * pre,
-                                     p + lift, width, opening) for y in yaws], radial, cfg)
+                                     p + lift, width, opening) for y in yaws], radial, est.top, cfg)
     if out and out[-1].kind == "top":
         return out
     r = float(max(est.extents[:2])) / 2

@@ -16,7 +16,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from . import urdf_gen as U
-from .hand import finger_face
+from .hand import finger_face, tip_drop
 
 SWEEP = 0.8  # the fingers' lowest point is taken over this much closing past the pre-shape (rad)
 
@@ -29,9 +29,11 @@ def lowest_below_tcp(q: float, lean: float) -> float:
     return float(np.max(f[:, 0] * math.sin(lean) + depth * math.cos(lean)))
 
 
-def leaned_out(tops: List, radial: np.ndarray, cfg: Dict[str, Any]) -> List:
+def leaned_out(tops: List, radial: np.ndarray, top: float, cfg: Dict[str, Any]) -> List:
     """Copies of the untilted top grasps in `tops`, leaned out by each of cfg lean_out_tilts, each with the TCP
-    floor that keeps its lower finger finger_table_clearance above the table (raised to it if lower)."""
+    floor that keeps its lower finger finger_table_clearance above the table (raised to it if lower). Dropped where
+    that raise puts the fingertips' meeting point more than half a finger's thickness above the object's `top`:
+    they would close over it (a marker lying flat)."""
     from .grasp import Grasp
     axis = np.cross([0.0, 0.0, 1.0], radial)  # horizontal, across the line of reach
     out = []
@@ -43,6 +45,8 @@ def leaned_out(tops: List, radial: np.ndarray, cfg: Dict[str, Any]) -> List:
             floor = float(cfg["finger_table_clearance"]) + max(lowest_below_tcp(q, float(lean)) for q in qs)
             p = g.position.copy()
             p[2] = max(p[2], floor)
+            if p[2] + approach[2] * tip_drop(g.width / 2) > top + U.FINGER_T / 2:
+                continue
             out.append(Grasp("top", p, approach, closing, p - approach * float(cfg["pregrasp_height"]),
                              p + (g.lift - g.position), g.width, g.open_angle, 0.0, floor))
     return out
