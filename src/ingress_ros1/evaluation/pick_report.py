@@ -81,7 +81,10 @@ def hand_sizes() -> str:
             f"({100 * cfg['tip_pinch_margin']:.1f} cm to spare each side) and pinch them if at least "
             f"{100 * cfg['tip_pinch_min_height']:.1f} cm tall (a large book, 13.75 cm across). Round objects wider "
             "than that (large bowls, plates) are held by their rim. Anything else wider across its narrow side is "
-            "refused before the arm moves (`TooLarge`: a tray, a 20 cm book).")
+            "refused before the arm moves (`TooLarge`: a tray, a 20 cm book). Reach: beyond about 0.53 m from the "
+            "base axis, a low object whose narrow side points at the robot (a book lying side-on) is out of reach "
+            "of every grasp that can close on it; it fails as \"no reachable grasp\" before the arm moves. A "
+            "banana or a marker lying side-on that far out is reached by leaning the whole hand out.")
 
 
 def section(runs: List[Dict]) -> str:
