@@ -101,8 +101,8 @@ def section(runs: List[Dict]) -> str:
          "when the object rose >= 5 cm and is still between the fingers 1 s after the lift; it is then put back at "
          "its start point with PutIt and the error measured (xy of the object's origin). Objects the hand cannot "
          "hold are refused before the arm moves; a refusal counts as a failure, not a success."
-         + (" Ranges marked fresh were run once, after the changes: no setting was tuned on them (settings were "
-            f"tried on seeds {DEV_SEEDS})." if not all(_usual(r) for r in runs) else ""), "",
+         + (" Ranges marked fresh are only run to measure, after a round of changes: no setting was tuned on them "
+            f"(settings were tried on seeds {DEV_SEEDS})." if not all(_usual(r) for r in runs) else ""), "",
          hand_sizes(), "",
          "| figure | goal | " + " | ".join(heads) + " |", "|---|---|" + "---|" * len(runs)]
 
