@@ -26,7 +26,7 @@ ik_tolerance: 0.0003                  # IK position error accepted (m; 1 degree 
 ik_seeds: [[2.919, 3.888, 1.278, 6.125, 0.617, 1.19], [3.006, 4.257, 2.333, 5.869, 1.442, 1.021],
            [3.015, 5.353, 4.642, -0.666, 2.153, 0.739]]
 ik_restarts: 6                        # random IK restarts after the seeds fail (deterministic)
-reach_iterations: 8                   # grasps are ranked by the pose error of this many IK steps
+reach_iterations: 16                  # grasps are ranked by the pose error of this many IK steps
 reach_tolerance: 0.03                 # ... those within this go first (m; 1 degree = 0.35 mm)
 cartesian_steps: 6                    # IK waypoints on a straight approach or lift line
 safe_height: 0.20                     # TCP height above the table for moves between objects (m)
@@ -46,6 +46,7 @@ side_grasp_min_height: 0.14           # objects taller than this are grasped fro
 side_grasp_fallback_height: 0.07     # this tall: a side grasp as the last candidate (m)
 side_grasp_height_ratio: 0.45         # side grasp at this fraction of the object's height
 side_standoff: 0.10                   # side grasp: straight approach of this length (m)
+side_drop_height: 0.03                # ... or straight down from this high above its top (m)
 clearance_grasps: [side, rim]         # these grasps are dropped for the next candidate where their way in passes
                                       # the depth points seen round the object (robot/clearance.py):
 link_clearance: 0.045                 # ... every link's axis stays this far from them (m)

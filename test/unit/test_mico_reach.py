@@ -1,5 +1,6 @@
 """Grasps near the edge of the arm's reach and beside other objects: far side-on objects picked with the whole
-hand leaned out, and side and rim grasps dropped when their way in passes another object."""
+hand leaned out, side grasps come down to from above, and side and rim grasps dropped when their way in passes
+another object."""
 import math
 
 import numpy as np
@@ -14,7 +15,8 @@ from ingress_ros1.robot.scenario import Scenario
 
 CFG = config.load("mico")
 BANANA = 7054  # a medium banana 0.55 m out, lying across the line of reach: no top-down or tilted grasp reaches it
-BOTTLE = 7053  # a small bottle with a cup between it and the robot: the side grasp's wrist comes down on the cup
+BOTTLE = 7267  # a small bottle with a mug beside it: a side grasp's open fingers come down on the mug
+TALL = 7681  # a large bottle (25 cm) 0.49 m out: a level hand cannot reach the point 10 cm before it
 PLATE = 7006  # a medium plate with a block at its rim's nearest point: a finger of that rim grasp lands on the block
 
 
@@ -100,3 +102,26 @@ def test_a_rim_grasp_whose_finger_would_land_on_a_neighbour_takes_another_part_o
         assert out.result.success and out.held and off > 0.03, out.result.message
     else:
         assert off < 0.01 and out.result.failure is Failure.MISSED
+
+
+def test_a_side_grasp_is_come_down_to_from_above_the_objects_top_or_else_straight_in():
+    c = np.array([0.45, -0.15, 0.12])
+    est = ObjectEstimate(c, np.array([0.07, 0.07, 0.24]), 0.0, 0.24)
+    side = [g for g in G.candidates(est, CFG) if g.kind == "side"]
+    assert len(side) == 2 and np.allclose(side[0].position, side[1].position)
+    down, back = side
+    assert np.allclose(down.pregrasp[:2], down.position[:2])
+    assert down.pregrasp[2] == pytest.approx(est.top + float(CFG["side_drop_height"]))
+    assert back.pregrasp[2] == pytest.approx(back.position[2])  # straight in, level
+
+
+def test_a_tall_bottle_out_of_a_level_approachs_reach_is_held_from_the_side():
+    sc = Scenario()
+    try:
+        o, out = _pick(sc, TALL)
+    finally:
+        sc.close()
+    assert (o.size, o.category) == ("large", "bottle")
+    g = out.result.grasp
+    assert out.result.success and out.held, out.result.message
+    assert g.kind == "side" and g.pregrasp[2] > out.result.estimate.top  # came down from above it

@@ -195,6 +195,11 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
     if h >= float(cfg["side_grasp_fallback_height"]):
         p = np.array([c[0], c[1], max(h * float(cfg["side_grasp_height_ratio"]), floor + 0.03)])
         closing = np.array([-radial[1], radial[0], 0.0])
+        # a level hand reaches low only about as far out as the object: nearer the robot it is often out of reach, so
+        # the grasp is come down to from above the object's top, the open fingers either side of it, or else
+        # straight in from nearer the robot
+        above = np.array([p[0], p[1], float(est.top) + float(cfg["side_drop_height"])])
+        side.append(Grasp("side", p, radial.copy(), closing, above, p + lift, float(min(est.extents[:2]))))
         side.append(Grasp("side", p, radial.copy(), closing, p - radial * float(cfg["side_standoff"]), p + lift,
                           float(min(est.extents[:2]))))
     if h >= float(cfg["side_grasp_min_height"]):  # tall objects: the side grasp first

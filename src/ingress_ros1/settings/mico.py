@@ -67,6 +67,7 @@ class MicoSettings:
     side_grasp_fallback_height: float  # this tall: a side grasp as the last candidate (m)
     side_grasp_height_ratio: float  # side grasp at this fraction of the object's height
     side_standoff: float  # side grasp: straight approach of this length (m)
+    side_drop_height: float  # ... or straight down from this high above its top (m)
     # these grasps are dropped for the next candidate where their way in passes the depth points seen round the
     # object (robot/clearance.py):
     clearance_grasps: Tuple[str, ...]
