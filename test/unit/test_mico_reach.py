@@ -18,6 +18,7 @@ BANANA = 7054  # a medium banana 0.55 m out, lying across the line of reach: no 
 BOTTLE = 7267  # a small bottle with a mug beside it: a side grasp's open fingers come down on the mug
 TALL = 7681  # a large bottle (25 cm) 0.49 m out: a level hand cannot reach the point 10 cm before it
 PLATE = 7006  # a medium plate with a block at its rim's nearest point: a finger of that rim grasp lands on the block
+FAR_BOOK = 158  # a medium book lying side-on 0.53 m out: no grasp that closes across it reaches its pre-grasp
 
 
 def _pick(sc, seed):
@@ -125,3 +126,20 @@ def test_a_tall_bottle_out_of_a_level_approachs_reach_is_held_from_the_side():
     g = out.result.grasp
     assert out.result.success and out.held, out.result.message
     assert g.kind == "side" and g.pregrasp[2] > out.result.estimate.top  # came down from above it
+
+
+def test_a_book_out_of_every_grasps_reach_is_refused_before_the_arm_moves():
+    sc = Scenario()
+    try:
+        sc.load_seed(FAR_BOOK, fresh=True)
+        o = sc.truth[FAR_BOOK % len(sc.truth)]
+        before = np.array(sc.arm.arm_positions())
+        out = sc.pick(FAR_BOOK % len(sc.truth))
+        after = np.array(sc.arm.arm_positions())
+    finally:
+        sc.close()
+    assert o.category == "book"
+    r = out.result
+    assert r.refused and r.failure is Failure.UNREACHABLE and not out.held and r.trajectory_time == 0.0
+    assert isinstance(r.message, str) and r.message.startswith("out of reach: the object is 0.5"), r.message
+    assert np.allclose(before, after, atol=1e-3)  # refused untried: the arm never moved

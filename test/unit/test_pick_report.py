@@ -34,7 +34,7 @@ def test_two_seed_ranges_side_by_side_with_refusals_per_category_and_grasp():
     text = pick_report.section([_run(_figs(1.0, 0.5, 50.0)), _run(f2, fresh_rows, "cmd2")])
     assert "| figure | goal | seeds 0-3 | seeds 9000-9001 (fresh) |" in text
     assert "| *large book* | 0/0 | 0/1 (1 refused) |" in text
-    assert "| refused as too large | counted as failures | 0 | 1 |" in text
+    assert "| refused before the arm moves (too large, out of reach) | counted as failures | 0 | 1 |" in text
     assert "| pad | - | 1/1 |" in text
     success = [l for l in text.splitlines() if l.startswith("| pick success")][0]
     assert success.count("**missed**") == 1  # the fresh range at 50 %; the usual one at 100 % met its 98 %

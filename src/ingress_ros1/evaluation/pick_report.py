@@ -83,7 +83,8 @@ def hand_sizes() -> str:
             "than that (large bowls, plates) are held by their rim. Anything else wider across its narrow side is "
             "refused before the arm moves (`TooLarge`: a tray, a 20 cm book). Reach: beyond about 0.53 m from the "
             "base axis, a low object whose narrow side points at the robot (a book lying side-on) is out of reach "
-            "of every grasp that can close on it; it fails as \"no reachable grasp\" before the arm moves. A "
+            "of every grasp that can close on it; it is refused as out of reach before the arm moves (`OutOfReach`, "
+            "giving its distance from the base axis). A "
             "banana or a marker lying side-on that far out is reached by leaning the whole hand out.")
 
 
@@ -100,7 +101,8 @@ def section(runs: List[Dict]) -> str:
          "the object's box in the rendered frame plus that depth frame, what `/mico/pick_up` receives. A pick counts "
          "when the object rose >= 5 cm and is still between the fingers 1 s after the lift; it is then put back at "
          "its start point with PutIt and the error measured (xy of the object's origin). Objects the hand cannot "
-         "hold are refused before the arm moves; a refusal counts as a failure, not a success."
+         "hold, and objects out of reach of every grasp that closes on them, are refused before the arm moves; a "
+         "refusal counts as a failure, not a success."
          + (" Ranges marked fresh are only run to measure, after a round of changes: no setting was tuned on them "
             f"(settings were tried on seeds {DEV_SEEDS})." if not all(_usual(r) for r in runs) else ""), "",
          hand_sizes(), "",
@@ -112,7 +114,8 @@ def section(runs: List[Dict]) -> str:
     row("pick success", ">= 98 % (seeds 0-199), >= 97 % (fresh)", [
         f"{100 * f['success_rate']:.1f} % ({f['picked']}/{f['scenes']}) "
         f"{ok(f['success_rate'] >= (0.98 if _usual(r) else 0.97))}" for f, r in zip(figs, runs)])
-    row("refused as too large", "counted as failures", [str(f.get("refused", 0)) for f in figs])
+    row("refused before the arm moves (too large, out of reach)", "counted as failures",
+        [str(f.get("refused", 0)) for f in figs])
     row("PutIt placement error", "mean <= 1 cm, p95 <= 3 cm", [
         f"mean {f['place_error_mean_cm']} cm, p95 {f['place_error_p95_cm']} cm ({f['placed']} placements) "
         + ok(f["place_error_mean_cm"] is not None and f["place_error_mean_cm"] <= 1.0

@@ -21,6 +21,10 @@ class PlanningError(RuntimeError):
     """A path that cannot be timed or that breaks a limit; the message says which and where."""
 
 
+class OutOfReach(PlanningError):
+    """No grasp that can close on the object reaches its pre-grasp (a book lying side-on far out): refused untried."""
+
+
 class WristFlip(PlanningError):
     """A Cartesian line whose IK jumps to the other wrist branch between two waypoints."""
 

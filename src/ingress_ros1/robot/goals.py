@@ -60,7 +60,7 @@ class Result:
     # PutIt's placement check: seen distance to the target per look (m)
     place_errors: List[float] = field(default_factory=list)
     pushes: int = 0  # PutIt's placement check: pushes made to bring the object onto the target
-    refused: bool = False  # PickUp: the object is too large for the hand (TooLarge), so nothing was tried
+    refused: bool = False  # PickUp: too large for the hand (TooLarge) or out of reach (OutOfReach): nothing was tried
     planning_cpu_time: float = 0.0  # PickUp: CPU seconds of this thread spent planning (wall time less other load)
     failure: Optional[Failure] = None  # what kind of failure ended it (None on success); `message` says it in words
 

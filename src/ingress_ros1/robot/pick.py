@@ -2,6 +2,7 @@
 try once more after a fresh look if they closed on nothing."""
 from __future__ import annotations
 
+import math
 import time
 from typing import TYPE_CHECKING, Any, Dict, List, Optional, Tuple
 
@@ -11,7 +12,7 @@ from . import motion as M
 from .arm import Cancelled, Feedback
 from .clearance import check_clear
 from .estimate import ObjectEstimate
-from .failures import Failure, GoalError, PlanningError, TooLarge, WristFlip, planning_failure
+from .failures import Failure, GoalError, OutOfReach, PlanningError, TooLarge, WristFlip, planning_failure
 from .goals import ImageTarget, PickGoal, Result
 from .grasp import Grasp, candidates
 from .hand import finger_gap, held_offset
@@ -40,7 +41,7 @@ def pick_up(ex: "Executor", goal: PickGoal, feedback: Feedback = lambda s: None,
         g, approach, lift = plan_pick(ex, est)
     except (GoalError, PlanningError) as e:
         return Result(False, str(e), estimate=est, planning_time=time.perf_counter() - t0[0],
-                      refused=isinstance(e, TooLarge), planning_cpu_time=time.thread_time() - t0[1],
+                      refused=isinstance(e, (TooLarge, OutOfReach)), planning_cpu_time=time.thread_time() - t0[1],
                       failure=planning_failure(e))
     res = attempt(ex, est, g, approach, lift, t0, feedback, cancelled)
     if res.success or res.failure is not Failure.MISSED or goal.image is None or ex.view is None \
@@ -52,9 +53,9 @@ def pick_up(ex: "Executor", goal: PickGoal, feedback: Feedback = lambda s: None,
 
 def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]] = None) -> Tuple[Grasp, Plan, Plan]:
     """The first grasp candidate (under `cfg`, default ex.cfg) whose whole motion plans: (grasp, approach plan,
-    lift plan)."""
+    lift plan). OutOfReach if no candidate reaches its pre-grasp, else PlanningError with every candidate's reason."""
     q0 = np.asarray(ex.arm.arm_positions(), float)
-    reasons = []
+    reasons, unreached = [], []  # unreached: IK error of each candidate whose pre-grasp is out of reach (m)
     cands = by_reach(ex, candidates(est, cfg or ex.cfg), q0)
     pres: Dict[int, tuple] = {}
     for k, g in enumerate(cands):
@@ -65,6 +66,7 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
             pre, short, pre2 = pres[k]
             if pre.q is None:  # far objects: a shorter straight approach may still be in reach
                 if pre2.q is None:
+                    unreached.append(min(pre.error, pre2.error))
                     raise PlanningError(f"pre-grasp: {pre.reason}")
                 pre, g.pregrasp = pre2, short
             line = approach_line(ex, pre.q, q0, g, R)
@@ -80,6 +82,11 @@ def plan_pick(ex: "Executor", est: ObjectEstimate, cfg: Optional[Dict[str, Any]]
             return g, approach, lift
         except PlanningError as e:
             reasons.append(f"{g.kind} grasp: {e}")
+    if cands and len(unreached) == len(cands):
+        c = est.centroid
+        raise OutOfReach(f"out of reach: the object is {math.hypot(c[0], c[1]):.2f} m from the arm's base axis and "
+                         f"none of the {len(cands)} grasps that can close on it reaches its pre-grasp (the nearest IK "
+                         f"answer {1000 * min(unreached):.0f} mm off)")
     raise PlanningError("no reachable grasp (" + "; ".join(reasons) + ")")
 
 
