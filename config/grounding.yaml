@@ -54,6 +54,10 @@ relational_stage:
   cel_scale: 1.0                      # as self_stage
   meteor_weight: 1.0                  # as self_stage
   min_cluster_gap: 0.35               # as self_stage
+  counted_positions: true             # "the second cup from the left": R' ordered by box centre picks the
+                                      # object (grounding/ordinal.py); false = the R-LSTM alone
+  counted_min_gap_px: 8.0             # ... unless a neighbour in that order is nearer than this along the
+                                      # row (pixels): then the R-LSTM decides
 decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression

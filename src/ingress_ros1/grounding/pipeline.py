@@ -17,7 +17,7 @@ from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
 from ..models.pair_features import pair_features
-from . import (baseline, calibration, decision, listener, perspective, proposals, questions, referent_phrase,
+from . import (baseline, calibration, decision, listener, ordinal, perspective, proposals, questions, referent_phrase,
                relevancy_clustering, user_noun)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
@@ -269,6 +269,9 @@ class Grounder:
         best: Dict[int, float] = {}  # each referent's best pair score, for its probability (calibration.py)
         for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
             best[r] = max(best.get(r, -np.inf), float(v))
+        if rc["counted_positions"]:
+            ranked, best = ordinal.reorder(q.expr, q.relevant, q.geo_boxes, ranked, best,
+                                           float(rc["counted_min_gap_px"]))
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
     def _context_prior(self, feats: torch.Tensor, whole: torch.Tensor, expr: str) -> Optional[torch.Tensor]:

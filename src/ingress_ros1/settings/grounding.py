@@ -57,6 +57,10 @@ class RelationalStage:
     cel_scale: float  # as self_stage
     meteor_weight: float  # as self_stage
     min_cluster_gap: float  # as self_stage
+    # "the second cup from the left": R' ordered by box centre picks the object (grounding/ordinal.py); false = the
+    # R-LSTM alone
+    counted_positions: bool
+    counted_min_gap_px: float  # ... unless a neighbour in that order is nearer than this along the row (pixels)
 
 
 @dataclass(frozen=True)

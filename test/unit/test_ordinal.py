@@ -1,0 +1,71 @@
+"""Counted positions ("the third cup from the left"): parsed from the words, picked by ordering R'."""
+import numpy as np
+import pytest
+
+from ingress_ros1 import config
+from ingress_ros1.grounding import ordinal, perspective
+from ingress_ros1.grounding.pipeline import Grounder
+from ingress_ros1.grounding.types import GroundingRequest
+from ingress_ros1.world.scene import sample_scene
+from ingress_ros1.world.sim_world import SimWorld
+
+
+@pytest.mark.parametrize("text, rank, side", [
+    ("the second cup from the left", 1, "left"),
+    ("counting from the right, the third hardcover book", 2, "right"),
+    ("the 4th block from right", 3, "right"),
+    ("the second of the three soft drink cans from the left", 1, "left"),
+    ("The Fifth Apple From The Left", 4, "left"),
+])
+def test_counted_positions_are_read(text, rank, side):
+    assert ordinal.parse(text) == ordinal.Counted(rank, side)
+
+
+@pytest.mark.parametrize("text", ["the leftmost cup", "the cup left of the bowl", "the second cup",
+                                  "the cup second from the left or the third from the left",
+                                  "the second cup from the left, or from the right"])
+def test_no_count_or_a_doubtful_one_is_left_to_the_networks(text):
+    assert ordinal.parse(text) is None
+
+
+def test_the_pick_orders_r_prime_by_box_centre_and_refuses_what_it_cannot_tell():
+    boxes = np.array([[300, 0, 340, 40], [100, 0, 140, 40], [500, 0, 540, 40], [200, 0, 240, 40], [0, 0, 9, 9]])
+    relevant = [0, 1, 2, 3]  # box 4 is not in R': never counted
+    assert ordinal.pick(ordinal.Counted(1, "left"), relevant, boxes, 8.0) == 3
+    assert ordinal.pick(ordinal.Counted(2, "right"), relevant, boxes, 8.0) == 3
+    assert ordinal.pick(ordinal.Counted(3, "left"), relevant, boxes, 8.0) == 2
+    assert ordinal.pick(ordinal.Counted(4, "left"), relevant, boxes, 8.0) is None  # R' has only four
+    close = boxes.copy()
+    close[3] = [295, 0, 335, 40]  # box 3's centre 5 px from box 0's
+    assert ordinal.pick(ordinal.Counted(1, "left"), relevant, close, 8.0) is None
+
+
+def test_reorder_puts_the_pick_first_with_the_best_score():
+    boxes = np.array([[0, 0, 10, 10], [100, 0, 110, 10], [200, 0, 210, 10]])
+    ranked, best = ordinal.reorder("the second cup from the left", [0, 1, 2], boxes, [2, 0],
+                                   {0: -3.0, 1: -5.0, 2: -1.0}, 8.0)
+    assert ranked == [1, 2, 0] and best == {0: -3.0, 1: -1.0, 2: -5.0}
+    assert ordinal.reorder("the red cup", [0, 1, 2], boxes, [2], {2: -1.0}, 8.0) == ([2], {2: -1.0})
+
+
+@pytest.fixture(scope="module")
+def cups():
+    wcfg = config.load("world")
+    w = SimWorld(wcfg)
+    w.load(sample_scene(5, 4, wcfg, categories=["cup"] * 4))
+    f = w.render()
+    truth = [o for o in w.ground_truth(f) if o.visible_pixels > 0]
+    w.close()
+    assert len(truth) == 4 and {o.category for o in truth} == {"cup"}
+    return f, np.array([o.box for o in truth], np.float32), perspective.viewpoints_from_world(wcfg)
+
+
+@pytest.mark.parametrize("words, rank, from_left", [("second", 1, True), ("third", 2, True), ("second", 1, False)])
+def test_a_counted_cup_is_the_one_at_that_place_in_the_row(cups, words, rank, from_left):
+    f, boxes, views = cups
+    side = "left" if from_left else "right"
+    res = Grounder().ground(GroundingRequest(f.rgb, f"the {words} cup from the {side}", f.depth, f.K, boxes,
+                                             viewpoints=views))
+    x = (boxes[:, 0] + boxes[:, 2]) / 2
+    order = list(np.argsort(x if from_left else -x))
+    assert res.referred_idx == order[rank]
