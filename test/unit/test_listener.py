@@ -80,25 +80,6 @@ def test_positional_descriptions_say_where_the_asked_object_lies_among_those_its
         q.ranked = old
 
 
-def test_a_counted_description_places_an_object_inside_the_row_and_is_heard_as_counted(setup):
-    g, q, table = setup
-    x = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2
-    order = [int(i) for i in np.argsort(x)]
-    gap = float(g.cfg["relational_stage"]["counted_min_gap_px"])
-    k = next(i for i in range(1, 4) if abs(x[order[i]] - x[order[i - 1]]) >= gap and abs(x[order[i + 1]] - x[order[i]])
-             >= gap)  # an object near the left end whose neighbours are clear of it
-    old = q.ranked
-    try:
-        q.ranked = [order[k]] + [c for c in old if c != order[k]]
-        texts = listener.positional(g, q, ["the object"], None)
-        word = ("second", "third", "fourth")[k - 1]
-        assert texts == [(f"the {word} object from the left", "counted")]
-        heard = listener.listen(g, q, texts, table, 1.0)[0]
-        assert heard[0] == 0.0 and np.all(heard[1:] == -listener.COUNTED_MARGIN)
-    finally:
-        q.ranked = old
-
-
 def test_nearest_names_a_landmark_the_asked_object_is_clearly_closest_to(setup):
     g, q, _ = setup
     pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])

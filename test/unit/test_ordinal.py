@@ -48,21 +48,6 @@ def test_reorder_puts_the_pick_first_with_the_best_score():
     assert ordinal.reorder("the red cup", [0, 1, 2], boxes, [2], {2: -1.0}, 8.0) == ([2], {2: -1.0})
 
 
-def test_a_question_counts_from_the_nearer_side_and_only_where_the_count_is_clear():
-    boxes = np.array([[0, 0, 40, 40], [100, 0, 140, 40], [200, 0, 240, 40], [300, 0, 340, 40], [400, 0, 440, 40]])
-    assert ordinal.describe("the red cup", 1, [0, 2, 3], boxes, 8.0) == "the second red cup from the left"
-    assert ordinal.describe("the red cup", 2, [0, 1, 3], boxes, 8.0) == "the second red cup from the right"
-    assert ordinal.describe("the red cup", 2, [0, 1, 3, 4], boxes, 8.0) == "the third red cup from the left"
-    assert ordinal.describe("the red cup", 0, [1, 2], boxes, 8.0) is None  # at the end: "on the left" says it
-    assert ordinal.describe("red cup", 1, [0, 2], boxes, 8.0) is None
-    close = boxes.copy()
-    close[0] = [95, 0, 135, 40]
-    assert ordinal.describe("the red cup", 1, [0, 2, 3], close, 8.0) is None
-    heard = ordinal.describe("the red cup", 3, [0, 1, 2, 4], boxes, 8.0)
-    assert heard == "the second red cup from the right" and ordinal.parse(heard) == ordinal.Counted(1, "right")
-    assert ordinal.pick(ordinal.parse(heard), [0, 1, 2, 3, 4], boxes, 8.0) == 3  # the grounder counts it back
-
-
 @pytest.fixture(scope="module")
 def cups():
     wcfg = config.load("world")

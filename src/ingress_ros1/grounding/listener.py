@@ -11,16 +11,12 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 import torch
 
-from . import ordinal, perspective
+from . import perspective
 
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
 _FUNCTION = {"the", "a", "of", "to", "on", "in", "from", "and", "is", "that", "which", "at", "one"}
-PREFERENCE = {"self": 2, "positional": 1, "counted": 1, "relational": 0}  # which kind is asked first
-# a counted description ("the second red cup from the left") is heard as the grounder counts: made only where the
-# count among the objects its words fit tells the asked one (ordinal.describe), so it comes back to it; this is its
-# margin over the other candidates, between what a clear self description and a close one get (nats)
-COUNTED_MARGIN = 1.0
+PREFERENCE = {"self": 2, "positional": 1, "relational": 0}  # which kind of description is asked first
 _POSITION = {"left", "right", "leftmost", "rightmost", "front", "back", "behind", "near", "nearest", "between"}
 
 
@@ -68,16 +64,11 @@ def positional(g, q, phrases: Sequence[str], near_nats: Optional[float], pools=N
     r = q.ranked[0]
     x = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # centres as the viewpoint sees them
     out = []
-    rc = g.cfg["relational_stage"]
     for t, pool in pools_of(g, q, phrases, near_nats) if pools is None else pools:
         if pool and all(x[r] < x[c] for c in pool):
             out.append((f"{t} on the left", "positional"))
         elif pool and all(x[r] > x[c] for c in pool):
             out.append((f"{t} on the right", "positional"))
-        elif pool and rc["counted_positions"]:  # "the second red cup from the left": counted as the grounder counts
-            counted = ordinal.describe(t, r, pool, q.geo_boxes, float(rc["counted_min_gap_px"]))
-            if counted:
-                out.append((counted, "counted"))
     return distinct(out)
 
 
@@ -136,12 +127,9 @@ def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.n
     cands, feats = list(q.ranked), q.feats
     out = np.zeros((len(texts), len(cands)))
     selfs = [k for k, (_, kind) in enumerate(texts) if kind == "self"]
-    rel = [k for k, (_, kind) in enumerate(texts) if kind in ("relational", "positional")]  # by pairs
+    rel = [k for k, (_, kind) in enumerate(texts) if kind != "self"]  # relational and positional: by pairs
     if selfs:
         out[selfs] = -_per_candidate(g.slstm, feats[cands], [texts[k][0] for k in selfs])
-    for k, (_, kind) in enumerate(texts):
-        if kind == "counted":  # counted among the objects the networks fit its words to (ordinal.describe)
-            out[k] = np.where(np.array(cands) == q.ranked[0], 0.0, -COUNTED_MARGIN)
     if not rel:
         return out
     rtexts = [texts[k][0] for k in rel]

@@ -15,7 +15,6 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 _RANKS = {"second": 1, "2nd": 1, "third": 2, "3rd": 2, "fourth": 3, "4th": 3, "fifth": 4, "5th": 4}
-WORDS = (None, "second", "third", "fourth", "fifth")  # the word for each rank (0 is leftmost / rightmost)
 _RANK = re.compile(r"\b(" + "|".join(_RANKS) + r")\b")
 _SIDE = re.compile(r"\bfrom (?:the )?(left|right)\b")
 
@@ -64,19 +63,3 @@ def reorder(expression: str, relevant: Sequence[int], boxes: np.ndarray, ranked:
     best = dict(best)
     best[p], best[top] = best[top], best[p]
     return [p] + [r for r in ranked if r != p], best
-
-
-def describe(phrase: str, asked: int, pool: Sequence[int], boxes: np.ndarray, min_gap_px: float) -> Optional[str]:
-    """"the second red cup from the left" for the noun phrase "the red cup" when `asked` is at that place among
-    itself and `pool` (the other objects the phrase fits) counting from the nearer side, and pick() tells it; None
-    at either end (a plain "on the left" says it), beyond WORDS, for a phrase not starting with "the", or when the
-    row is too close to count."""
-    if not phrase.startswith("the ") or not pool:
-        return None
-    members = [asked] + [c for c in pool if c != asked]
-    x = (np.asarray(boxes, float)[members, 0] + np.asarray(boxes, float)[members, 2]) / 2
-    left, right = int((x < x[0]).sum()), int((x > x[0]).sum())
-    rank, side = (left, "left") if left <= right else (right, "right")
-    if not 0 < rank < len(WORDS) or pick(Counted(rank, side), members, boxes, min_gap_px) != asked:
-        return None
-    return f"the {WORDS[rank]} {phrase[4:]} from the {side}"
