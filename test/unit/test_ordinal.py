@@ -69,3 +69,15 @@ def test_a_counted_cup_is_the_one_at_that_place_in_the_row(cups, words, rank, fr
     x = (boxes[:, 0] + boxes[:, 2]) / 2
     order = list(np.argsort(x if from_left else -x))
     assert res.referred_idx == order[rank]
+
+
+def test_only_the_two_stage_method_counts_within_r_prime(cups, monkeypatch):
+    f, boxes, views = cups
+    g, seen, real = Grounder(), [], ordinal.reorder
+    monkeypatch.setattr(ordinal, "reorder", lambda *a: seen.append(a[0]) or real(*a))
+    ask = lambda method: g.ground(GroundingRequest(f.rgb, "the third cup from the left", f.depth, f.K, boxes,  # noqa: E731
+                                                   viewpoints=views), method)
+    ask("ingress")
+    counted = len(seen)
+    ask("exhaustive")
+    assert counted >= 1 and len(seen) == counted  # the exhaustive method's R' is every object: it does not count

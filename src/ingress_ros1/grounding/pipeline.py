@@ -269,7 +269,7 @@ class Grounder:
         best: Dict[int, float] = {}  # each referent's best pair score, for its probability (calibration.py)
         for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
             best[r] = max(best.get(r, -np.inf), float(v))
-        if rc["counted_positions"]:
+        if rc["counted_positions"] and q.method == "ingress":  # exhaustive: R' is every object, nothing to count in
             ranked, best = ordinal.reorder(q.expr, q.relevant, q.geo_boxes, ranked, best,
                                            float(rc["counted_min_gap_px"]))
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
