@@ -14,7 +14,7 @@ demo: setup
 	@./ingress demo --out $(OUT)
 
 # Rebuilds the shipped checkpoints from nothing: render the corpus (varied look), train both networks, measure them, calibrate
-# the grounding probabilities and the ask threshold on val.
+# the grounding probabilities and the ask threshold on val, and show that threshold in docs/NODES.md.
 CORPUS ?= data/corpus
 models: setup
 	./ingress dataset --scenes 1600 --seed 1 --look varied --out $(CORPUS) --workers 2
@@ -22,6 +22,7 @@ models: setup
 	./ingress train rlstm --data $(CORPUS) --slstm models/slstm.pt --out models/rlstm.pt --fresh
 	./ingress model-report --data $(CORPUS) --out models/README.md
 	./ingress calibrate --data $(CORPUS) --out models/calibration.json --write-config
+	@source scripts/env.sh && python scripts/nodes_doc.py  # docs/NODES.md shows the ask_below just written
 
 # Grounding accuracy, disambiguation and latency (+ the arm's figures) into docs/BENCHMARKS.md.
 benchmarks: setup
