@@ -54,3 +54,11 @@ def backproject(depth: np.ndarray, K: Intrinsics, mask, origin: Tuple[int, int] 
     z = depth[v, u]
     v, u = v + origin[0], u + origin[1]
     return np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=1)
+
+
+def segment_sq_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(N,) squared distance from each of `points` (N, 3) to the segment a-b (m^2)."""
+    d = b - a
+    t = np.clip(((points - a) @ d) / max(float(d @ d), 1e-12), 0.0, 1.0)
+    off = points - (a + t[:, None] * d)
+    return np.einsum("ij,ij->i", off, off)

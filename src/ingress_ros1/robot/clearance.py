@@ -11,6 +11,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ..geometry import segment_sq_distances
 from .chain import CHAIN
 from .failures import BlockedByObject
 from . import urdf_gen as U
@@ -19,13 +20,6 @@ from .trajectory import Trajectory
 
 SEGMENTS = ((1, 2), (2, 3), (3, 4), (4, 5), (5, 6), (6, 7))  # link_2 .. link_6, end effector, TCP (chain frames)
 STRIDE = 5  # every 5th point of a 100 Hz trajectory: the links move at most 4 cm between two checked ones
-
-
-def nearest(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    """Smallest distance from `points` (N, 3) to the segment a-b (m)."""
-    ab = b - a
-    t = np.clip(((points - a) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
-    return float(np.min(np.linalg.norm(points - (a + t[:, None] * ab), axis=1)))
 
 
 def check_clear(trajs: Sequence[Trajectory], points: np.ndarray, radius: float, finger_radius: float,
@@ -51,7 +45,7 @@ def check_clear(trajs: Sequence[Trajectory], points: np.ndarray, radius: float, 
             # segments whose bounding box misses the points' box cannot come near them
             near = np.all((np.minimum(a, b) <= hi) & (np.maximum(a, b) >= lo), axis=1)
             for k in np.flatnonzero(near):
-                d = nearest(pts, a[k], b[k])
+                d = float(np.sqrt(segment_sq_distances(pts, a[k], b[k]).min()))
                 if d < r:
                     raise BlockedByObject(f"the arm would pass {100 * d:.1f} cm from an object beside the target "
                                           f"(less than {100 * r:.1f} cm)")

@@ -8,7 +8,7 @@ from typing import Any, Dict, Sequence
 import cv2
 import numpy as np
 
-from ..geometry import Intrinsics
+from ..geometry import Intrinsics, segment_sq_distances
 from .failures import GoalError
 
 
@@ -36,9 +36,7 @@ def near_segments(points: np.ndarray, segments: Sequence[tuple], radius: float) 
         a, b = np.asarray(a, float), np.asarray(b, float)
         if np.any(np.maximum(a, b) < lo) or np.any(np.minimum(a, b) > hi):
             continue  # this link is nowhere near the points
-        d = b - a
-        t = np.clip(((flat - a) @ d) / max(d @ d, 1e-12), 0, 1)
-        out |= np.einsum("ij,ij->i", flat - (a + t[:, None] * d), flat - (a + t[:, None] * d)) < radius * radius
+        out |= segment_sq_distances(flat, a, b) < radius * radius
     return out.reshape(mask.shape)
 
 
