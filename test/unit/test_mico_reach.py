@@ -21,10 +21,15 @@ PLATE = 7006  # a medium plate with a block at its rim's nearest point: a finger
 FAR_BOOK = 158  # a medium book lying side-on 0.53 m out: no grasp that closes across it reaches its pre-grasp
 
 
-def _pick(sc, seed):
-    sc.load_seed(seed, fresh=True)
-    i = seed % len(sc.truth)
-    return sc.truth[i], sc.pick(i)
+def _pick(seed, cfg=None):
+    """(the seed's target, the outcome of picking it) in a scenario of its own under `cfg` (default mico.yaml)."""
+    sc = Scenario(cfg=cfg)
+    try:
+        sc.load_seed(seed, fresh=True)
+        i = seed % len(sc.truth)
+        return sc.truth[i], sc.pick(i)
+    finally:
+        sc.close()
 
 
 def test_far_top_grasps_lean_out_with_their_closing_axis():
@@ -59,11 +64,7 @@ def test_a_leaned_grasp_whose_fingers_would_meet_over_a_flat_object_is_left_out(
 @pytest.mark.parametrize("leaned", [True, False])
 def test_a_far_side_on_banana_is_reached_only_leaned_out(leaned):
     cfg = dict(CFG, lean_out_tilts=CFG["lean_out_tilts"] if leaned else [])
-    sc = Scenario(cfg=cfg)
-    try:
-        o, out = _pick(sc, BANANA)
-    finally:
-        sc.close()
+    o, out = _pick(BANANA, cfg)
     assert o.category == "banana"
     if leaned:
         assert out.result.success and out.held, out.result.message
@@ -75,11 +76,7 @@ def test_a_far_side_on_banana_is_reached_only_leaned_out(leaned):
 @pytest.mark.parametrize("checked", [True, False])
 def test_a_side_grasp_that_would_hit_a_neighbour_is_not_tried(checked):
     cfg = dict(CFG) if checked else dict(CFG, clearance_grasps=[])
-    sc = Scenario(cfg=cfg)
-    try:
-        o, out = _pick(sc, BOTTLE)
-    finally:
-        sc.close()
+    o, out = _pick(BOTTLE, cfg)
     assert o.category == "bottle"
     if checked:
         assert out.result.success and out.held and out.result.grasp.kind != "side", out.result.message
@@ -90,11 +87,7 @@ def test_a_side_grasp_that_would_hit_a_neighbour_is_not_tried(checked):
 @pytest.mark.parametrize("checked", [True, False])
 def test_a_rim_grasp_whose_finger_would_land_on_a_neighbour_takes_another_part_of_the_rim(checked):
     cfg = dict(CFG) if checked else dict(CFG, clearance_grasps=[], pick_retry=False)
-    sc = Scenario(cfg=cfg)
-    try:
-        o, out = _pick(sc, PLATE)
-    finally:
-        sc.close()
+    o, out = _pick(PLATE, cfg)
     assert o.category == "plate" and out.result.grasp.kind == "rim"
     c = out.result.estimate.centroid[:2]
     nearest = c - c / np.linalg.norm(c) * np.linalg.norm(out.result.grasp.position[:2] - c)
@@ -117,11 +110,7 @@ def test_a_side_grasp_is_come_down_to_from_above_the_objects_top_or_else_straigh
 
 
 def test_a_tall_bottle_out_of_a_level_approachs_reach_is_held_from_the_side():
-    sc = Scenario()
-    try:
-        o, out = _pick(sc, TALL)
-    finally:
-        sc.close()
+    o, out = _pick(TALL)
     assert (o.size, o.category) == ("large", "bottle")
     g = out.result.grasp
     assert out.result.success and out.held, out.result.message

@@ -199,9 +199,8 @@ def candidates(est: ObjectEstimate, cfg: Dict[str, Any]) -> List[Grasp]:
         # the grasp is come down to from above the object's top, the open fingers either side of it, or else
         # straight in from nearer the robot
         above = np.array([p[0], p[1], float(est.top) + float(cfg["side_drop_height"])])
-        side.append(Grasp("side", p, radial.copy(), closing, above, p + lift, float(min(est.extents[:2]))))
-        side.append(Grasp("side", p, radial.copy(), closing, p - radial * float(cfg["side_standoff"]), p + lift,
-                          float(min(est.extents[:2]))))
+        for start in (above, p - radial * float(cfg["side_standoff"])):
+            side.append(Grasp("side", p, radial.copy(), closing, start, p + lift, float(min(est.extents[:2]))))
     if h >= float(cfg["side_grasp_min_height"]):  # tall objects: the side grasp first
         return _top_candidates(est, cfg, side, c, down, lift, floor, pre, h, radial)
     # shorter ones: a side grasp is the last resort (for far ones, which a top-down hand cannot reach)
