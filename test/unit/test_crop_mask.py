@@ -56,3 +56,49 @@ def test_ring_points_on_one_line_do_not_raise():
     d[20:44, 24:40] = 0.75
     fg = crop_mask.foreground(d, 0.002)
     assert fg is None or fg.shape == (64, 64)
+
+
+def _reference_foreground(depth, min_height_m):
+    """The mask written out for one crop, as the module's docstring states it (a plain per-crop least squares)."""
+    S, ring = depth.shape[0], np.zeros(depth.shape, bool)
+    r = crop_mask.RING_PX
+    ring[:r], ring[-r:], ring[:, :r], ring[:, -r:] = True, True, True, True
+    valid = np.isfinite(depth) & (depth > 0)
+    vv, uu = np.nonzero(ring & valid)
+    if len(uu) < crop_mask.MIN_RING_POINTS:
+        return None
+    A = np.column_stack([uu, vv, np.ones(len(uu))]).astype(np.float64)
+    z = depth[vv, uu].astype(np.float64)
+    coef = np.linalg.lstsq(A, 1.0 / z, rcond=None)[0]
+    inl = np.abs(1.0 / np.maximum(A @ coef, 1e-6) - z) < crop_mask.INLIER_M
+    if inl.sum() >= crop_mask.MIN_RING_POINTS:
+        coef = np.linalg.lstsq(A[inl], 1.0 / z[inl], rcond=None)[0]
+    gv, gu = np.mgrid[0:S, 0:S]
+    fg = ~valid | (1.0 / np.maximum(coef[0] * gu + coef[1] * gv + coef[2], 1e-6) - depth >= min_height_m)
+    p = np.pad(fg, 1)
+    fg = np.array([[p[i:i + 3, j:j + 3].any() for j in range(S)] for i in range(S)])
+    return fg if (fg & valid).sum() >= crop_mask.MIN_OBJECT_SHARE * S * S else None
+
+
+def test_a_batch_of_crops_gets_each_crop_its_own_mask():
+    """All crops masked in one batch, each as it would be alone: tilted tables, objects of several heights and places,
+    a neighbour reaching into the ring, missing depth, a ring cut to one row."""
+    rng = np.random.default_rng(3)
+    depths = []
+    for k in range(12):
+        d = _tilted_table(z0=0.6 + 0.05 * k, slope=rng.uniform(-0.004, 0.004))
+        y, x = rng.integers(14, 34, 2)
+        d[y:y + 18, x:x + 14] -= rng.uniform(0.0005, 0.06)
+        if k % 4 == 1:
+            d[:10, 50:] -= 0.05  # a neighbour in the ring
+        if k % 4 == 2:
+            d[rng.random(d.shape) < 0.2] = 0.0  # holes
+        depths.append(d)
+    cut = np.zeros((64, 64), np.float32)
+    cut[0], cut[20:44, 24:40] = 0.8, 0.75
+    depths.append(cut)
+    fgs = crop_mask.foregrounds(np.array(depths), 0.002)
+    for d, fg in zip(depths, fgs):
+        ref = _reference_foreground(d, 0.002)
+        assert np.array_equal(fg, np.ones_like(fg) if ref is None else ref)
+    assert not fgs[:12].all((1, 2)).all()  # most crops do get a mask

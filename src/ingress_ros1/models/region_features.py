@@ -23,6 +23,7 @@ def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[
     depth32 = np.asarray(depth, np.float32) if masking else None  # once, not per box
     H, W = rgb.shape[:2]
     out = np.empty((len(boxes), size, size, 3), np.uint8)
+    windows = np.empty((len(boxes), size, size), np.float32) if masking else None
     for i, (x1, y1, x2, y2) in enumerate(np.asarray(boxes, float)):
         side = max(x2 - x1, y2 - y1) * (1 + 2 * MARGIN) + 2
         cx, cy = (x1 + x2) / 2, (y1 + y2) / 2
@@ -32,10 +33,9 @@ def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[
         out[i] = cv2.warpAffine(rgb, M, (size, size), flags=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR,
                                 borderMode=cv2.BORDER_CONSTANT, borderValue=(crop_mask.GREY,) * 3)
         if masking:
-            d = cv2.warpAffine(depth32, M, (size, size), flags=cv2.INTER_NEAREST,
-                               borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
-            out[i] = crop_mask.apply(out[i], d, mask_height_m)
-    return out
+            windows[i] = cv2.warpAffine(depth32, M, (size, size), flags=cv2.INTER_NEAREST,
+                                        borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
+    return crop_mask.apply_all(out, windows, mask_height_m) if masking else out
 
 
 def geometry(boxes: np.ndarray, width: int, height: int, depth: Optional[np.ndarray] = None,
