@@ -52,12 +52,20 @@ relational_stage:
   self_weight_no_landmark: 2.0        # ... without a landmark phrase ("the leftmost cup")
   self_weight_plain: 25.0             # ... plain self-referential ones ("the small red cup")
   cel_scale: 1.0                      # as self_stage
-  meteor_weight: 1.0                  # as self_stage
+  # as self_stage, for the R-LSTM's caption of each pair; 0: no pair captions are decoded (on val METEOR here
+  # changed 5 of 3464 answers, for the better at 0, and its captions cost a third of this stage's time)
+  meteor_weight: 0.0
   min_cluster_gap: 0.35               # as self_stage
   counted_positions: true             # "the second cup from the left": R' ordered by box centre picks the
                                       # object (grounding/ordinal.py); false = the R-LSTM alone
   counted_min_gap_px: 8.0             # ... unless a neighbour in that order is nearer than this along the
                                       # row (pixels): then the R-LSTM decides
+  size_order: true                    # "the biggest apple", "the smaller mug": R' ordered by metric box size
+                                      # (from depth) picks the object (grounding/size_order.py); false = the networks
+  size_min_ratio: 1.3                 # ... unless the runner-up's size is within this factor of the pick's (chosen
+                                      # on val): then the networks decide
+  size_landmark: true                 # "... nearest to the smallest box": only the likely landmark of that size
+                                      # is paired (size_order.landmark); false = every likely landmark
 decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression

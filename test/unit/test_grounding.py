@@ -223,14 +223,14 @@ def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scen
     cats = [o.category for o in truth]
     landmark = next(i for i, c in enumerate(cats) if cats.count(c) == 1)
     expr = f"the object left of the {cats[landmark]}"
-    prior = grounder._context_prior(feats, whole, expr)
+    prior = grounder._context_priors(feats, whole, [expr])[0]
     phrase = landmark_phrases(expr, grounder.rlstm.landmark_markers)[0]
     assert torch.allclose(prior[:-1], grounder.slstm.cel(feats, phrase), atol=1e-5)
     for margin in (0.3, 1.0, 3.0):
         assert landmark in grounder._likely_landmarks(everyone, prior, margin)
     assert len(grounder._likely_landmarks(everyone, prior, 0.3)) < len(everyone)
     assert grounder._likely_landmarks(everyone, prior, 0.0) == everyone
-    plain = grounder._context_prior(feats, whole, "the leftmost object")
+    plain = grounder._context_priors(feats, whole, ["the leftmost object"])[0]
     assert grounder._likely_landmarks(everyone, plain, 0.3) == everyone and float(plain[-1]) == 0.0
 
 

@@ -34,7 +34,7 @@ def alone(g, q, text, kind, weight):
     if kind == "self":
         return -g.slstm.cel(q.feats[cands], text).numpy()
     every = list(range(len(q.boxes)))
-    prior = g._context_prior(q.feats, g._whole(q.req.rgb, *q.size), text)
+    prior = g._context_priors(q.feats, g._whole(q.req.rgb, *q.size), [text])[0]
     ctx = g._likely_landmarks(every, prior, float(g.cfg["relational_stage"]["landmark_margin"]))
     p = g._pairs(q, cands, ctx, every)
     own = g.slstm.cel(q.feats[cands], g._own_phrase(text)).numpy()

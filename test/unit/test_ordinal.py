@@ -73,8 +73,8 @@ def test_a_counted_cup_is_the_one_at_that_place_in_the_row(cups, words, rank, fr
 
 def test_only_the_two_stage_method_counts_within_r_prime(cups, monkeypatch):
     f, boxes, views = cups
-    g, seen, real = Grounder(), [], ordinal.reorder
-    monkeypatch.setattr(ordinal, "reorder", lambda *a: seen.append(a[0]) or real(*a))
+    g, seen, real = Grounder(), [], ordinal.pick
+    monkeypatch.setattr(ordinal, "pick", lambda *a: seen.append(a[0]) or real(*a))
     ask = lambda method: g.ground(GroundingRequest(f.rgb, "the third cup from the left", f.depth, f.K, boxes,  # noqa: E731
                                                    viewpoints=views), method)
     ask("ingress")

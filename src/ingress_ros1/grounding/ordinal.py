@@ -52,11 +52,16 @@ def pick(c: Counted, relevant: Sequence[int], boxes: np.ndarray, min_gap_px: flo
 
 def reorder(expression: str, relevant: Sequence[int], boxes: np.ndarray, ranked: List[int], best: Dict[int, float],
             min_gap_px: float) -> Tuple[List[int], Dict[int, float]]:
-    """The relational stage's (ranked referents, each one's best pair score) with a counted position's pick first
-    and given the best score, which the networks' own first choice takes over in exchange; unchanged when the
-    expression counts nothing or the pick cannot be told (pick)."""
+    """The relational stage's (ranked referents, best pair scores) with a counted position's pick first (promote);
+    unchanged when the expression counts nothing or the pick cannot be told (pick)."""
     c = parse(expression)
-    p = None if c is None else pick(c, relevant, boxes, min_gap_px)
+    return promote(None if c is None else pick(c, relevant, boxes, min_gap_px), ranked, best)
+
+
+def promote(p: Optional[int], ranked: List[int], best: Dict[int, float]) -> Tuple[List[int], Dict[int, float]]:
+    """(ranked referents, each one's best pair score) with `p`, a pick made by ordering R', first and given the best
+    score, which the networks' own first choice takes over in exchange; unchanged for None or a pick the relational
+    stage did not score."""
     if p is None or not ranked or p == ranked[0] or p not in best:
         return ranked, best
     top = max(best, key=best.get)

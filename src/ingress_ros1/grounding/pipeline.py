@@ -18,7 +18,7 @@ from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
 from ..models.pair_features import pair_features
 from . import (baseline, calibration, decision, listener, ordinal, perspective, proposals, questions, referent_phrase,
-               relevancy_clustering, user_noun)
+               relevancy_clustering, size_order, user_noun)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -243,45 +243,48 @@ class Grounder:
         several, and each referent's best pair score."""
         rc, expr = self.cfg["relational_stage"], q.expr
         ctx_set = q.relevant if rc["context_regions"] == "relevant" else list(range(len(q.boxes)))
-        prior = self._context_prior(q.feats, self._whole(q.req.rgb, *q.size), expr)
+        prior = self._context_priors(q.feats, self._whole(q.req.rgb, *q.size), [expr])[0]
         ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
+        marks = landmark_phrases(expr, self.rlstm.landmark_markers) if rc["size_landmark"] else []
+        ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera,
+                                      float(rc["size_min_ratio"])) if marks and q.method == "ingress" else ctx_set
         p = self._pairs(q, q.relevant, ctx_set, q.relevant)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
         # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
         # landmark phrase, or with a relation but no landmark
-        rp = self.cfg["referent_phrase"]
+        rp = self.cfg["referent_phrase"]  # plain: "the small red cup", nothing for the R-LSTM to add but noise
         plain = not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"])
-        if plain:
-            w = rc["self_weight_plain"]  # "the small red cup": nothing for the R-LSTM to add but noise
-        else:
-            has_landmark = landmark_phrases(expr, self.rlstm.landmark_markers)
-            w = rc["self_weight"] if has_landmark else rc["self_weight_no_landmark"]
+        w = rc["self_weight_plain"] if plain else \
+            rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
         pair_prior = None if prior is None else prior[torch.from_numpy(np.array(p.ctxs))]  # -1 (the image) is the last
         cel = pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, expr, pair_prior).numpy() + \
             w * q.cel[np.array(p.refs)]
-        caps = self.rlstm.captions(p.cond)
-        met = np.array([meteor(c, expr) for c in caps])
+        met = np.zeros(len(p.refs)) if rc["meteor_weight"] == 0 else \
+            np.array([meteor(c, expr) for c in self.rlstm.captions(p.cond)])  # weight 0: no pair captions decoded
         top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
-        ranked: List[int] = []
-        for k in top:  # referents of the top cluster, best pair first
-            if p.refs[k] not in ranked:
-                ranked.append(p.refs[k])
+        ranked: List[int] = list(dict.fromkeys(p.refs[k] for k in top))  # the top cluster's referents, best pair first
         best: Dict[int, float] = {}  # each referent's best pair score, for its probability (calibration.py)
         for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
             best[r] = max(best.get(r, -np.inf), float(v))
-        if rc["counted_positions"] and q.method == "ingress":  # exhaustive: R' is every object, nothing to count in
-            ranked, best = ordinal.reorder(q.expr, q.relevant, q.geo_boxes, ranked, best,
-                                           float(rc["counted_min_gap_px"]))
+        if q.method == "ingress":  # exhaustive: R' is every object, nothing to count or compare in
+            ranked, best = ordinal.promote(self._ordered_pick(q), ranked, best)
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
-    def _context_prior(self, feats: torch.Tensor, whole: torch.Tensor, expr: str) -> Optional[torch.Tensor]:
-        """The landmark prior of every region as a context, then of the whole image: (N + 1,); None when the R-LSTM
-        was trained without one."""
-        return self._context_priors(feats, whole, [expr])[0]
+    def _ordered_pick(self, q: Query) -> Optional[int]:
+        """The member of R' that a counted position (ordinal.py) or a size word of the referent's own phrase
+        (size_order.py) names, by ordering R', where config turns them on; None: none, or not told."""
+        rc = self.cfg["relational_stage"]
+        counted = ordinal.parse(q.expr) if rc["counted_positions"] else None
+        if counted is not None:
+            return ordinal.pick(counted, q.relevant, q.geo_boxes, float(rc["counted_min_gap_px"]))
+        size = size_order.parse(q.own) if rc["size_order"] else None
+        return None if size is None else \
+            size_order.pick(size, q.relevant, q.boxes, q.req.depth, q.req.camera, float(rc["size_min_ratio"]))
 
     def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor,
                         exprs: List[str]) -> List[Optional[torch.Tensor]]:
-        """_context_prior of each expression, all in one S-LSTM pass."""
+        """The landmark prior of every region as a context, then of the whole image ((N + 1,), None when the R-LSTM
+        was trained without one), for each expression: all in one S-LSTM pass."""
         if self.rlstm.landmark_prior <= 0:
             return [None] * len(exprs)
         image = torch.zeros(len(feats) + 1, dtype=torch.bool)

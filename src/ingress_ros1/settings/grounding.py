@@ -61,6 +61,9 @@ class RelationalStage:
     # R-LSTM alone
     counted_positions: bool
     counted_min_gap_px: float  # ... unless a neighbour in that order is nearer than this along the row (pixels)
+    size_order: bool  # "the biggest apple": R' ordered by metric box size picks the object (size_order.py)
+    size_min_ratio: float  # ... unless the runner-up's size is within this factor of the pick's
+    size_landmark: bool  # "nearest to the smallest box": only the likely landmark of that size is paired
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,71 @@
+"""Size words of the referent ("the biggest apple", "the smaller mug") pick the member of R' largest or smallest in
+metres, from depth; a size word of the landmark, a close runner-up or missing depth leave it to the networks."""
+import numpy as np
+import pytest
+
+from ingress_ros1 import config
+from ingress_ros1.grounding import size_order
+from ingress_ros1.grounding.pipeline import Grounder
+from ingress_ros1.geometry import Intrinsics
+from ingress_ros1.grounding.types import GroundingRequest
+from ingress_ros1.world.scene import sample_scene
+from ingress_ros1.world.sim_world import SimWorld
+
+K = Intrinsics(640, 480, 500.0, 500.0, 320.0, 240.0)
+
+
+def test_parse_reads_the_size_words_of_the_referents_own_phrase():
+    assert size_order.parse("the biggest red apple") == size_order.SizeWord("area", 1)
+    assert size_order.parse("the smaller mug") == size_order.SizeWord("area", -1)
+    assert size_order.parse("the tallest bottle") == size_order.SizeWord("height", 1)
+    assert size_order.parse("the red apple") is None
+    assert size_order.parse("the biggest smallest cup") is None  # words that disagree: no guess
+
+
+def test_the_pick_is_by_metric_size_not_by_pixels():
+    depth = np.full((480, 640), 1.0, np.float32)
+    depth[:, 320:] = 2.0  # the right half is twice as far
+    boxes = np.array([[100, 100, 160, 160], [400, 100, 440, 140], [200, 300, 230, 330]], np.float32)
+    # box 0: 60 px at 1 m (0.12 m); box 1: 40 px at 2 m (0.16 m); box 2: 30 px at 1 m (0.06 m)
+    big, small = size_order.SizeWord("area", 1), size_order.SizeWord("area", -1)
+    assert size_order.pick(big, [0, 1, 2], boxes, depth, K, 1.3) == 1
+    assert size_order.pick(small, [0, 1, 2], boxes, depth, K, 1.3) == 2
+    assert size_order.pick(big, [0, 2], boxes, depth, K, 1.3) == 0  # only R' is compared
+    assert size_order.pick(big, [0, 1], boxes, depth, K, 2.0) is None  # 0.0256 vs 0.0144 m^2: too close at 2x
+    assert size_order.pick(big, [1], boxes, depth, K, 1.3) is None  # nothing to compare with
+    assert size_order.pick(big, [0, 1], boxes, None, None, 1.3) is None  # no depth: the networks decide
+    holes = depth.copy()
+    holes[100:140, 400:440] = 0.0
+    assert size_order.pick(big, [0, 1], boxes, holes, K, 1.3) is None  # one box without depth
+
+
+@pytest.fixture(scope="module")
+def apples():
+    """A rendered tabletop of apples of more than one size, with their true sizes."""
+    wcfg = config.load("world")
+    for seed in range(40):
+        w = SimWorld(wcfg)
+        w.load(sample_scene(seed, 3, wcfg, categories=["apple"] * 3))
+        f = w.render()
+        truth = [o for o in w.ground_truth(f) if o.visible_pixels > 0]
+        w.close()
+        sizes = [o.size for o in truth]
+        if len(truth) == 3 and len(set(sizes)) == 3:
+            return f, np.array([o.box for o in truth], np.float32), sizes
+    pytest.skip("no seed gave three apples of three sizes")
+
+
+@pytest.mark.parametrize("words, size", [("the biggest apple", "large"), ("the smallest apple", "small")])
+def test_the_biggest_and_smallest_apple_are_picked_by_their_size(apples, words, size):
+    f, boxes, sizes = apples
+    res = Grounder().ground(GroundingRequest(f.rgb, words, f.depth, f.K, boxes))
+    assert sizes[res.referred_idx] == size
+
+
+def test_a_size_word_of_the_landmark_keeps_only_that_landmark():
+    depth = np.full((480, 640), 1.0, np.float32)
+    boxes = np.array([[100, 100, 160, 160], [300, 100, 320, 120], [400, 300, 440, 340]], np.float32)
+    assert size_order.landmark("the smallest box", [0, 1, 2], boxes, depth, K, 1.3) == [1]
+    assert size_order.landmark("the biggest box", [1, 2], boxes, depth, K, 1.3) == [2]
+    assert size_order.landmark("the red box", [0, 1, 2], boxes, depth, K, 1.3) == [0, 1, 2]
+    assert size_order.landmark("the small cup and the biggest box", [0, 1, 2], boxes, depth, K, 1.3) == [0, 1, 2]
