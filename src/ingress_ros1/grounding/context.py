@@ -49,6 +49,8 @@ class Query:
     group: str = "self"                     # which temperature calibrates the answer (calibration.GROUPS)
     self_scores: Optional[np.ndarray] = None  # (N,) self-stage score per region
     probs: Optional[np.ndarray] = None      # (N,) calibrated P(referred = box)
+    ordered: str = ""                       # a pick by ordering R' (size_order, ordinal): "agreed" with the
+                                            # networks' first choice, "overrode" it, or "" (none)
     decision: Dict = field(default_factory=dict)  # the decision's inputs fixed before calibrating (decision.raw)
     confidence: float = 0.0                 # P(acting is right and the expression singles the object out)
     question: str = ""

@@ -59,12 +59,12 @@ def reorder(expression: str, relevant: Sequence[int], boxes: np.ndarray, ranked:
 
 
 def promote(p: Optional[int], ranked: List[int], best: Dict[int, float]) -> Tuple[List[int], Dict[int, float]]:
-    """(ranked referents, each one's best pair score) with `p`, a pick made by ordering R', first and given the best
-    score, which the networks' own first choice takes over in exchange; unchanged for None or a pick the relational
-    stage did not score."""
+    """(ranked referents, each one's best pair score) with `p`, a pick made by ordering R', first and given the
+    networks' best score too: where the order and the networks disagree the two are equally likely, so the robot asks
+    (on val such an override is right about two times in three); unchanged for None or a pick the relational stage
+    did not score."""
     if p is None or not ranked or p == ranked[0] or p not in best:
         return ranked, best
-    top = max(best, key=best.get)
     best = dict(best)
-    best[p], best[top] = best[top], best[p]
+    best[p] = max(best.values())
     return [p] + [r for r in ranked if r != p], best

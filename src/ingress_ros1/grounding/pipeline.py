@@ -103,8 +103,7 @@ class Grounder:
         """Region features (one batched CNN pass), the S-LSTM's CEL of the referent's own phrase and its captions."""
         req, (W, H) = q.req, q.size
         fx, fy = (req.camera.fx, req.camera.fy) if req.camera else (None, None)
-        crops = RF.crops(req.rgb, q.boxes, depth=req.depth, mask_height_m=self.slstm.mask_height_m)
-        crops = RF.normalise_crops(crops)
+        crops = RF.normalise_crops(RF.crops(req.rgb, q.boxes, depth=req.depth, mask_height_m=self.slstm.mask_height_m))
         q.geom = RF.geometry(q.geo_boxes, W, H, req.depth, fx, fy)
         q.feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(q.geom))
         q.own = self._own_phrase(q.expr)
@@ -114,11 +113,9 @@ class Grounder:
     def _cluster(self, q: Query) -> None:
         """R': the relevant cluster (ingress), or every allowed region by CEL (s-ingress, exhaustive)."""
         sc, a = self.cfg["self_stage"], np.array(q.allowed)
-        if q.method in ("s-ingress", "exhaustive"):
-            q.relevant = list(a[np.argsort(q.cel[a], kind="stable")])
-        else:
-            q.relevant = [q.allowed[i] for i in relevancy_clustering.relevant(
-                q.cel[a], q.met[a], sc["cel_scale"], sc["meteor_weight"], sc["min_cluster_gap"])]
+        q.relevant = list(a[np.argsort(q.cel[a], kind="stable")]) if q.method in ("s-ingress", "exhaustive") else \
+            [q.allowed[i] for i in relevancy_clustering.relevant(q.cel[a], q.met[a], sc["cel_scale"],
+                                                                  sc["meteor_weight"], sc["min_cluster_gap"])]
 
     def _relational_stage(self, q: Query) -> None:
         if q.method == "baseline":
@@ -136,7 +133,7 @@ class Grounder:
                                            self.calibration)
         top = q.ranked[0]
         q.decision = decision.raw(q.cel, q.own, q.expr, top, q.allowed, q.group, q.clusters_ambiguous,
-                                  dc["relation_words"])
+                                  dc["relation_words"], q.ordered)
         q.confidence = decision.confidence(q.probs, top, q.decision, self.calibration.act)
         if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
             q.ambiguous = bool(q.confidence < float(dc["ask_below"]) and len(q.allowed) > 1)
@@ -246,8 +243,8 @@ class Grounder:
         prior = self._context_priors(q.feats, self._whole(q.req.rgb, *q.size), [expr])[0]
         ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
         marks = landmark_phrases(expr, self.rlstm.landmark_markers) if rc["size_landmark"] else []
-        ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera,
-                                      float(rc["size_min_ratio"])) if marks and q.method == "ingress" else ctx_set
+        if marks and q.method == "ingress":  # "nearest to the smallest box": that one of the likely landmarks
+            ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera, rc["size_min_ratio"])
         p = self._pairs(q, q.relevant, ctx_set, q.relevant)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
         # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
@@ -267,7 +264,9 @@ class Grounder:
         for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
             best[r] = max(best.get(r, -np.inf), float(v))
         if q.method == "ingress":  # exhaustive: R' is every object, nothing to count or compare in
-            ranked, best = ordinal.promote(self._ordered_pick(q), ranked, best)
+            pick = self._ordered_pick(q)  # whether it agrees with the networks is one of the decision's features
+            q.ordered = "" if pick is None else "agreed" if ranked and pick == ranked[0] else "overrode"
+            ranked, best = ordinal.promote(pick, ranked, best)
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
     def _ordered_pick(self, q: Query) -> Optional[int]:
