@@ -41,6 +41,8 @@ self_stage:
   cel_scale: 1.0                      # CEL is divided by this before clustering (nats per word)
   meteor_weight: 1.0                  # METEOR's weight against CEL in clustering and ranking
   min_cluster_gap: 0.35               # clusters closer than this (normalised) merge: all relevant
+  max_cel_gap: 1.0                    # R' keeps the top cluster's members whose CEL is within this of its best
+                                      # member's (nats per word, chosen on val; 0 = the whole cluster, the paper)
   beam: 1                             # decoding width of the captions METEOR compares (1 = greedy)
 relational_stage:
   landmark_margin: 1.0                # a context whose landmark prior trails the best region's
@@ -70,7 +72,7 @@ decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
   # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
-  ask_below: 0.8739
+  ask_below: 0.8728
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
   # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
   # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as

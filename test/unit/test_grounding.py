@@ -12,7 +12,7 @@ from ingress_ros1.grounding import perspective, proposals, questions, referent_p
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
 from ingress_ros1.models import region_features as RF
-from ingress_ros1.models.landmark_prior import landmark_phrases
+from ingress_ros1.models.landmark_prior import landmark_phrases, likely_landmarks
 from ingress_ros1.world.scene import sample_scene
 from ingress_ros1.world.sim_world import SimWorld
 
@@ -147,6 +147,14 @@ def test_rgb_only_proposals_find_most_objects(scene):
     assert np.mean(np.array(best) > 0.5) >= 0.5, best
 
 
+def test_r_prime_keeps_only_members_within_the_cel_gap_of_the_best():
+    cel = np.array([1.2, 0.4, 2.0, 1.4, 0.9])
+    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 1.0) == [1, 4, 0, 3]  # 2.0 is 1.6 behind 0.4
+    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 0.6) == [1, 4]
+    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 0.0) == [1, 4, 0, 3, 2]  # 0: the whole cluster
+    assert relevancy_clustering.within([2], cel, 0.1) == [2]
+
+
 def test_relevancy_clustering():
     cel = np.array([0.5, 0.6, 3.0, 3.2, 2.9])
     met = np.array([0.9, 0.8, 0.1, 0.0, 0.1])
@@ -227,11 +235,11 @@ def test_contexts_far_behind_on_the_landmark_prior_are_not_paired(grounder, scen
     phrase = landmark_phrases(expr, grounder.rlstm.landmark_markers)[0]
     assert torch.allclose(prior[:-1], grounder.slstm.cel(feats, phrase), atol=1e-5)
     for margin in (0.3, 1.0, 3.0):
-        assert landmark in grounder._likely_landmarks(everyone, prior, margin)
-    assert len(grounder._likely_landmarks(everyone, prior, 0.3)) < len(everyone)
-    assert grounder._likely_landmarks(everyone, prior, 0.0) == everyone
+        assert landmark in likely_landmarks(everyone, prior, margin)
+    assert len(likely_landmarks(everyone, prior, 0.3)) < len(everyone)
+    assert likely_landmarks(everyone, prior, 0.0) == everyone
     plain = grounder._context_priors(feats, whole, ["the leftmost object"])[0]
-    assert grounder._likely_landmarks(everyone, plain, 0.3) == everyone and float(plain[-1]) == 0.0
+    assert likely_landmarks(everyone, plain, 0.3) == everyone and float(plain[-1]) == 0.0
 
 
 def test_referent_phrase_is_the_words_before_the_relation():

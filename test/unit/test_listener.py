@@ -8,7 +8,7 @@ from ingress_ros1.evaluation.latency import scene_request
 from ingress_ros1.grounding import listener, perspective
 from ingress_ros1.grounding.context import Query
 from ingress_ros1.grounding.pipeline import Grounder
-from ingress_ros1.models.landmark_prior import pair_cel
+from ingress_ros1.models.landmark_prior import likely_landmarks, pair_cel
 
 TEXTS = [("the red cup", "self"), ("the marker pen nearest to the blue felt tip", "relational"),
          ("the leftmost object", "relational"), ("the small bowl", "self"),
@@ -35,7 +35,7 @@ def alone(g, q, text, kind, weight):
         return -g.slstm.cel(q.feats[cands], text).numpy()
     every = list(range(len(q.boxes)))
     prior = g._context_priors(q.feats, g._whole(q.req.rgb, *q.size), [text])[0]
-    ctx = g._likely_landmarks(every, prior, float(g.cfg["relational_stage"]["landmark_margin"]))
+    ctx = likely_landmarks(every, prior, float(g.cfg["relational_stage"]["landmark_margin"]))
     p = g._pairs(q, cands, ctx, every)
     own = g.slstm.cel(q.feats[cands], g._own_phrase(text)).numpy()
     loss = pair_cel(g.rlstm, g.slstm, p.cond, p.fc, p.ctxs, text, prior[torch.tensor(p.ctxs)]).numpy() + \

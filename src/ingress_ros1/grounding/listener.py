@@ -11,6 +11,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 import torch
 
+from ..models.landmark_prior import likely_landmarks
 from . import perspective
 
 
@@ -142,7 +143,7 @@ def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.n
     ctxs = np.asarray(table.ctxs)
     col = np.array([cands.index(r) for r in table.refs])  # each pair's candidate
     # as the relational stage pairs them: only contexts near the best on each text's landmark prior, and the image
-    wanted = np.stack([np.isin(ctxs, g._likely_landmarks(every, p, margin) + [-1]) for p in priors])
+    wanted = np.stack([np.isin(ctxs, likely_landmarks(every, p, margin) + [-1]) for p in priors])
     loss = np.full(wanted.shape, np.inf, np.float32)
 
     def score(mask: np.ndarray) -> None:  # the R-LSTM on the masked (text, pair) cells, one padded batch

@@ -15,7 +15,7 @@ from .. import config, paths
 from ..errors import InputError
 from ..models import checkpoint, device
 from ..models import region_features as RF
-from ..models.landmark_prior import landmark_phrases, model_priors, pair_cel
+from ..models.landmark_prior import landmark_phrases, likely_landmarks, model_priors, pair_cel
 from ..models.pair_features import pair_features
 from . import (baseline, calibration, decision, listener, ordinal, perspective, proposals, questions, referent_phrase,
                relevancy_clustering, size_order, user_noun)
@@ -113,9 +113,12 @@ class Grounder:
     def _cluster(self, q: Query) -> None:
         """R': the relevant cluster (ingress), or every allowed region by CEL (s-ingress, exhaustive)."""
         sc, a = self.cfg["self_stage"], np.array(q.allowed)
-        q.relevant = list(a[np.argsort(q.cel[a], kind="stable")]) if q.method in ("s-ingress", "exhaustive") else \
-            [q.allowed[i] for i in relevancy_clustering.relevant(q.cel[a], q.met[a], sc["cel_scale"],
-                                                                  sc["meteor_weight"], sc["min_cluster_gap"])]
+        if q.method in ("s-ingress", "exhaustive"):
+            q.relevant = list(a[np.argsort(q.cel[a], kind="stable")])
+            return
+        top = [q.allowed[i] for i in relevancy_clustering.relevant(q.cel[a], q.met[a], sc["cel_scale"],
+                                                                    sc["meteor_weight"], sc["min_cluster_gap"])]
+        q.relevant = relevancy_clustering.within(top, q.cel, float(sc["max_cel_gap"]))
 
     def _relational_stage(self, q: Query) -> None:
         if q.method == "baseline":
@@ -241,7 +244,7 @@ class Grounder:
         rc, expr = self.cfg["relational_stage"], q.expr
         ctx_set = q.relevant if rc["context_regions"] == "relevant" else list(range(len(q.boxes)))
         prior = self._context_priors(q.feats, self._whole(q.req.rgb, *q.size), [expr])[0]
-        ctx_set = self._likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
+        ctx_set = likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
         marks = landmark_phrases(expr, self.rlstm.landmark_markers) if rc["size_landmark"] else []
         if marks and q.method == "ingress":  # "nearest to the smallest box": that one of the likely landmarks
             ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera, rc["size_min_ratio"])
@@ -289,12 +292,3 @@ class Grounder:
         image = torch.zeros(len(feats) + 1, dtype=torch.bool)
         image[-1] = True
         return model_priors(self.rlstm, self.slstm, torch.cat([feats, whole[None]]), exprs, image)
-
-    @staticmethod
-    def _likely_landmarks(ctx_set: List[int], prior: Optional[torch.Tensor], margin: float) -> List[int]:
-        """The contexts whose landmark prior is within `margin` of the best one's (0 = all). A pair's loss carries
-        its context's prior times the R-LSTM's weight, so a context far behind on it cannot make a pair win."""
-        if prior is None or margin <= 0 or len(ctx_set) <= 1:
-            return ctx_set
-        best = float(prior[ctx_set].min())
-        return [c for c in ctx_set if float(prior[c]) <= best + margin]

@@ -48,3 +48,13 @@ def relevant(cel: np.ndarray, meteor: np.ndarray, cel_scale: float, meteor_weigh
         return order
     good = int(np.argmax(-c[:, 0] + c[:, 1]))
     return [i for i in order if labels[i] == good]
+
+
+def within(members: List[int], cel: np.ndarray, gap: float) -> List[int]:
+    """The members of a cluster whose CEL is within `gap` (nats per word) of its best member's, in their order; all
+    of them at gap 0. K-means cuts where the scores split most, which can leave in R' an object whose words fit
+    clearly worse than the best's, that the relational stage may then pick."""
+    if gap <= 0 or len(members) < 2:
+        return list(members)
+    best = min(float(cel[i]) for i in members)
+    return [i for i in members if float(cel[i]) - best <= gap]

@@ -100,3 +100,12 @@ def pair_cel(rlstm, slstm, cond: torch.Tensor, f_ctx: torch.Tensor, ctxs: Sequen
         prior = model_prior(rlstm, slstm, f_ctx[torch.from_numpy(first)], expression, torch.from_numpy(uniq < 0))
         prior = prior[torch.from_numpy(inv.ravel())]
     return cel + w * prior
+
+
+def likely_landmarks(ctx_set: List[int], prior: Optional[torch.Tensor], margin: float) -> List[int]:
+    """The contexts whose landmark prior is within `margin` of the best one's (0 = all). A pair's loss carries
+    its context's prior times the R-LSTM's weight, so a context far behind on it cannot make a pair win."""
+    if prior is None or margin <= 0 or len(ctx_set) <= 1:
+        return ctx_set
+    best = float(prior[ctx_set].min())
+    return [c for c in ctx_set if float(prior[c]) <= best + margin]

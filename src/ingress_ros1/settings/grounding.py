@@ -40,6 +40,7 @@ class SelfStage:
     cel_scale: float  # CEL is divided by this before clustering (nats per word)
     meteor_weight: float  # METEOR's weight against CEL in clustering and ranking
     min_cluster_gap: float  # clusters closer than this (normalised) merge: all relevant
+    max_cel_gap: float  # R' keeps the members whose CEL is within this of the best member's (nats per word; 0 = all)
     beam: int  # decoding width of the captions METEOR compares (1 = greedy)
 
 
