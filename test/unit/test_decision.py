@@ -37,6 +37,21 @@ def test_a_placed_or_compared_object_is_judged_by_its_probability():
     assert decision.confidence(p, 0, _raw("the cup", [1.0, 1.0]), None) == pytest.approx(0.9)  # a file without it
 
 
+def test_an_ordered_pick_counts_by_its_own_weights_and_older_files_read_them_as_zero():
+    p = np.array([0.6, 0.4])
+    r = decision.raw(np.array([1.0, 2.0]), "the biggest cup", "the biggest cup", 0, [0, 1], "plain", False, WORDS,
+                     "overrode")
+    x = decision.features(p, 0, r)
+    assert list(x[-2:]) == [0.0, 1.0] and r["ordered"] == "overrode"
+    old = {"weights": {f: w for f, w in ACT["weights"].items() if not f.startswith("ordered")}, "bias": 0.0,
+           "near_nats": 1.0}  # a calibration file from before the ordered picks
+    assert decision.confidence(p, 0, r, old) == pytest.approx(decision.confidence(p, 0, r, ACT))
+    doubt = {**ACT, "weights": {**ACT["weights"], "ordered_overrode": -2.0}}
+    assert decision.confidence(p, 0, r, doubt) < decision.confidence(p, 0, r, ACT)
+    legacy = {k: v for k, v in r.items() if k != "ordered"}  # items collected before the field: none
+    assert list(decision.features(p, 0, legacy)[-2:]) == [0.0, 0.0]
+
+
 def _item(kind, referred, target, p_top, gap, expr="the cup"):
     """A calibrate item (collect's format) over two boxes whose self-stage scores give p_top at temperature 1."""
     s = np.log(p_top / (1 - p_top))

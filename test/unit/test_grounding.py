@@ -147,14 +147,6 @@ def test_rgb_only_proposals_find_most_objects(scene):
     assert np.mean(np.array(best) > 0.5) >= 0.5, best
 
 
-def test_r_prime_keeps_only_members_within_the_cel_gap_of_the_best():
-    cel = np.array([1.2, 0.4, 2.0, 1.4, 0.9])
-    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 1.0) == [1, 4, 0, 3]  # 2.0 is 1.6 behind 0.4
-    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 0.6) == [1, 4]
-    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 0.0) == [1, 4, 0, 3, 2]  # 0: the whole cluster
-    assert relevancy_clustering.within([2], cel, 0.1) == [2]
-
-
 def test_relevancy_clustering():
     cel = np.array([0.5, 0.6, 3.0, 3.2, 2.9])
     met = np.array([0.9, 0.8, 0.1, 0.0, 0.1])

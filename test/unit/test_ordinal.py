@@ -40,12 +40,12 @@ def test_the_pick_orders_r_prime_by_box_centre_and_refuses_what_it_cannot_tell()
     assert ordinal.pick(ordinal.Counted(1, "left"), relevant, close, 8.0) is None
 
 
-def test_reorder_puts_the_pick_first_with_the_best_score_beside_the_networks_choice():
-    boxes = np.array([[0, 0, 10, 10], [100, 0, 110, 10], [200, 0, 210, 10]])
-    ranked, best = ordinal.reorder("the second cup from the left", [0, 1, 2], boxes, [2, 0],
-                                   {0: -3.0, 1: -5.0, 2: -1.0}, 8.0)
+def test_promote_puts_the_pick_first_with_the_best_score_beside_the_networks_choice():
+    ranked, best = ordinal.promote(1, [2, 0], {0: -3.0, 1: -5.0, 2: -1.0})
     assert ranked == [1, 2, 0] and best == {0: -3.0, 1: -1.0, 2: -1.0}  # the networks' choice as likely
-    assert ordinal.reorder("the red cup", [0, 1, 2], boxes, [2], {2: -1.0}, 8.0) == ([2], {2: -1.0})
+    assert ordinal.promote(None, [2], {2: -1.0}) == ([2], {2: -1.0})
+    assert ordinal.promote(2, [2, 0], {0: -3.0, 2: -1.0}) == ([2, 0], {0: -3.0, 2: -1.0})  # it agreed
+    assert ordinal.promote(5, [2, 0], {0: -3.0, 2: -1.0}) == ([2, 0], {0: -3.0, 2: -1.0})  # not scored: unchanged
 
 
 @pytest.fixture(scope="module")

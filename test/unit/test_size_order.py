@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from ingress_ros1 import config
-from ingress_ros1.grounding import size_order
+from ingress_ros1.grounding import relevancy_clustering, size_order
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.geometry import Intrinsics
 from ingress_ros1.grounding.types import GroundingRequest
@@ -17,9 +17,19 @@ K = Intrinsics(640, 480, 500.0, 500.0, 320.0, 240.0)
 def test_parse_reads_the_size_words_of_the_referents_own_phrase():
     assert size_order.parse("the biggest red apple") == size_order.SizeWord("area", 1)
     assert size_order.parse("the smaller mug") == size_order.SizeWord("area", -1)
-    assert size_order.parse("the tallest bottle") == size_order.SizeWord("height", 1)
     assert size_order.parse("the red apple") is None
     assert size_order.parse("the biggest smallest cup") is None  # words that disagree: no guess
+    assert size_order.parse("the biggest jar", "the second biggest jar") is None  # a ranked size is not the biggest
+    # the referent's phrase cut from "the one nearest to the biggest bowl": the size word is the landmark's
+    assert size_order.parse("the biggest bowl", "the one nearest to") is None
+    smallest = size_order.SizeWord("area", -1)
+    assert size_order.parse("the smallest tangerine", "the smallest tangerine behind") == smallest
+
+
+def test_before_landmark_is_the_expression_up_to_its_first_landmark_phrase():
+    cut = size_order.before_landmark("the cup nearest to the biggest bowl", ["the biggest bowl"])
+    assert cut == "the cup nearest to"
+    assert size_order.before_landmark("the biggest cup", []) == "the biggest cup"
 
 
 def test_the_pick_is_by_metric_size_not_by_pixels():
@@ -56,10 +66,13 @@ def apples():
 
 
 @pytest.mark.parametrize("words, size", [("the biggest apple", "large"), ("the smallest apple", "small")])
-def test_the_biggest_and_smallest_apple_are_picked_by_their_size(apples, words, size):
+def test_the_biggest_and_smallest_apple_are_picked_by_their_size(apples, words, size, monkeypatch):
     f, boxes, sizes = apples
+    picks, real = [], size_order.pick
+    monkeypatch.setattr(size_order, "pick", lambda *a: picks.append(real(*a)) or picks[-1])
     res = Grounder().ground(GroundingRequest(f.rgb, words, f.depth, f.K, boxes))
     assert sizes[res.referred_idx] == size
+    assert picks and picks[-1] == res.referred_idx  # the size order made the pick
 
 
 def test_a_size_word_of_the_landmark_keeps_only_that_landmark():
@@ -69,3 +82,11 @@ def test_a_size_word_of_the_landmark_keeps_only_that_landmark():
     assert size_order.landmark("the biggest box", [1, 2], boxes, depth, K, 1.3) == [2]
     assert size_order.landmark("the red box", [0, 1, 2], boxes, depth, K, 1.3) == [0, 1, 2]
     assert size_order.landmark("the small cup and the biggest box", [0, 1, 2], boxes, depth, K, 1.3) == [0, 1, 2]
+
+
+def test_r_prime_keeps_only_members_within_the_cel_gap_of_the_best():
+    cel = np.array([1.2, 0.4, 2.0, 1.4, 0.9])
+    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 1.0) == [1, 4, 0, 3]  # 2.0 is 1.6 behind 0.4
+    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 0.6) == [1, 4]
+    assert relevancy_clustering.within([1, 4, 0, 3, 2], cel, 0.0) == [1, 4, 0, 3, 2]  # 0: the whole cluster
+    assert relevancy_clustering.within([2], cel, 0.1) == [2]

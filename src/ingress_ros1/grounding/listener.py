@@ -142,7 +142,8 @@ def listen(g, q, texts: Sequence[Tuple[str, str]], table, weight: float) -> np.n
     own = weight * _per_candidate(g.slstm, feats[cands], [g._own_phrase(t) for t in rtexts])  # (R, C)
     ctxs = np.asarray(table.ctxs)
     col = np.array([cands.index(r) for r in table.refs])  # each pair's candidate
-    # as the relational stage pairs them: only contexts near the best on each text's landmark prior, and the image
+    # as the relational stage pairs them (less its size-word landmark filter): only contexts near the best on each
+    # text's landmark prior, and the image
     wanted = np.stack([np.isin(ctxs, likely_landmarks(every, p, margin) + [-1]) for p in priors])
     loss = np.full(wanted.shape, np.inf, np.float32)
 

@@ -50,14 +50,6 @@ def pick(c: Counted, relevant: Sequence[int], boxes: np.ndarray, min_gap_px: flo
     return int(relevant[int(order[k])])
 
 
-def reorder(expression: str, relevant: Sequence[int], boxes: np.ndarray, ranked: List[int], best: Dict[int, float],
-            min_gap_px: float) -> Tuple[List[int], Dict[int, float]]:
-    """The relational stage's (ranked referents, best pair scores) with a counted position's pick first (promote);
-    unchanged when the expression counts nothing or the pick cannot be told (pick)."""
-    c = parse(expression)
-    return promote(None if c is None else pick(c, relevant, boxes, min_gap_px), ranked, best)
-
-
 def promote(p: Optional[int], ranked: List[int], best: Dict[int, float]) -> Tuple[List[int], Dict[int, float]]:
     """(ranked referents, each one's best pair score) with `p`, a pick made by ordering R', first and given the
     networks' best score too: where the order and the networks disagree the two are equally likely, so the robot asks

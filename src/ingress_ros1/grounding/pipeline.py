@@ -247,7 +247,8 @@ class Grounder:
         ctx_set = likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
         marks = landmark_phrases(expr, self.rlstm.landmark_markers) if rc["size_landmark"] else []
         if marks and q.method == "ingress":  # "nearest to the smallest box": that one of the likely landmarks
-            ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera, rc["size_min_ratio"])
+            ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera,
+                                          float(rc["size_min_ratio"]))
         p = self._pairs(q, q.relevant, ctx_set, q.relevant)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
         # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
@@ -279,7 +280,8 @@ class Grounder:
         counted = ordinal.parse(q.expr) if rc["counted_positions"] else None
         if counted is not None:
             return ordinal.pick(counted, q.relevant, q.geo_boxes, float(rc["counted_min_gap_px"]))
-        size = size_order.parse(q.own) if rc["size_order"] else None
+        before = size_order.before_landmark(q.expr, landmark_phrases(q.expr, self.rlstm.landmark_markers))
+        size = size_order.parse(q.own, before) if rc["size_order"] else None
         return None if size is None else \
             size_order.pick(size, q.relevant, q.boxes, q.req.depth, q.req.camera, float(rc["size_min_ratio"]))
 

@@ -3,9 +3,10 @@ behind the bowl"): the member of R' whose box is largest or smallest in metres, 
 
 Whether an object is big is only known against the others, which the S-LSTM never sees: on val the networks pick the
 right object for 59 % of the expressions whose referent's own words carry a size superlative or comparative, where
-the metric box size over the first stage's R' picks it for 88 %. So such a word in the referent's own phrase orders
-R' by size; a size word in the landmark's phrase ("nearest to the smallest box") stays with the networks, and so
-does a pick whose runner-up is within `min_ratio` of its size, or a request without depth.
+the metric box size over the first stage's R' picks it for 88 %. So such a word in the referent's own phrase, before
+any landmark phrase, orders R' by size; a size word of the landmark ("nearest to the smallest box") keeps only that
+one of the likely landmarks (landmark). A ranked size ("the second biggest"), a runner-up within `min_ratio` of the
+pick's size, or a request without depth are left to the networks.
 """
 from __future__ import annotations
 
@@ -17,9 +18,10 @@ import numpy as np
 from ..models import region_features as RF
 from ..models.vocab import tokenize
 
-# word -> (which box dimension: "area" of the box or its "height", +1 the largest / -1 the smallest)
+# word -> (the box's metric "area", +1 the largest / -1 the smallest); measured on val for these words only
 _WORDS = {"biggest": ("area", 1), "largest": ("area", 1), "bigger": ("area", 1), "larger": ("area", 1),
-          "smallest": ("area", -1), "smaller": ("area", -1), "tallest": ("height", 1), "taller": ("height", 1)}
+          "smallest": ("area", -1), "smaller": ("area", -1)}
+_RANKED = {"second", "2nd", "third", "3rd", "fourth", "4th", "fifth", "5th"}  # "the second biggest": not the biggest
 
 
 @dataclass(frozen=True)
@@ -29,10 +31,24 @@ class SizeWord:
     sign: int
 
 
-def parse(own_phrase: str) -> Optional[SizeWord]:
-    """The size the referent's own words ask for, or None (no size word, or words that disagree)."""
-    found = {_WORDS[w] for w in tokenize(own_phrase) if w in _WORDS}
+def parse(own_phrase: str, before: Optional[str] = None) -> Optional[SizeWord]:
+    """The size the referent's own words ask for, or None (no size word, words that disagree, or a ranked size). With
+    `before` (the expression's words up to its first landmark phrase) only a size word said there counts: "the one
+    nearest to the biggest bowl" names the landmark's size, whatever the referent's phrase was cut to."""
+    words, said = tokenize(own_phrase), set(tokenize(own_phrase if before is None else before))
+    if said & _RANKED:  # (the referent's phrase drops a leading rank: "the second biggest jar" -> "the biggest jar")
+        return None
+    words = [w for w in words if w in said]
+    found = {_WORDS[w] for w in words if w in _WORDS}
     return SizeWord(*found.pop()) if len(found) == 1 else None
+
+
+def before_landmark(expression: str, landmark_phrases: List[str]) -> str:
+    """The expression's words before its first (longest) landmark phrase; all of it without one."""
+    toks = tokenize(expression)
+    if not landmark_phrases:
+        return " ".join(toks)
+    return " ".join(toks[:max(0, len(toks) - len(tokenize(landmark_phrases[0])))])
 
 
 def sizes(boxes: np.ndarray, depth: np.ndarray, fx: float, fy: float, measure: str) -> np.ndarray:
