@@ -104,7 +104,9 @@ class Grounder:
         req, (W, H) = q.req, q.size
         fx, fy = (req.camera.fx, req.camera.fy) if req.camera else (None, None)
         crops = RF.normalise_crops(RF.crops(req.rgb, q.boxes, depth=req.depth, mask_height_m=self.slstm.mask_height_m))
-        q.geom = RF.geometry(q.geo_boxes, W, H, req.depth, fx, fy)
+        q.geom = RF.geometry(q.geo_boxes, W, H, req.depth, fx, fy) if q.geo_boxes is q.boxes else np.c_[
+            RF.geometry(q.geo_boxes, W, H)[:, :5], RF.geometry(q.boxes, W, H, req.depth, fx, fy)[:, 5:]]
+        # (another viewpoint moves the boxes, but distance and metric size are read where the camera saw them)
         q.feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(q.geom))
         q.own = self._own_phrase(q.expr)
         q.cel = self.slstm.cel(q.feats, q.own).numpy()
