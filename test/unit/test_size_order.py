@@ -8,21 +8,27 @@ from ingress_ros1.grounding import relevancy_clustering, size_order
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.geometry import Intrinsics
 from ingress_ros1.grounding.types import GroundingRequest
+from ingress_ros1.models import region_features as RF
 from ingress_ros1.world.scene import sample_scene
 from ingress_ros1.world.sim_world import SimWorld
 
 K = Intrinsics(640, 480, 500.0, 500.0, 320.0, 240.0)
 
 
+def _areas(boxes, depth):
+    """The metric box areas the grounder reads from its region geometry (none without depth)."""
+    return size_order.areas(RF.geometry(boxes, 640, 480, depth, K.fx, K.fy))
+
+
 def test_parse_reads_the_size_words_of_the_referents_own_phrase():
-    assert size_order.parse("the biggest red apple") == size_order.SizeWord("area", 1)
-    assert size_order.parse("the smaller mug") == size_order.SizeWord("area", -1)
+    assert size_order.parse("the biggest red apple") == 1
+    assert size_order.parse("the smaller mug") == -1
     assert size_order.parse("the red apple") is None
     assert size_order.parse("the biggest smallest cup") is None  # words that disagree: no guess
     assert size_order.parse("the biggest jar", "the second biggest jar") is None  # a ranked size is not the biggest
     # the referent's phrase cut from "the one nearest to the biggest bowl": the size word is the landmark's
     assert size_order.parse("the biggest bowl", "the one nearest to") is None
-    smallest = size_order.SizeWord("area", -1)
+    smallest = -1
     assert size_order.parse("the smallest tangerine", "the smallest tangerine behind") == smallest
 
 
@@ -37,16 +43,16 @@ def test_the_pick_is_by_metric_size_not_by_pixels():
     depth[:, 320:] = 2.0  # the right half is twice as far
     boxes = np.array([[100, 100, 160, 160], [400, 100, 440, 140], [200, 300, 230, 330]], np.float32)
     # box 0: 60 px at 1 m (0.12 m); box 1: 40 px at 2 m (0.16 m); box 2: 30 px at 1 m (0.06 m)
-    big, small = size_order.SizeWord("area", 1), size_order.SizeWord("area", -1)
-    assert size_order.pick(big, [0, 1, 2], boxes, depth, K, 1.3) == 1
-    assert size_order.pick(small, [0, 1, 2], boxes, depth, K, 1.3) == 2
-    assert size_order.pick(big, [0, 2], boxes, depth, K, 1.3) == 0  # only R' is compared
-    assert size_order.pick(big, [0, 1], boxes, depth, K, 2.0) is None  # 0.0256 vs 0.0144 m^2: too close at 2x
-    assert size_order.pick(big, [1], boxes, depth, K, 1.3) is None  # nothing to compare with
-    assert size_order.pick(big, [0, 1], boxes, None, None, 1.3) is None  # no depth: the networks decide
+    big, small = 1, -1
+    assert size_order.pick(big, [0, 1, 2], _areas(boxes, depth), 1.3) == 1
+    assert size_order.pick(small, [0, 1, 2], _areas(boxes, depth), 1.3) == 2
+    assert size_order.pick(big, [0, 2], _areas(boxes, depth), 1.3) == 0  # only R' is compared
+    assert size_order.pick(big, [0, 1], _areas(boxes, depth), 2.0) is None  # 0.0256 vs 0.0144 m^2: too close at 2x
+    assert size_order.pick(big, [1], _areas(boxes, depth), 1.3) is None  # nothing to compare with
+    assert size_order.pick(big, [0, 1], _areas(boxes, None), 1.3) is None  # no depth: the networks decide
     holes = depth.copy()
     holes[100:140, 400:440] = 0.0
-    assert size_order.pick(big, [0, 1], boxes, holes, K, 1.3) is None  # one box without depth
+    assert size_order.pick(big, [0, 1], _areas(boxes, holes), 1.3) is None  # one box without depth
 
 
 @pytest.fixture(scope="module")
@@ -78,10 +84,10 @@ def test_the_biggest_and_smallest_apple_are_picked_by_their_size(apples, words, 
 def test_a_size_word_of_the_landmark_keeps_only_that_landmark():
     depth = np.full((480, 640), 1.0, np.float32)
     boxes = np.array([[100, 100, 160, 160], [300, 100, 320, 120], [400, 300, 440, 340]], np.float32)
-    assert size_order.landmark("the smallest box", [0, 1, 2], boxes, depth, K, 1.3) == [1]
-    assert size_order.landmark("the biggest box", [1, 2], boxes, depth, K, 1.3) == [2]
-    assert size_order.landmark("the red box", [0, 1, 2], boxes, depth, K, 1.3) == [0, 1, 2]
-    assert size_order.landmark("the small cup and the biggest box", [0, 1, 2], boxes, depth, K, 1.3) == [0, 1, 2]
+    assert size_order.landmark("the smallest box", [0, 1, 2], _areas(boxes, depth), 1.3) == [1]
+    assert size_order.landmark("the biggest box", [1, 2], _areas(boxes, depth), 1.3) == [2]
+    assert size_order.landmark("the red box", [0, 1, 2], _areas(boxes, depth), 1.3) == [0, 1, 2]
+    assert size_order.landmark("the small cup and the biggest box", [0, 1, 2], _areas(boxes, depth), 1.3) == [0, 1, 2]
 
 
 def test_r_prime_keeps_only_members_within_the_cel_gap_of_the_best():

@@ -247,18 +247,16 @@ class Grounder:
         ctx_set = q.relevant if rc["context_regions"] == "relevant" else list(range(len(q.boxes)))
         prior = self._context_priors(q.feats, self._whole(q.req.rgb, *q.size), [expr])[0]
         ctx_set = likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
-        marks = landmark_phrases(expr, self.rlstm.landmark_markers) if rc["size_landmark"] else []
-        if marks and q.method == "ingress":  # "nearest to the smallest box": that one of the likely landmarks
-            ctx_set = size_order.landmark(marks[-1], ctx_set, q.boxes, q.req.depth, q.req.camera,
-                                          float(rc["size_min_ratio"]))
+        marks = landmark_phrases(expr, self.rlstm.landmark_markers)
+        if marks and rc["size_landmark"] and q.method == "ingress":  # "nearest to the smallest box": that one
+            ctx_set = size_order.landmark(marks[-1], ctx_set, size_order.areas(q.geom), float(rc["size_min_ratio"]))
         p = self._pairs(q, q.relevant, ctx_set, q.relevant)
         # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
         # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
         # landmark phrase, or with a relation but no landmark
         rp = self.cfg["referent_phrase"]  # plain: "the small red cup", nothing for the R-LSTM to add but noise
         plain = not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"])
-        w = rc["self_weight_plain"] if plain else \
-            rc["self_weight"] if landmark_phrases(expr, self.rlstm.landmark_markers) else rc["self_weight_no_landmark"]
+        w = rc["self_weight_plain"] if plain else rc["self_weight"] if marks else rc["self_weight_no_landmark"]
         pair_prior = None if prior is None else prior[torch.from_numpy(np.array(p.ctxs))]  # -1 (the image) is the last
         cel = pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, expr, pair_prior).numpy() + \
             w * q.cel[np.array(p.refs)]
@@ -270,22 +268,22 @@ class Grounder:
         for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
             best[r] = max(best.get(r, -np.inf), float(v))
         if q.method == "ingress":  # exhaustive: R' is every object, nothing to count or compare in
-            pick = self._ordered_pick(q)  # whether it agrees with the networks is one of the decision's features
+            pick = self._ordered_pick(q, marks)  # whether it agrees with the networks is one of the decision's features
             q.ordered = "" if pick is None else "agreed" if ranked and pick == ranked[0] else "overrode"
             ranked, best = ordinal.promote(pick, ranked, best)
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
-    def _ordered_pick(self, q: Query) -> Optional[int]:
-        """The member of R' that a counted position (ordinal.py) or a size word of the referent's own phrase
-        (size_order.py) names, by ordering R', where config turns them on; None: none, or not told."""
+    def _ordered_pick(self, q: Query, marks: List[str]) -> Optional[int]:
+        """The member of R' that a counted position (ordinal.py) or a size word of the referent's own phrase said
+        before the landmark phrases `marks` (size_order.py) names, by ordering R', where config turns them on; None:
+        none, or not told."""
         rc = self.cfg["relational_stage"]
         counted = ordinal.parse(q.expr) if rc["counted_positions"] else None
         if counted is not None:
             return ordinal.pick(counted, q.relevant, q.geo_boxes, float(rc["counted_min_gap_px"]))
-        before = size_order.before_landmark(q.expr, landmark_phrases(q.expr, self.rlstm.landmark_markers))
-        size = size_order.parse(q.own, before) if rc["size_order"] else None
-        return None if size is None else \
-            size_order.pick(size, q.relevant, q.boxes, q.req.depth, q.req.camera, float(rc["size_min_ratio"]))
+        sign = size_order.parse(q.own, size_order.before_landmark(q.expr, marks)) if rc["size_order"] else None
+        return None if sign is None else \
+            size_order.pick(sign, q.relevant, size_order.areas(q.geom), float(rc["size_min_ratio"]))
 
     def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor,
                         exprs: List[str]) -> List[Optional[torch.Tensor]]:

@@ -11,6 +11,7 @@ from . import crop_mask
 CROP = 64          # crop side in pixels fed to the CNN
 MARGIN = 0.15      # context margin around the box, as a share of its larger side
 GEOM_DIM = 8
+GEOM_METRIC_WIDTH, GEOM_METRIC_HEIGHT = 6, 7  # geometry's columns of the box's width and height at its depth (dm)
 
 
 def crops(rgb: np.ndarray, boxes: np.ndarray, size: int = CROP, depth: Optional[np.ndarray] = None,
@@ -55,8 +56,8 @@ def geometry(boxes: np.ndarray, width: int, height: int, depth: Optional[np.ndar
             if len(z):
                 d = float(np.median(z))
                 g[i, 5] = d
-                g[i, 6] = (x2 - x1) * d / fx * 10  # metric width (dm)
-                g[i, 7] = (y2 - y1) * d / fy * 10
+                g[i, GEOM_METRIC_WIDTH] = (x2 - x1) * d / fx * 10  # metric width (dm)
+                g[i, GEOM_METRIC_HEIGHT] = (y2 - y1) * d / fy * 10
     return g
 
 
