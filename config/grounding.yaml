@@ -88,8 +88,21 @@ questions:
   method: listener  # listener: a description the networks ground back to the asked object; paper
   listener_beam: 1  # beam width of an extra S-LSTM description (1 = greedy only)
   listener_contexts: 4  # R-LSTM descriptions against this many likeliest contexts (+ image)
-  listener_margin: 0.5  # a description is asked only if it fits the asked object by more (nats)
-  keep_user_noun: true  # a description says the user's noun where it names another category (user_noun.py)
+  listener_margin: 0.0  # a description is asked only if the listener brings it back to the asked object by more
+                        # (nats; chosen on val: at 0.5, 27 more questions only point and 22 fewer are true)
+  # where descriptions come from: beliefs = only what the robot is sure of (grounding/beliefs.py: the caption's colour,
+  # its category or label where the S-LSTM is sure, else the class or "object"), placed among every region those words
+  # may fit; captions = the S-LSTM's captions and the user's own words as they are
+  describe: beliefs
+  sure_share: 0.8  # beliefs: a category (label) is said when its posterior share is at least this (0-1; on val crops
+                   # 98 % of the categories said at 0.8 are right, 88 % of all the captions name)
+  maybe_share: 0.02  # beliefs: where not sure, the categories a region may be are those with at least this share (on
+                     # val crops the true one has less in 1 %)
+  place_margin_m: 0.05  # beliefs: "<it> on the left|right", "in front", "at the back" when it lies further that way
+                        # than every other region its words may fit, by at least this (m, between depth centroids)
+  place_margin_px: 15  # beliefs: ... and left or right, or counted in a row ("the second cup from the left"), by this
+                       # between the image centres too (pixels), so that the order is the same in the picture
+  keep_user_noun: true  # captions: a description says the user's noun where it names another category (user_noun.py)
   # "<its caption> nearest to <a landmark's caption>" is offered when the asked object is closer to that landmark
   # than every other object its caption fits, by at least this (m, between depth centroids)
   nearest_margin_m: 0.06

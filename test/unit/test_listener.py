@@ -5,7 +5,7 @@ import pytest
 import torch
 
 from ingress_ros1.evaluation.latency import scene_request
-from ingress_ros1.grounding import listener, perspective
+from ingress_ros1.grounding import asking, listener, perspective
 from ingress_ros1.grounding.context import Query
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.models.landmark_prior import likely_landmarks, pair_cel
@@ -117,8 +117,9 @@ def test_without_relational_captions_the_r_lstm_is_never_asked_to_describe(setup
     monkeypatch.setattr(listener, "descriptions", spy)
     monkeypatch.setitem(g.cfg["questions"], "listener_margin", 1e9)  # nothing comes back: every stage is tried
     monkeypatch.setitem(g.cfg["questions"], "relational_captions", False)
-    assert g._listened_question(q) == (None, q.ranked[0]) and asked == [False]
+    monkeypatch.setitem(g.cfg["questions"], "describe", "captions")
+    assert asking.question_words(g, q) == (None, q.ranked[0]) and asked == [False]
     monkeypatch.setitem(g.cfg["questions"], "relational_captions", True)
     asked.clear()
-    g._listened_question(q)
+    asking.question_words(g, q)
     assert asked == [False, True]

@@ -36,21 +36,27 @@ def noun_phrase(text: str) -> Optional[Desc]:
     """A Desc from a noun phrase ("the big red zesty can"), or None without a known noun; shape and filler words
     are ignored, any other word makes it unreadable."""
     words = re.sub(r"[^a-z ]", " ", text.lower()).split()
+    # every place a noun is said, so that a word that is both a colour and a noun ("the orange block") is read as the
+    # reading that leaves no word unknown
     for noun, cat in _NOUNS:
-        k = next((i for i in range(len(words) - len(noun) + 1) if words[i:i + len(noun)] == noun), None)
-        if k is None:
-            continue
-        rest = words[:k] + words[k + len(noun):]
-        colour = next((_COLOURS[w] for w in rest if w in _COLOURS), None)
-        size = next((_SIZES[w] for w in rest if w in _SIZES), None)
-        label = next((w for w in rest if w in BRANDS), None)
-        known = set(_COLOURS) | set(_SIZES) | set(BRANDS) | _FILL | set(shape_words(cat) if cat in NOUNS else ())
-        if any(w not in known for w in rest):
-            return None
-        if cat is None and colour is None and label is None:
-            return None  # "the one": says nothing
-        return Desc(cat, colour, size, label)
+        for k in (i for i in range(len(words) - len(noun) + 1) if words[i:i + len(noun)] == noun):
+            d = _reading(words[:k] + words[k + len(noun):], cat)
+            if d is not None:
+                return d
     return None
+
+
+def _reading(rest: List[str], cat: Optional[str]) -> Optional[Desc]:
+    """The Desc of a noun of category (or class) `cat` with the other words `rest`, or None if one is not known."""
+    colour = next((_COLOURS[w] for w in rest if w in _COLOURS), None)
+    size = next((_SIZES[w] for w in rest if w in _SIZES), None)
+    label = next((w for w in rest if w in BRANDS), None)
+    known = set(_COLOURS) | set(_SIZES) | set(BRANDS) | _FILL | set(shape_words(cat) if cat in NOUNS else ())
+    if any(w not in known for w in rest):
+        return None
+    if cat is None and colour is None and label is None:
+        return None  # "the one": says nothing
+    return Desc(cat, colour, size, label)
 
 
 @lru_cache(maxsize=1)

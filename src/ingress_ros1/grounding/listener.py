@@ -17,7 +17,9 @@ from . import perspective
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
 _FUNCTION = {"the", "a", "of", "to", "on", "in", "from", "and", "is", "that", "which", "at", "one"}
-PREFERENCE = {"self": 2, "positional": 1, "relational": 0}  # which kind of description is asked first
+# which kind of description is asked first: its own words, a place in the picture, a count along a row, a landmark
+# (describe.py); the captions' placed and landmark descriptions ("positional"), the R-LSTM's captions
+PREFERENCE = {"self": 4, "placed": 3, "counted": 2, "nearest": 1, "positional": 1, "relational": 0}
 _POSITION = {"left", "right", "leftmost", "rightmost", "front", "back", "behind", "near", "nearest", "between"}
 
 
@@ -25,7 +27,7 @@ _POSITION = {"left", "right", "leftmost", "rightmost", "front", "back", "behind"
 class Heard:
     """One description of the asked object and how the listener took it."""
     text: str
-    kind: str                 # self | positional | relational (PREFERENCE)
+    kind: str                 # self | placed | counted | nearest | positional | relational (PREFERENCE)
     scores: List[float]       # listener's score per candidate (higher = better fit: -loss)
     margin: float             # asked object's score minus the best other candidate's
 

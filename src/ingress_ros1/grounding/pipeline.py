@@ -17,8 +17,8 @@ from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, likely_landmarks, model_priors, pair_cel
 from ..models.pair_features import pair_features
-from . import (baseline, calibration, decision, listener, ordinal, perspective, proposals, questions, referent_phrase,
-               relevancy_clustering, size_order, user_noun)
+from . import (asking, baseline, calibration, decision, ordinal, perspective, proposals, questions, referent_phrase,
+               relevancy_clustering, size_order)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -149,7 +149,7 @@ class Grounder:
         """The question about the candidates: the listener's (questions.method listener) or the paper's rule."""
         qc = self.cfg["questions"]
         if qc["method"] == "listener":
-            words, q.q_idx = self._listened_question(q)
+            words, q.q_idx = asking.question_words(self, q)
             q.question = qc["template"].format(words) if words is not None else qc["fallback"]
             q.question_words = words or ""
             return
@@ -168,40 +168,6 @@ class Grounder:
         c = perspective.centroids(q.req.depth, q.req.camera, q.boxes[r:r + 1],
                                   self.cfg["perspective"]["centroid_inner"])[0]
         return c.tolist() if np.isfinite(c).all() else None
-
-    def _listened_question(self, q: Query):
-        """(words, asked) about the most probable candidate, ranked[0]: of its generated descriptions one that the
-        listener brings back to it over the other candidates (listener.choose); None (the fallback question: the
-        arm points) when none does."""
-        qc, asked = self.cfg["questions"], q.ranked[0]
-        own = q.captions[asked] if self.cfg["self_stage"]["beam"] <= 1 else None
-        k, heard, table = -1, [], None
-        for relational in (False, True):  # relational descriptions only when no self-referential one comes back
-            if not relational:
-                texts = listener.descriptions(self, q, None, 0, int(qc["listener_beam"]), False, own)
-            else:  # "<its caption / the user's bare words> on the left|right", "... nearest to <landmark>"
-                near = (self.calibration.act or {}).get("near_nats")
-                phrases = [q.captions[asked], "" if q.decision["relation"] else q.own]
-                pools = listener.pools_of(self, q, phrases, near)  # the objects each phrase fits, for both
-                texts = listener.positional(self, q, phrases, near, pools) + \
-                    listener.nearest(self, q, phrases, near, float(qc["nearest_margin_m"]), pools)
-                if not texts and not qc["relational_captions"]:
-                    continue  # nothing to listen to: the pair table is not needed
-                # every candidate against every region and the image: the listener's pairs (and R-LSTM captions')
-                table = self._pairs(q, list(q.ranked), list(range(len(q.boxes))), list(range(len(q.boxes))))
-                if qc["relational_captions"]:
-                    texts = listener.descriptions(self, q, table, int(qc["listener_contexts"]),
-                                                  int(qc["listener_beam"]), True, own) + texts
-            if qc["keep_user_noun"]:  # the user's name for the object, not the networks' guess of another
-                stops = self.cfg["referent_phrase"]["stop_words"]
-                texts = listener.distinct([(user_noun.keep(t, q.own, stops), kind) for t, kind in texts])
-            if not texts:
-                continue
-            scores = listener.listen(self, q, texts, table, float(self.cfg["relational_stage"]["self_weight"]))
-            heard, k = listener.choose(texts, scores, list(q.ranked), asked, float(qc["listener_margin"]))
-            if k >= 0:
-                break
-        return (heard[k].text if k >= 0 else None), asked
 
     def _own_phrase(self, expr: str) -> str:
         """What the S-LSTM scores in both stages: for an expression with a landmark phrase or a leading relation word

@@ -4,6 +4,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Tuple
 
+from .schema import ConfigError
+
+DESCRIBE = ("beliefs", "captions")  # questions/describe
+
 
 @dataclass(frozen=True)
 class Proposals:
@@ -84,13 +88,25 @@ class Questions:
     listener_beam: int  # beam width of an extra S-LSTM description (1 = greedy only)
     listener_contexts: int  # R-LSTM descriptions against this many likeliest contexts (+ image)
     listener_margin: float  # a description is asked only if it fits the asked object by more (nats)
-    keep_user_noun: bool  # listener: a description says the user's noun where it names another category
+    describe: str  # listener: beliefs (words the robot is sure of, beliefs.py) | captions (its captions as they are)
+    sure_share: float  # beliefs: a category or label is said when its posterior share is at least this (0-1)
+    maybe_share: float  # beliefs: where not sure, a region may be the categories with at least this share (0-1)
+    place_margin_m: float  # beliefs: "... on the left" when further that way than the rest by this (m)
+    place_margin_px: float  # beliefs: ... and left/right or counted by this between image centres too (pixels)
+    keep_user_noun: bool  # captions: a description says the user's noun where it names another category
     nearest_margin_m: float  # "<caption> nearest to <landmark>": the asked object closer to it than the rest by (m)
     relational_captions: bool  # listener: the R-LSTM's captions may be asked too (else the arm points instead)
     fallback: str  # when no description comes back to the asked object
     informative_meteor: float  # paper rule: informative below this mean METEOR to the others
     beam: int  # paper rule: decoding width for the captions used in questions (1 = greedy, batched)
     template: str  # question template (paper)
+
+    def __post_init__(self) -> None:
+        if self.describe not in DESCRIBE:
+            raise ConfigError(f"config/grounding.yaml: questions/describe must be one of {', '.join(DESCRIBE)}, "
+                              f"got {self.describe!r}")
+        if not 0.0 < self.sure_share <= 1.0:
+            raise ConfigError(f"config/grounding.yaml: questions/sure_share must be in (0, 1], got {self.sure_share!r}")
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,86 @@
+"""The listener's question about the most probable candidate (questions.method listener): descriptions of it are
+generated, "listened to" over the offered candidates with the project's own networks (listener.py), and the one that
+comes back to it is asked; none: the fallback, and the arm points. Descriptions come from what the robot is sure of
+(questions.describe beliefs: beliefs.py, describe.py) or from its captions and the user's words (captions)."""
+from __future__ import annotations
+
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+from . import beliefs, describe, listener, perspective, user_noun
+from .referent_phrase import tokenize
+
+
+def question_words(g, q) -> Tuple[Optional[str], int]:
+    """(words, asked): the description to ask about q.ranked[0], or None (the fallback question)."""
+    qc, asked = g.cfg["questions"], q.ranked[0]
+    memo = {}
+
+    def pairs():  # every candidate against every region and the image: the listener's pairs, made once when needed
+        if "table" not in memo:
+            every = list(range(len(q.boxes)))
+            memo["table"] = g._pairs(q, list(q.ranked), every, every)
+        return memo["table"]
+    stages = _from_beliefs(g, q) if qc["describe"] == "beliefs" else _from_captions(g, q, pairs)
+    for texts, needs_pairs in stages:
+        if not texts:
+            continue
+        scores = listener.listen(g, q, texts, pairs() if needs_pairs else None,
+                                 float(g.cfg["relational_stage"]["self_weight"]))
+        heard, k = listener.choose(texts, scores, list(q.ranked), asked, float(qc["listener_margin"]))
+        if k >= 0:
+            return heard[k].text, asked
+    return None, asked
+
+
+def _from_beliefs(g, q):
+    """(texts, needs the pair table) per stage: what no other candidate may be, then a place or a landmark."""
+    qc, asked = g.cfg["questions"], q.ranked[0]
+    b = beliefs.believe(g.slstm, q.feats, q.captions, float(qc["sure_share"]), float(qc["maybe_share"]))
+    said = user_noun.head_noun(tokenize(q.own))
+    b[asked] = beliefs.with_user_noun(b[asked], said[2] if said else None)
+    yield listener.distinct(describe.self_descriptions(b, asked, q.ranked)), False
+    pts = _points(g, q)
+    if pts is None:
+        return
+    u = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # image centres as the viewpoint sees them
+    yield listener.distinct(describe.placed(b, asked, pts, u, float(qc["place_margin_m"]),
+                                            float(qc["place_margin_px"])) +
+                            describe.nearest(b, asked, pts, float(qc["nearest_margin_m"]))), True
+
+
+def _points(g, q) -> Optional[np.ndarray]:
+    """(N, 3) each region's 3-D centroid in the viewpoint's optical frame, or None without depth."""
+    if q.req.depth is None or q.req.camera is None:
+        return None
+    pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])
+    if q.view == "camera":
+        return pts
+    T = q.req.viewpoints[q.view]
+    return pts @ T[:3, :3].T + T[:3, 3]
+
+
+def _from_captions(g, q, pairs):
+    """(texts, needs the pair table) per stage: the S-LSTM's captions, then "<caption / the user's bare words> on the
+    left|right" and "... nearest to <landmark>" (and the R-LSTM's captions, with questions.relational_captions)."""
+    qc, asked = g.cfg["questions"], q.ranked[0]
+    own = q.captions[asked] if g.cfg["self_stage"]["beam"] <= 1 else None
+    yield _user_nouns(g, q, listener.descriptions(g, q, None, 0, int(qc["listener_beam"]), False, own)), False
+    near = (g.calibration.act or {}).get("near_nats")
+    phrases = [q.captions[asked], "" if q.decision["relation"] else q.own]
+    pools = listener.pools_of(g, q, phrases, near)  # the objects each phrase fits, for both
+    texts = listener.positional(g, q, phrases, near, pools) + \
+        listener.nearest(g, q, phrases, near, float(qc["nearest_margin_m"]), pools)
+    if qc["relational_captions"]:
+        texts = listener.descriptions(g, q, pairs(), int(qc["listener_contexts"]), int(qc["listener_beam"]), True,
+                                      own) + texts
+    yield _user_nouns(g, q, texts), True
+
+
+def _user_nouns(g, q, texts: List[Tuple[str, str]]) -> List[Tuple[str, str]]:
+    """The texts with the user's name for the object where they name another category (questions.keep_user_noun)."""
+    if not g.cfg["questions"]["keep_user_noun"]:
+        return texts
+    stops = g.cfg["referent_phrase"]["stop_words"]
+    return listener.distinct([(user_noun.keep(t, q.own, stops), kind) for t, kind in texts])

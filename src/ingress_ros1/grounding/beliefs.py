@@ -1,0 +1,132 @@
+"""What the robot is sure of about each region, so that a question says only what is true of the asked object: the
+colour its S-LSTM caption names, the category that caption names where the network is sure of it (else only the class,
+"the red toy", or no category at all, "the red object"), and the printed label where sure; and which regions a
+description may fit. Sureness is a noun-substitution posterior: the caption's noun (label) swapped for every category's
+(brand's) and each variant's total S-LSTM loss on the region, softmaxed. On val crops the greedy caption names the right
+category of 88 %; of those whose posterior is >= 0.8, 98 %."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from ..corpus.attributes import CLASSES, COLOUR_WORDS, NOUNS
+from ..world.catalog import BRANDS
+from .referent_phrase import tokenize
+from .user_noun import head_noun
+
+_COLOUR = {w: c for c, ws in COLOUR_WORDS.items() for w in ws}
+CATEGORIES = list(NOUNS)
+_CLASS_OF = {c: k for k, members in CLASSES.items() for c in members}
+
+
+@dataclass(frozen=True)
+class Belief:
+    """A region as the robot is sure of it, or a description of one (then None = not said)."""
+    colour: Optional[str] = None    # colour name; None: not known (not said)
+    category: Optional[str] = None  # category when sure of it
+    klass: Optional[str] = None     # its class (fruit, toy, container) when sure of that much
+    label: Optional[str] = None     # printed label word; "": sure it has none; None: not sure (not said)
+    maybe: Optional[Tuple[str, ...]] = None  # where not sure of the category: those it may be (None: any)
+
+    def noun(self) -> str:
+        """The plainest noun for what is known: the category's (one that is not also the colour word: "the orange
+        tangerine"), the class's, or "object"."""
+        if self.category:
+            return next(sg for sg, _ in NOUNS[self.category] if self.colour not in sg.split())
+        return self.klass or "object"
+
+    def text(self) -> str:
+        """"the <colour> <label> <noun>" of what is said ("the red zesty box", "the green toy", "the blue object")."""
+        return " ".join(["the"] + [w for w in (self.colour, self.label) if w] + [self.noun()])
+
+    def says_something(self) -> bool:
+        """Whether the description names anything beyond "the object"."""
+        return bool(self.colour or self.category or self.klass or self.label)
+
+
+def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share: float) -> List[Belief]:
+    """Each region's Belief from its caption (feats: (N, F) region features): its category (label) is kept where the
+    posterior share of the caption's noun (brand) is >= `min_share`, the class where the class's summed share is, and
+    the categories it may be where their share is >= `maybe_share`. Every variant of every region in one padded
+    S-LSTM pass."""
+    texts, which, spans = [], [], []
+    for r, cap in enumerate(captions):
+        w = tokenize(cap)
+        noun, lab = head_noun(w), next((k for k, x in enumerate(w) if x in BRANDS), None)
+        cat_rows = lab_rows = None
+        if noun is not None and noun[2] is not None:
+            s, e, _ = noun
+            cat_rows = (len(texts), noun[2])
+            texts += [" ".join(w[:s] + NOUNS[c][0][0].split() + w[e:]) for c in CATEGORIES]
+        if lab is not None:
+            lab_rows = (len(texts), w[lab])
+            texts += [" ".join(w[:lab] + [b] + w[lab + 1:]) for b in BRANDS]
+        which += [r] * (len(texts) - len(which))
+        spans.append((next((_COLOUR[x] for x in w if x in _COLOUR), None), cat_rows, lab_rows))
+    loss = slstm.cels(feats[which], texts, list(range(len(texts)))).numpy() * \
+        np.array([len(t.split()) + 1 for t in texts]) if texts else np.zeros(0)
+    out = []
+    for colour, cat_rows, lab_rows in spans:
+        category = klass = maybe = None
+        label = ""  # a caption silent on a label: the region has none (the networks name 98 % of val labels)
+        if cat_rows:
+            p = _share(loss[cat_rows[0]:cat_rows[0] + len(CATEGORIES)])
+            said = cat_rows[1]
+            if p[CATEGORIES.index(said)] >= min_share:
+                category, klass = said, _CLASS_OF.get(said)
+            else:
+                klass = next((k for k, m in CLASSES.items()
+                              if sum(p[CATEGORIES.index(c)] for c in m) >= min_share), None)
+                maybe = tuple(c for c, v in zip(CATEGORIES, p) if v >= maybe_share)
+        if lab_rows:
+            p = _share(loss[lab_rows[0]:lab_rows[0] + len(BRANDS)])
+            label = lab_rows[1] if p[list(BRANDS).index(lab_rows[1])] >= min_share else None
+        out.append(Belief(colour, category, klass, label, maybe))
+    return out
+
+
+def _share(loss: np.ndarray) -> np.ndarray:
+    p = np.exp(-(loss - loss.min()))
+    return p / p.sum()
+
+
+def may_fit(desc: Belief, b: Belief) -> bool:
+    """Whether a region the robot believes `b` of could be what `desc` describes (not known = could be)."""
+    if desc.colour and b.colour and desc.colour != b.colour:
+        return False
+    if desc.label and b.label is not None and b.label != desc.label:
+        return False
+    if b.category:
+        return desc.category == b.category if desc.category else (not desc.klass or _CLASS_OF.get(b.category) ==
+                                                                   desc.klass)
+    maybe = set(CATEGORIES if b.maybe is None else b.maybe) & set(CLASSES.get(b.klass, CATEGORIES))
+    if desc.category:
+        return desc.category in maybe
+    return not desc.klass or bool(maybe & set(CLASSES[desc.klass]))
+
+
+def surely_fits(desc: Belief, b: Belief) -> bool:
+    """Whether the robot is sure that a region believed `b` fits every attribute `desc` names."""
+    return ((not desc.colour or b.colour == desc.colour) and (not desc.label or b.label == desc.label) and
+            (not desc.category or b.category == desc.category) and
+            (not desc.klass or desc.category or _CLASS_OF.get(b.category, b.klass) == desc.klass))
+
+
+def with_user_noun(b: Belief, category: Optional[str]) -> Belief:
+    """The asked object's belief with the user's category where the robot is not sure of its own and the user's fits
+    what it is sure of (its class, the categories it may be): the user named the object they mean."""
+    if category is None or b.category or (b.klass and _CLASS_OF.get(category) != b.klass) or \
+            (b.maybe is not None and category not in b.maybe):
+        return b
+    return Belief(b.colour, category, _CLASS_OF.get(category), b.label)  # (sure now: no other category it may be)
+
+
+def variants(b: Belief) -> List[Belief]:
+    """Descriptions of a region believed `b`, fullest first, each saying something: all it is sure of, without the
+    label, without the colour, the noun alone."""
+    label = b.label or None
+    out = [Belief(b.colour, b.category, b.klass, label), Belief(b.colour, b.category, b.klass),
+           Belief(None, b.category, b.klass, label), Belief(None, b.category, b.klass)]
+    return [d for d in dict.fromkeys(out) if d.says_something()]

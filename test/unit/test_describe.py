@@ -1,0 +1,109 @@
+"""Questions say only what the robot is sure of: beliefs from the S-LSTM's noun-substitution posterior, which regions a
+description may fit, and descriptions that no other candidate may be (own words, a place, a count, a landmark)."""
+import numpy as np
+import pytest
+
+from ingress_ros1.corpus.reading import read
+from ingress_ros1.evaluation.latency import scene_request
+from ingress_ros1.grounding import beliefs, describe, perspective
+from ingress_ros1.grounding.beliefs import Belief, may_fit, surely_fits
+from ingress_ros1.grounding.context import Query
+from ingress_ros1.grounding.pipeline import Grounder
+from ingress_ros1.grounding.user_noun import head_noun
+
+RED_CUP = Belief("red", "cup", None, "")
+UNSURE_RED = Belief("red", None, None, "", ("cup", "mug"))
+RED_TOY = Belief("red", None, "toy", "", ("ball", "block"))
+
+
+def test_a_region_may_fit_what_it_is_not_known_not_to_be():
+    assert may_fit(Belief("red", "cup"), RED_CUP) and not may_fit(Belief("blue", "cup"), RED_CUP)
+    assert not may_fit(Belief(None, "mug"), RED_CUP)
+    assert may_fit(Belief("red", "mug"), UNSURE_RED) and not may_fit(Belief("red", "bowl"), UNSURE_RED)
+    assert may_fit(Belief(None, "block"), RED_TOY) and not may_fit(Belief(None, "toy duck"), RED_TOY)
+    assert may_fit(Belief("red", None, "toy"), RED_TOY) and not may_fit(Belief(None, None, "container"), RED_TOY)
+    assert not may_fit(Belief(None, "cup", None, "zesty"), RED_CUP)  # sure it has no label
+    assert may_fit(Belief(None, "cup", None, "zesty"), Belief("red", "cup", None, None))  # not sure of the label
+
+
+def test_sure_only_of_what_it_is_sure_of():
+    assert surely_fits(Belief("red", "cup"), RED_CUP) and not surely_fits(Belief("red", "cup"), UNSURE_RED)
+    assert surely_fits(Belief("red"), UNSURE_RED) and surely_fits(Belief(None, None, "toy"), RED_TOY)
+
+
+def test_a_description_says_the_plainest_noun_and_never_the_colour_twice():
+    assert Belief("orange", "orange").text() == "the orange tangerine"
+    assert Belief("red", None, "toy", "zesty").text() == "the red zesty toy"
+    assert Belief("blue").text() == "the blue object"
+    assert read("the orange tangerine").target.category == "orange"
+    assert read("the orange block").target.colour == "orange"  # a colour that is also a noun, read as the colour
+
+
+def test_the_user_noun_only_where_the_robot_is_not_sure_and_it_may_be():
+    assert beliefs.with_user_noun(UNSURE_RED, "mug").category == "mug"
+    assert beliefs.with_user_noun(UNSURE_RED, "bowl") == UNSURE_RED  # the networks rule it out
+    assert beliefs.with_user_noun(RED_CUP, "mug") == RED_CUP  # sure of its own
+    assert beliefs.with_user_noun(RED_TOY, "jar") == RED_TOY  # not of its class
+
+
+def test_own_words_only_when_no_other_offered_candidate_may_be_it():
+    b = [RED_CUP, Belief("red", "cup", None, ""), Belief("blue", "cup", None, "")]
+    assert describe.self_descriptions(b, 0, [0, 2]) == [("the red cup", "self")]
+    assert describe.self_descriptions(b, 0, [0, 1]) == []
+
+
+def _row(xs, z=None):
+    return np.array([[x, 0.0, 1.0 if z is None else z[i]] for i, x in enumerate(xs)], np.float32)
+
+
+def test_a_place_only_where_it_is_clear_in_metres_and_in_the_picture():
+    b = [RED_CUP, RED_CUP, Belief("blue", "cup", None, "")]
+    pts = _row([-0.2, 0.0, -0.4])  # the blue cup, further left, is not a red cup
+    texts = dict(describe.placed(b, 0, pts, np.array([100.0, 300, 20]), 0.05, 15))
+    assert texts.get("the red cup on the left") == "placed" and "the cup on the left" not in texts
+    assert describe.placed(b, 0, _row([-0.02, 0.0, -0.4]), np.array([100.0, 300, 20]), 0.05, 15) == []  # too close
+    assert describe.placed(b, 0, pts, np.array([300.0, 290, 20]), 0.05, 15) == []  # not so in the picture
+
+
+def test_a_count_only_along_a_row_of_objects_all_sure_to_fit():
+    b = [RED_CUP] * 4
+    u = np.array([300.0, 100, 500, 700])
+    texts = dict(describe.placed(b, 0, _row([0.0, -0.2, 0.2, 0.4]), u, 0.05, 15))
+    assert texts.get("the second red cup from the left") == "counted"
+    assert texts.get("the third red cup from the right") == "counted"
+    unsure = [RED_CUP, UNSURE_RED, RED_CUP, RED_CUP]  # one may be a mug: a count would be a guess
+    assert not [t for t, k in describe.placed(unsure, 0, _row([0.0, -0.2, 0.2, 0.4]), u, 0.05, 15) if k == "counted"]
+
+
+def test_a_landmark_only_where_nothing_else_may_be_taken_for_it():
+    b = [RED_CUP, RED_CUP, Belief("green", "bowl", None, ""), Belief("green", None, None, "", ("bowl", "plate"))]
+    pts = np.array([[0.0, 0, 1], [0.5, 0, 1], [0.1, 0, 1], [0.6, 0, 1]], np.float32)
+    assert describe.nearest(b, 0, pts, 0.06) == []  # "the green bowl" may be either green region
+    b[3] = Belief("yellow", "plate", None, "")
+    assert describe.nearest(b, 0, pts, 0.06)[0] == ("the red cup nearest to the bowl", "nearest")  # the fewest words
+
+
+@pytest.fixture(scope="module")
+def scene():
+    g = Grounder()
+    q = Query(scene_request(20), "ingress")
+    g._read(q)
+    q.allowed = list(range(len(q.boxes)))
+    q.geo_boxes = perspective.apply(q.view, q.boxes, q.req.depth, q.req.camera, q.req.viewpoints, g.cfg["perspective"])
+    g._self_stage(q)
+    return g, q
+
+
+def test_beliefs_keep_the_caption_category_only_where_its_posterior_share_is_enough(scene):
+    g, q = scene
+    loose = beliefs.believe(g.slstm, q.feats, q.captions, 1e-9, 1e-9)
+    strict = beliefs.believe(g.slstm, q.feats, q.captions, 0.8, 0.02)
+    said = [b.category for b in loose]
+    assert any(said) and all(b.category in (None, c) for b, c in zip(strict, said))
+    r = next(i for i, b in enumerate(strict) if b.category)  # one sure region, checked by hand
+    words = q.captions[r].split()
+    s, e, _ = head_noun(words)
+    variants = [" ".join(words[:s] + beliefs.NOUNS[c][0][0].split() + words[e:]) for c in beliefs.CATEGORIES]
+    loss = np.array([g.slstm.cel(q.feats[[r]], t).item() * (len(t.split()) + 1) for t in variants])
+    p = np.exp(-(loss - loss.min()))
+    assert p[beliefs.CATEGORIES.index(said[r])] / p.sum() >= 0.8
