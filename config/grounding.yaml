@@ -102,6 +102,10 @@ questions:
                         # than every other region its words may fit, by at least this (m, between depth centroids)
   place_margin_px: 15  # beliefs: ... and left or right, or counted in a row ("the second cup from the left"), by this
                        # between the image centres too (pixels), so that the order is the same in the picture
+  # beliefs: a description with a place is heard by the pipeline itself (grounding it again over the offered
+  # candidates, features reused) and asked when it comes back to the asked object first; at most this many are tried
+  # in turn (0: the listener's pair scores hear them instead)
+  pipeline_hearings: 4
   keep_user_noun: true  # captions: a description says the user's noun where it names another category (user_noun.py)
   # "<its caption> nearest to <a landmark's caption>" is offered when the asked object is closer to that landmark
   # than every other object its caption fits, by at least this (m, between depth centroids)

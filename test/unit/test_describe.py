@@ -5,7 +5,7 @@ import pytest
 
 from ingress_ros1.corpus.reading import read
 from ingress_ros1.evaluation.latency import scene_request
-from ingress_ros1.grounding import beliefs, describe, perspective
+from ingress_ros1.grounding import asking, beliefs, describe, perspective
 from ingress_ros1.grounding.beliefs import Belief, may_fit, surely_fits
 from ingress_ros1.grounding.context import Query
 from ingress_ros1.grounding.pipeline import Grounder
@@ -107,3 +107,25 @@ def test_beliefs_keep_the_caption_category_only_where_its_posterior_share_is_eno
     loss = np.array([g.slstm.cel(q.feats[[r]], t).item() * (len(t.split()) + 1) for t in variants])
     p = np.exp(-(loss - loss.min()))
     assert p[beliefs.CATEGORIES.index(said[r])] / p.sum() >= 0.8
+
+
+def test_the_pipeline_hears_a_description_as_a_fresh_request_over_the_offered_candidates(scene):
+    g, q = scene
+    q.ranked = [int(i) for i in np.argsort(q.cel)[:3]]
+    for text in ("the red cup on the left", "the second bowl from the right", "the blue object in front"):
+        heard = g.reheard(q, text)
+        req = type(q.req)(q.req.rgb, text, q.req.depth, q.req.camera, q.req.boxes, list(q.ranked))
+        fresh = g.ground(req)
+        assert heard.ranked[0] == fresh.referred_idx and heard.ranked[0] in q.ranked, text
+        np.testing.assert_allclose(heard.probs, fresh.probabilities, atol=1e-5)
+
+
+def test_a_placed_description_the_pipeline_sends_elsewhere_is_never_asked(scene, monkeypatch):
+    g, q = scene
+    q.ranked = [int(i) for i in np.argsort(q.cel)[:3]]
+    texts = [("the red cup on the left", "placed"), ("the red cup nearest to the bowl", "nearest")]
+    back = {t: g.reheard(q, t).ranked[0] == q.ranked[0] for t, _ in texts}
+    said = asking._heard_by_pipeline(g, q, texts, 4)
+    assert said == next((t for t, _ in texts if back[t]), None)
+    monkeypatch.setattr(g, "reheard", lambda q_, t: type(q_)(q_.req, q_.method, ranked=[q_.ranked[1]]))
+    assert asking._heard_by_pipeline(g, q, texts, 4) is None

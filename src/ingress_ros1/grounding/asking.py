@@ -26,12 +26,27 @@ def question_words(g, q) -> Tuple[Optional[str], int]:
     for texts, needs_pairs in stages:
         if not texts:
             continue
+        if needs_pairs == "pipeline":
+            said = _heard_by_pipeline(g, q, texts, int(qc["pipeline_hearings"]))
+            if said is not None:
+                return said, asked
+            continue
         scores = listener.listen(g, q, texts, pairs() if needs_pairs else None,
                                  float(g.cfg["relational_stage"]["self_weight"]))
         heard, k = listener.choose(texts, scores, list(q.ranked), asked, float(qc["listener_margin"]))
         if k >= 0:
             return heard[k].text, asked
     return None, asked
+
+
+def _heard_by_pipeline(g, q, texts, most: int) -> Optional[str]:
+    """The first of `texts` (by listener.PREFERENCE, then as generated) that the pipeline itself, grounding it over the
+    offered candidates, brings back to the asked object first; at most `most` tried."""
+    order = sorted(range(len(texts)), key=lambda k: -listener.PREFERENCE[texts[k][1]])
+    for k in order[:most]:
+        if g.reheard(q, texts[k][0]).ranked[0] == q.ranked[0]:
+            return texts[k][0]
+    return None
 
 
 def _from_beliefs(g, q):
@@ -47,7 +62,8 @@ def _from_beliefs(g, q):
     u = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # image centres as the viewpoint sees them
     yield listener.distinct(describe.placed(b, asked, pts, u, float(qc["place_margin_m"]),
                                             float(qc["place_margin_px"])) +
-                            describe.nearest(b, asked, pts, float(qc["nearest_margin_m"]))), True
+                            describe.nearest(b, asked, pts, float(qc["nearest_margin_m"]))), \
+        "pipeline" if qc["pipeline_hearings"] > 0 else True
 
 
 def _points(g, q) -> Optional[np.ndarray]:

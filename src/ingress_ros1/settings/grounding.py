@@ -93,6 +93,7 @@ class Questions:
     maybe_share: float  # beliefs: where not sure, a region may be the categories with at least this share (0-1)
     place_margin_m: float  # beliefs: "... on the left" when further that way than the rest by this (m)
     place_margin_px: float  # beliefs: ... and left/right or counted by this between image centres too (pixels)
+    pipeline_hearings: int  # beliefs: placed descriptions heard by the pipeline itself, at most this many (0: listener)
     keep_user_noun: bool  # captions: a description says the user's noun where it names another category
     nearest_margin_m: float  # "<caption> nearest to <landmark>": the asked object closer to it than the rest by (m)
     relational_captions: bool  # listener: the R-LSTM's captions may be asked too (else the arm points instead)
