@@ -129,3 +129,17 @@ def test_a_placed_description_the_pipeline_sends_elsewhere_is_never_asked(scene,
     assert said == next((t for t, _ in texts if back[t]), None)
     monkeypatch.setattr(g, "reheard", lambda q_, t: type(q_)(q_.req, q_.method, ranked=[q_.ranked[1]]))
     assert asking._heard_by_pipeline(g, q, texts, 4) is None
+
+
+def test_continuations_score_as_the_whole_expressions_do(scene):
+    g, q = scene
+    prefixes, conts = ["the red", "the", "the small white"], ["cup", "teddy bear", "mug on the left", "zesty box"]
+    which = [k % len(prefixes) for k in range(6) for _ in conts]
+    rows = [0, 3, 5]
+    part = g.slstm.continuation_losses(q.feats[rows], prefixes, conts * 6, which).numpy().reshape(6, len(conts))
+    for k in range(6):
+        p = prefixes[k % 3]
+        texts = [f"{p} {c}" for c in conts]
+        whole = g.slstm.cels(q.feats[[rows[k % 3]] * len(conts)], texts, list(range(len(conts)))).numpy() * \
+            np.array([len(t.split()) + 1 for t in texts])
+        np.testing.assert_allclose(part[k] - part[k][0], whole - whole[0], atol=1e-3)

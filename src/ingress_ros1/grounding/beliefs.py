@@ -49,24 +49,23 @@ class Belief:
 def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share: float) -> List[Belief]:
     """Each region's Belief from its caption (feats: (N, F) region features): its category (label) is kept where the
     posterior share of the caption's noun (brand) is >= `min_share`, the class where the class's summed share is, and
-    the categories it may be where their share is >= `maybe_share`. Every variant of every region in one padded
-    S-LSTM pass."""
-    texts, which, spans = [], [], []
+    the categories it may be where their share is >= `maybe_share`. Each caption's words before the swapped one are run
+    once, then every variant's rest, all regions in one batched S-LSTM pass."""
+    slots, prefixes, conts, which, spans = [], [], [], [], []  # a slot: one word of one caption, swapped
     for r, cap in enumerate(captions):
         w = tokenize(cap)
         noun, lab = head_noun(w), next((k for k, x in enumerate(w) if x in BRANDS), None)
         cat_rows = lab_rows = None
         if noun is not None and noun[2] is not None:
             s, e, _ = noun
-            cat_rows = (len(texts), noun[2])
-            texts += [" ".join(w[:s] + NOUNS[c][0][0].split() + w[e:]) for c in CATEGORIES]
+            cat_rows = (len(conts), noun[2])
+            _slot(slots, prefixes, conts, which, r, w[:s], [NOUNS[c][0][0].split() + w[e:] for c in CATEGORIES])
         if lab is not None:
-            lab_rows = (len(texts), w[lab])
-            texts += [" ".join(w[:lab] + [b] + w[lab + 1:]) for b in BRANDS]
-        which += [r] * (len(texts) - len(which))
+            lab_rows = (len(conts), w[lab])
+            _slot(slots, prefixes, conts, which, r, w[:lab], [[b] + w[lab + 1:] for b in BRANDS])
         spans.append((next((_COLOUR[x] for x in w if x in _COLOUR), None), cat_rows, lab_rows))
-    loss = slstm.cels(feats[which], texts, list(range(len(texts)))).numpy() * \
-        np.array([len(t.split()) + 1 for t in texts]) if texts else np.zeros(0)
+    # the words before the swapped one are the same in all its variants: their loss cancels in the share
+    loss = slstm.continuation_losses(feats[slots], prefixes, conts, which).numpy() if conts else np.zeros(0)
     out = []
     for colour, cat_rows, lab_rows in spans:
         category = klass = maybe = None
@@ -85,6 +84,14 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
             label = lab_rows[1] if p[list(BRANDS).index(lab_rows[1])] >= min_share else None
         out.append(Belief(colour, category, klass, label, maybe))
     return out
+
+
+def _slot(slots, prefixes, conts, which, region: int, before: List[str], variants: List[List[str]]) -> None:
+    """One swapped word of region's caption: the words before it, and each variant's words from it to the end."""
+    which += [len(slots)] * len(variants)
+    slots.append(region)
+    prefixes.append(" ".join(before))
+    conts += [" ".join(v) for v in variants]
 
 
 def _share(loss: np.ndarray) -> np.ndarray:

@@ -82,6 +82,36 @@ class CaptionLSTM(nn.Module):
         w = torch.as_tensor(np.asarray(which, np.int64), device=cond.device)
         return self.score(cond, inp[w], tgt[w])
 
+    @torch.no_grad()
+    def continuation_losses(self, cond: torch.Tensor, prefixes: Sequence[List[int]], conts: Sequence[List[int]],
+                            which: Sequence[int], bos: int) -> torch.Tensor:
+        """Total cross-entropy of each continuation conts[j] (ids ending in <eos>) said after prefixes[which[j]] (ids,
+        no <bos>) by conditioning row which[j]: (len(conts),). Each row's prefix is run once and its state shared by
+        all its continuations, so that swapping one word for many is not many whole passes; the prefix's own words'
+        loss, the same for all of a row's continuations, is left out."""
+        gates, emb_gates, words = self._constant_parts(cond)
+        h, c = (s[0] for s in self._state(cond))
+        w_hh, w_out, dev = self.lstm.weight_hh_l0.T, self.out.weight.T, cond.device
+        inp = torch.zeros((len(prefixes), 1 + max(map(len, prefixes))), dtype=torch.long, device=dev)
+        for i, p in enumerate(prefixes):
+            inp[i, :len(p) + 1] = torch.tensor([bos] + list(p))
+        last = torch.tensor([len(p) for p in prefixes], device=dev)
+        H, C = h.clone(), c.clone()
+        for t in range(inp.shape[1]):  # a row's state after its last prefix word is kept
+            h, c = _cell(gates + emb_gates[inp[:, t]] + h @ w_hh, c)
+            H[last == t], C[last == t] = h[last == t], c[last == t]
+        w = torch.as_tensor(np.asarray(which, np.int64), device=dev)
+        tok = torch.zeros((len(conts), max(map(len, conts))), dtype=torch.long, device=dev)
+        for j, s in enumerate(conts):
+            tok[j, :len(s)] = torch.tensor(s)
+        # the first word of every continuation of a row comes from the same state: its word distribution once per row
+        total = -torch.log_softmax(H @ w_out + words, 1)[w, tok[:, 0]]
+        h, c, gates, words = H[w], C[w], gates[w], words[w]
+        for t in range(1, tok.shape[1]):
+            h, c = _cell(gates + emb_gates[tok[:, t - 1]] + h @ w_hh, c)
+            total += F.cross_entropy(h @ w_out + words, tok[:, t], ignore_index=0, reduction="none")
+        return total
+
     def describe(self, cond: torch.Tensor, vocab, beam: int = 1) -> List[str]:
         """The most likely expression per conditioning row (greedy, batched; or beam search)."""
         ids = self.greedy(cond, vocab.bos, vocab.eos) if beam <= 1 else self.beam(cond, vocab.bos, vocab.eos, beam)

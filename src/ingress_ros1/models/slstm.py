@@ -32,5 +32,13 @@ class SLSTM(nn.Module):
         """Average cross-entropy of expressions[which[i]] for region i: (len(which),) on the CPU, one padded pass."""
         return self.lm.expressions_cel(feats, [self.vocab.encode(e) for e in expressions], which, self.vocab.bos).cpu()
 
+    def continuation_losses(self, feats: torch.Tensor, prefixes: Sequence[str], conts: Sequence[str],
+                            which: Sequence[int]) -> torch.Tensor:
+        """Total cross-entropy of conts[j] (words to the end) said after prefixes[which[j]] by region which[j]:
+        (len(conts),) on the CPU; CaptionLSTM.continuation_losses."""
+        v = self.vocab
+        return self.lm.continuation_losses(feats, [v.encode(p)[:-1] for p in prefixes], [v.encode(c) for c in conts],
+                                           which, v.bos).cpu()
+
     def captions(self, feats: torch.Tensor, beam: int = 1) -> List[str]:
         return self.lm.describe(feats, self.vocab, beam)
