@@ -26,6 +26,11 @@ def _lexicon() -> List[Tuple[Tuple[str, ...], Optional[str]]]:
 
 def head_noun(words: Sequence[str]) -> Optional[Match]:
     """The last noun of `words` (a noun phrase: its head), the longest reading at each place; None without one."""
+    return _head_noun(tuple(words))
+
+
+@lru_cache(maxsize=4096)  # the same few captions come back in every request
+def _head_noun(words: Tuple[str, ...]) -> Optional[Match]:
     found: Optional[Match] = None
     k = 0
     while k < len(words):

@@ -91,25 +91,31 @@ class CaptionLSTM(nn.Module):
         loss, the same for all of a row's continuations, is left out."""
         gates, emb_gates, words = self._constant_parts(cond)
         h, c = (s[0] for s in self._state(cond))
-        w_hh, w_out, dev = self.lstm.weight_hh_l0.T, self.out.weight.T, cond.device
-        inp = torch.zeros((len(prefixes), 1 + max(map(len, prefixes))), dtype=torch.long, device=dev)
-        for i, p in enumerate(prefixes):
-            inp[i, :len(p) + 1] = torch.tensor([bos] + list(p))
+        w_hh, dev = self.lstm.weight_hh_l0.T, cond.device
+        inp = torch.from_numpy(_padded([[bos] + list(p) for p in prefixes])).to(dev)
         last = torch.tensor([len(p) for p in prefixes], device=dev)
         H, C = h.clone(), c.clone()
         for t in range(inp.shape[1]):  # a row's state after its last prefix word is kept
             h, c = _cell(gates + emb_gates[inp[:, t]] + h @ w_hh, c)
             H[last == t], C[last == t] = h[last == t], c[last == t]
         w = torch.as_tensor(np.asarray(which, np.int64), device=dev)
-        tok = torch.zeros((len(conts), max(map(len, conts))), dtype=torch.long, device=dev)
-        for j, s in enumerate(conts):
-            tok[j, :len(s)] = torch.tensor(s)
+        tok = torch.from_numpy(_padded(conts)).to(dev)
         # the first word of every continuation of a row comes from the same state: its word distribution once per row
-        total = -torch.log_softmax(H @ w_out + words, 1)[w, tok[:, 0]]
+        first = -torch.log_softmax(H @ self.out.weight.T + words, 1)[w, tok[:, 0]]
+        return first + self._rest((H, C, gates, words, emb_gates, w_hh), w, tok)
+
+    def _rest(self, state, w: torch.Tensor, tok: torch.Tensor) -> torch.Tensor:
+        """The loss of each continuation after its first word (continuation_losses): rows w of the prefix states."""
+        H, C, gates, words, emb_gates, w_hh = state
+        rows = torch.arange(len(tok), device=H.device)
         h, c, gates, words = H[w], C[w], gates[w], words[w]
+        total = torch.zeros(len(tok), device=H.device)
         for t in range(1, tok.shape[1]):
-            h, c = _cell(gates + emb_gates[tok[:, t - 1]] + h @ w_hh, c)
-            total += F.cross_entropy(h @ w_out + words, tok[:, t], ignore_index=0, reduction="none")
+            going = tok[rows, t] != 0  # a continuation that has ended leaves the batch
+            if not going.all():
+                rows, h, c, gates, words = (x[going] for x in (rows, h, c, gates, words))
+            h, c = _cell(gates + emb_gates[tok[rows, t - 1]] + h @ w_hh, c)
+            total[rows] += F.cross_entropy(h @ self.out.weight.T + words, tok[rows, t], reduction="none")
         return total
 
     def describe(self, cond: torch.Tensor, vocab, beam: int = 1) -> List[str]:
@@ -193,6 +199,14 @@ def _cell(gates: torch.Tensor, c: torch.Tensor) -> Tuple[torch.Tensor, torch.Ten
     i, f, g, o = gates.chunk(4, 1)
     c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
     return torch.sigmoid(o) * torch.tanh(c), c
+
+
+def _padded(seqs: Sequence[Sequence[int]]) -> np.ndarray:
+    """(len(seqs), longest) int64 ids, zero-padded."""
+    out = np.zeros((len(seqs), max(map(len, seqs))), np.int64)
+    for i, s in enumerate(seqs):
+        out[i, :len(s)] = s
+    return out
 
 
 def pad_batch(seqs: Sequence[Sequence[int]], bos: int) -> Tuple[torch.Tensor, torch.Tensor]:
