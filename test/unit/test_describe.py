@@ -4,12 +4,11 @@ import numpy as np
 import pytest
 
 from ingress_ros1.corpus.reading import read
-from ingress_ros1.evaluation.latency import scene_request
-from ingress_ros1.grounding import asking, beliefs, describe, perspective
+from ingress_ros1.grounding import asking, beliefs, describe
 from ingress_ros1.grounding.beliefs import Belief, may_fit, surely_fits
-from ingress_ros1.grounding.context import Query
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.user_noun import head_noun
+from query_helpers import self_staged
 
 RED_CUP = Belief("red", "cup", None, "")
 UNSURE_RED = Belief("red", None, None, "", ("cup", "mug"))
@@ -86,12 +85,7 @@ def test_a_landmark_only_where_nothing_else_may_be_taken_for_it():
 @pytest.fixture(scope="module")
 def scene():
     g = Grounder()
-    q = Query(scene_request(20), "ingress")
-    g._read(q)
-    q.allowed = list(range(len(q.boxes)))
-    q.geo_boxes = perspective.apply(q.view, q.boxes, q.req.depth, q.req.camera, q.req.viewpoints, g.cfg["perspective"])
-    g._self_stage(q)
-    return g, q
+    return g, self_staged(g)
 
 
 def test_beliefs_keep_the_caption_category_only_where_its_posterior_share_is_enough(scene):

@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 import torch
 
-from ingress_ros1.evaluation.latency import scene_request
 from ingress_ros1.grounding import asking, listener, perspective
 from ingress_ros1.grounding.context import Query
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.models.landmark_prior import likely_landmarks, pair_cel
+from query_helpers import self_staged
 
 TEXTS = [("the red cup", "self"), ("the marker pen nearest to the blue felt tip", "relational"),
          ("the leftmost object", "relational"), ("the small bowl", "self"),
@@ -18,11 +18,7 @@ TEXTS = [("the red cup", "self"), ("the marker pen nearest to the blue felt tip"
 @pytest.fixture(scope="module")
 def setup():
     g = Grounder()
-    q = Query(scene_request(20), "ingress")
-    g._read(q)
-    q.allowed = list(range(len(q.boxes)))
-    q.geo_boxes = perspective.apply(q.view, q.boxes, q.req.depth, q.req.camera, q.req.viewpoints, g.cfg["perspective"])
-    g._self_stage(q)
+    q = self_staged(g)
     q.ranked = [int(i) for i in np.argsort(q.cel)[:6]]
     every = list(range(len(q.boxes)))
     return g, q, g._pairs(q, q.ranked, every, every)
