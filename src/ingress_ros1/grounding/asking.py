@@ -1,6 +1,7 @@
-"""The listener's question about the most probable candidate (questions.method listener): descriptions of it are
-generated, "listened to" over the offered candidates with the project's own networks (listener.py), and the one that
-comes back to it is asked; none: the fallback, and the arm points. Descriptions come from what the robot is sure of
+"""The question about the most probable candidate (questions.method listener): descriptions of it are generated and
+heard over the offered candidates before one is asked. Own words are heard by the S-LSTM (listener.py); a place or a
+landmark by the pipeline itself (Grounder.reheard), or with questions.pipeline_hearings 0 by the listener's pair
+scores. None comes back: the fallback, and the arm points. Descriptions come from what the robot is sure of
 (questions.describe beliefs: beliefs.py, describe.py) or from its captions and the user's words (captions)."""
 from __future__ import annotations
 
