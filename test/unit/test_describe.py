@@ -34,6 +34,8 @@ def test_a_description_says_the_plainest_noun_and_never_the_colour_twice():
     assert Belief("orange", "orange").text() == "the orange tangerine"
     assert Belief("red", None, "toy", "zesty").text() == "the red zesty toy"
     assert Belief("blue").text() == "the blue object"
+    assert Belief("orange", None, "fruit").text() == "the orange piece of fruit"  # "the orange fruit" is an orange
+    assert read(Belief("orange", None, "fruit").text()).target.category == "fruit"
     assert read("the orange tangerine").target.category == "orange"
     assert read("the orange block").target.colour == "orange"  # a colour that is also a noun, read as the colour
 
@@ -121,8 +123,19 @@ def test_a_placed_description_the_pipeline_sends_elsewhere_is_never_asked(scene,
     back = {t: g.reheard(q, t).ranked[0] == q.ranked[0] for t, _ in texts}
     said = asking._heard_by_pipeline(g, q, texts, 4)
     assert said == next((t for t, _ in texts if back[t]), None)
-    monkeypatch.setattr(g, "reheard", lambda q_, t: type(q_)(q_.req, q_.method, ranked=[q_.ranked[1]]))
+    monkeypatch.setattr(g, "reheard", lambda q_, t, among=None: type(q_)(q_.req, q_.method, ranked=[q_.ranked[1]]))
     assert asking._heard_by_pipeline(g, q, texts, 4) is None
+
+
+def test_a_count_is_heard_over_every_allowed_region_as_it_was_counted(scene, monkeypatch):
+    g, q = scene
+    q.ranked = [int(i) for i in np.argsort(q.cel)[:2]]
+    heard = []
+    monkeypatch.setattr(g, "reheard", lambda q_, t, among=None: heard.append((t, among)) or
+                        type(q_)(q_.req, q_.method, ranked=[q_.ranked[1]]))
+    asking._heard_by_pipeline(g, q, [("the red cup on the left", "placed"),
+                                     ("the second red cup from the left", "counted")], 4)
+    assert heard == [("the red cup on the left", None), ("the second red cup from the left", q.allowed)]
 
 
 def test_continuations_score_as_the_whole_expressions_do(scene):

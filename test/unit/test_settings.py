@@ -82,6 +82,9 @@ def test_an_unknown_key_names_file_and_key(tmp_path, monkeypatch):
      r"questions/describe must be one of beliefs, captions, got .pictures."),
     ("grounding", lambda d: d["questions"].update(sure_share=1.5),
      r"questions/sure_share must be in \(0, 1\], got 1\.5"),
+    ("grounding", lambda d: d["questions"].update(maybe_share=0.9),
+     r"questions/maybe_share must be in \[0, sure_share\)"),
+    ("grounding", lambda d: d["questions"].update(pipeline_hearings=-1), r"questions/pipeline_hearings must be >= 0"),
     ("corpus", lambda d: d["looks"]["varied"].update(shadw=[0, 1]), r"unknown key looks/varied/shadw"),
 ])
 def test_a_wrong_value_names_key_and_value(tmp_path, monkeypatch, name, edit, message):

@@ -42,11 +42,13 @@ def question_words(g, q) -> Tuple[Optional[str], int]:
 
 def _heard_by_pipeline(g, q, texts, most: int) -> Optional[str]:
     """The first of `texts` (by listener.PREFERENCE, then as generated) that the pipeline itself, grounding it over the
-    offered candidates, brings back to the asked object first; at most `most` tried."""
+    offered candidates, brings back to the asked object first; at most `most` tried. A count is heard over every
+    allowed region, as it was counted (describe.counted): among the offered ones alone another would be "second"."""
     order = sorted(range(len(texts)), key=lambda k: -listener.PREFERENCE[texts[k][1]])
     for k in order[:most]:
-        if g.reheard(q, texts[k][0]).ranked[0] == q.ranked[0]:
-            return texts[k][0]
+        text, kind = texts[k]
+        if g.reheard(q, text, q.allowed if kind == "counted" else None).ranked[0] == q.ranked[0]:
+            return text
     return None
 
 

@@ -11,7 +11,7 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from ..corpus.attributes import CLASSES, COLOUR_WORDS, NOUNS
+from ..corpus.attributes import CLASS_NOUNS, CLASSES, COLOUR_WORDS, NOUNS
 from ..world.catalog import BRANDS
 from .referent_phrase import tokenize
 from .user_noun import head_noun
@@ -19,6 +19,7 @@ from .user_noun import head_noun
 _COLOUR = {w: c for c, ws in COLOUR_WORDS.items() for w in ws}
 CATEGORIES = list(NOUNS)
 _CLASS_OF = {c: k for k, members in CLASSES.items() for c in members}
+_CATEGORY_NOUNS = {w for pairs in NOUNS.values() for pair in pairs for w in pair}
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,8 @@ class Belief:
         tangerine"), the class's, or "object"."""
         if self.category:
             return next(sg for sg, _ in NOUNS[self.category] if self.colour not in sg.split())
+        if self.klass and self.colour and f"{self.colour} {self.klass}" in _CATEGORY_NOUNS:
+            return CLASS_NOUNS[self.klass][-1][0]  # "the orange fruit" names the orange: "the orange piece of fruit"
         return self.klass or "object"
 
     def text(self) -> str:
@@ -69,7 +72,9 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
     out = []
     for colour, cat_rows, lab_rows in spans:
         category = klass = maybe = None
-        label = ""  # a caption silent on a label: the region has none (the networks name 98 % of val labels)
+        # a caption silent on a label: the region has none (the networks name 98 % of val labels); one naming no
+        # object at all says nothing of it either
+        label = "" if cat_rows else None
         if cat_rows:
             p = _share(loss[cat_rows[0]:cat_rows[0] + len(CATEGORIES)])
             said = cat_rows[1]
@@ -78,7 +83,7 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
             else:
                 klass = next((k for k, m in CLASSES.items()
                               if sum(p[CATEGORIES.index(c)] for c in m) >= min_share), None)
-                maybe = tuple(c for c, v in zip(CATEGORIES, p) if v >= maybe_share)
+                maybe = tuple(c for c, v in zip(CATEGORIES, p) if v >= maybe_share) or None
         if lab_rows:
             p = _share(loss[lab_rows[0]:lab_rows[0] + len(BRANDS)])
             label = lab_rows[1] if p[list(BRANDS).index(lab_rows[1])] >= min_share else None

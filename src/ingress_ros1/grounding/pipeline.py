@@ -87,14 +87,14 @@ class Grounder:
                 self._question(q)
         return q.result(self._point(q))
 
-    def reheard(self, q: Query, text: str) -> Query:
-        """The query's regions grounded again as the pipeline grounds them, for `text` over the offered candidates
-        q.ranked (the listener's ear for a description with a place: grounding/asking.py); the regions' features, boxes
-        and captions are reused, and no question is asked."""
+    def reheard(self, q: Query, text: str, among: Optional[List[int]] = None) -> Query:
+        """The query's regions grounded again as the pipeline grounds them, for `text` over `among` (default: the
+        offered candidates q.ranked; the listener's ear for a description with a place: grounding/asking.py); the
+        regions' features, boxes and captions are reused, and no question is asked."""
         h = Query(q.req, q.method)
         h.view, h.boxes, h.geo_boxes, h.geom, h.feats, h.captions = q.view, q.boxes, q.geo_boxes, q.geom, q.feats, \
             q.captions
-        h.used, h.expr, h.allowed = q.used, text, list(q.ranked)
+        h.used, h.expr, h.allowed = q.used, text, list(q.ranked if among is None else among)
         h.own = self._own_phrase(text)
         h.cel = self.slstm.cel(h.feats, h.own).numpy()
         h.met = np.array([meteor(c, h.own) for c in h.captions])

@@ -108,6 +108,12 @@ class Questions:
                               f"got {self.describe!r}")
         if not 0.0 < self.sure_share <= 1.0:
             raise ConfigError(f"config/grounding.yaml: questions/sure_share must be in (0, 1], got {self.sure_share!r}")
+        if not 0.0 <= self.maybe_share < self.sure_share:
+            raise ConfigError(f"config/grounding.yaml: questions/maybe_share must be in [0, sure_share), got "
+                              f"{self.maybe_share!r}")
+        for key in ("place_margin_m", "place_margin_px", "pipeline_hearings"):
+            if getattr(self, key) < 0:
+                raise ConfigError(f"config/grounding.yaml: questions/{key} must be >= 0, got {getattr(self, key)!r}")
 
 
 @dataclass(frozen=True)
