@@ -24,14 +24,15 @@ def question_words(g, q) -> Tuple[Optional[str], int]:
             memo["table"] = g._pairs(q, list(q.ranked), every, every)
         return memo["table"]
     stages = _from_beliefs(g, q) if qc["describe"] == "beliefs" else _from_captions(g, q, pairs)
-    for texts, needs_pairs in stages:
+    for texts, by_pipeline in stages:
         if not texts:
             continue
-        if needs_pairs == "pipeline":
+        if by_pipeline:
             said = _heard_by_pipeline(g, q, texts, int(qc["pipeline_hearings"]))
             if said is not None:
                 return said, asked
             continue
+        needs_pairs = any(kind != "self" for _, kind in texts)  # listener.listen hears the rest by the pairs
         scores = listener.listen(g, q, texts, pairs() if needs_pairs else None,
                                  float(g.cfg["relational_stage"]["self_weight"]))
         heard, k = listener.choose(texts, scores, list(q.ranked), asked, float(qc["listener_margin"]))
@@ -53,7 +54,7 @@ def _heard_by_pipeline(g, q, texts, most: int) -> Optional[str]:
 
 
 def _from_beliefs(g, q):
-    """(texts, needs the pair table) per stage: what no other candidate may be, then a place or a landmark."""
+    """(texts, heard by the pipeline) per stage: what no other candidate may be, then a place or a landmark."""
     qc, asked = g.cfg["questions"], q.ranked[0]
     b = beliefs.believe(g.slstm, q.feats, q.captions, float(qc["sure_share"]), float(qc["maybe_share"]))
     said = user_noun.head_noun(tokenize(q.own))
@@ -65,8 +66,7 @@ def _from_beliefs(g, q):
     u = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # image centres as the viewpoint sees them
     yield listener.distinct(describe.placed(b, asked, pts, u, float(qc["place_margin_m"]),
                                             float(qc["place_margin_px"])) +
-                            describe.nearest(b, asked, pts, float(qc["nearest_margin_m"]))), \
-        "pipeline" if qc["pipeline_hearings"] > 0 else True
+                            describe.nearest(b, asked, pts, float(qc["nearest_margin_m"]))), qc["pipeline_hearings"] > 0
 
 
 def _points(g, q) -> Optional[np.ndarray]:
@@ -81,8 +81,9 @@ def _points(g, q) -> Optional[np.ndarray]:
 
 
 def _from_captions(g, q, pairs):
-    """(texts, needs the pair table) per stage: the S-LSTM's captions, then "<caption / the user's bare words> on the
-    left|right" and "... nearest to <landmark>" (and the R-LSTM's captions, with questions.relational_captions)."""
+    """(texts, heard by the pipeline: never) per stage: the S-LSTM's captions, then "<caption / the user's bare words>
+    on the left|right" and "... nearest to <landmark>" (and the R-LSTM's captions, with
+    questions.relational_captions)."""
     qc, asked = g.cfg["questions"], q.ranked[0]
     own = q.captions[asked] if g.cfg["self_stage"]["beam"] <= 1 else None
     yield _user_nouns(g, q, listener.descriptions(g, q, None, 0, int(qc["listener_beam"]), False, own)), False
@@ -94,7 +95,7 @@ def _from_captions(g, q, pairs):
     if qc["relational_captions"]:
         texts = listener.descriptions(g, q, pairs(), int(qc["listener_contexts"]), int(qc["listener_beam"]), True,
                                       own) + texts
-    yield _user_nouns(g, q, texts), True
+    yield _user_nouns(g, q, texts), False
 
 
 def _user_nouns(g, q, texts: List[Tuple[str, str]]) -> List[Tuple[str, str]]:

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..corpus.attributes import CLASS_NOUNS, CLASSES, COLOUR_WORDS, NOUNS
 from ..world.catalog import BRANDS
+from .calibration import softmax
 from .referent_phrase import tokenize
 from .user_noun import head_noun
 
@@ -76,7 +77,7 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
         # object at all says nothing of it either
         label = "" if cat_rows else None
         if cat_rows:
-            p = _share(loss[cat_rows[0]:cat_rows[0] + len(CATEGORIES)])
+            p = softmax(-loss[cat_rows[0]:cat_rows[0] + len(CATEGORIES)], 1.0)
             said = cat_rows[1]
             if p[CATEGORIES.index(said)] >= min_share:
                 category, klass = said, _CLASS_OF.get(said)
@@ -85,7 +86,7 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
                               if sum(p[CATEGORIES.index(c)] for c in m) >= min_share), None)
                 maybe = tuple(c for c, v in zip(CATEGORIES, p) if v >= maybe_share) or None
         if lab_rows:
-            p = _share(loss[lab_rows[0]:lab_rows[0] + len(BRANDS)])
+            p = softmax(-loss[lab_rows[0]:lab_rows[0] + len(BRANDS)], 1.0)
             label = lab_rows[1] if p[list(BRANDS).index(lab_rows[1])] >= min_share else None
         out.append(Belief(colour, category, klass, label, maybe))
     return out
@@ -97,11 +98,6 @@ def _slot(slots, prefixes, conts, which, region: int, before: List[str], variant
     slots.append(region)
     prefixes.append(" ".join(before))
     conts += [" ".join(v) for v in variants]
-
-
-def _share(loss: np.ndarray) -> np.ndarray:
-    p = np.exp(-(loss - loss.min()))
-    return p / p.sum()
 
 
 def may_fit(desc: Belief, b: Belief) -> bool:

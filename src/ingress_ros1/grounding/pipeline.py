@@ -74,14 +74,7 @@ class Grounder:
                                         self.cfg["perspective"])
         with q.timed("self_stage"):
             self._self_stage(q)
-        with q.timed("meteor"):
-            q.met = np.array([meteor(c, q.own) for c in q.captions])
-        with q.timed("clustering"):
-            self._cluster(q)
-        with q.timed("relational_stage"):
-            self._relational_stage(q)
-        with q.timed("decision"):  # the calibrated distribution, and from it whether to ask and whom to offer
-            self._decide(q)
+        self._answer(q)
         if q.ambiguous:
             with q.timed("question"):
                 self._question(q)
@@ -95,13 +88,20 @@ class Grounder:
         h.view, h.boxes, h.geo_boxes, h.geom, h.feats, h.captions = q.view, q.boxes, q.geo_boxes, q.geom, q.feats, \
             q.captions
         h.used, h.expr, h.allowed = q.used, text, list(q.ranked if among is None else among)
-        h.own = self._own_phrase(text)
-        h.cel = self.slstm.cel(h.feats, h.own).numpy()
-        h.met = np.array([meteor(c, h.own) for c in h.captions])
-        self._cluster(h)
-        self._relational_stage(h)
-        self._decide(h)
+        self._expression_fit(h)
+        self._answer(h)
         return h
+
+    def _answer(self, q: Query) -> None:
+        """From the regions' fit to the expression to the answer: METEOR, R', the relational stage, the decision."""
+        with q.timed("meteor"):
+            q.met = np.array([meteor(c, q.own) for c in q.captions])
+        with q.timed("clustering"):
+            self._cluster(q)
+        with q.timed("relational_stage"):
+            self._relational_stage(q)
+        with q.timed("decision"):  # the calibrated distribution, and from it whether to ask and whom to offer
+            self._decide(q)
 
     def _read(self, q: Query) -> None:
         """The checked request, its viewpoint, the words the networks read and the regions (given or proposed)."""
@@ -124,9 +124,13 @@ class Grounder:
             RF.geometry(q.geo_boxes, W, H)[:, :5], RF.geometry(q.boxes, W, H, req.depth, fx, fy)[:, 5:]]
         # (another viewpoint moves the boxes, but distance and metric size are read where the camera saw them)
         q.feats = self.slstm.features(torch.from_numpy(crops), torch.from_numpy(q.geom))
+        self._expression_fit(q)
+        q.captions = self.slstm.captions(q.feats, self.cfg["self_stage"]["beam"])
+
+    def _expression_fit(self, q: Query) -> None:
+        """The referent's own phrase of q.expr and the S-LSTM's CEL of it on every region."""
         q.own = self._own_phrase(q.expr)
         q.cel = self.slstm.cel(q.feats, q.own).numpy()
-        q.captions = self.slstm.captions(q.feats, self.cfg["self_stage"]["beam"])
 
     def _cluster(self, q: Query) -> None:
         """R': the relevant cluster (ingress), or every allowed region by CEL (s-ingress, exhaustive)."""
