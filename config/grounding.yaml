@@ -72,7 +72,7 @@ decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
   # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
-  ask_below: 0.8728
+  ask_below: 0.8701
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
   # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
   # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as
@@ -83,6 +83,36 @@ decision:                             # ask or act (grounding/calibration.py)
                    end, side, edge, corner, big, bigger, biggest, large, larger, largest, little, small, smaller,
                    smallest, tall, taller, tallest, short, shorter, shortest, only, distant, distance, greatest,
                    least, most, background, foreground, away, opposite, towards, toward]
+  # the geometry's own pick for a superlative (leftmost, rightmost, frontmost, backmost) among R', by the regions'
+  # depth centroids (grounding/spatial_check.py): it never changes the answer, but whether it agrees with the networks
+  # is one of the decision's features (on val the networks were right on 311 of 347 answers it agreed with, 7 of 21
+  # it did not)
+  spatial_check:
+    use: true
+    margin_m: 0.04  # its pick must lead the runner-up along the axis by this (m)
+    # phrases that name each relation; where cues overlap the longest one counts. Relations to a landmark get no
+    # verdict: they are named so that "on the left of the bowl" is not read as "on the left"
+    cues:
+      left_of: [left of, to the left of, on the left of, on the left side of, left side of, left hand side of]
+      right_of: [right of, to the right of, on the right of, on the right side of, right side of, right hand side of]
+      in_front_of: [in front of, closer to the camera than, nearer to the camera than, nearer to the viewer than,
+                    closer to the viewer than, on the near side of]
+      behind: [behind, in back of, beyond, further back than, farther back than, farther from the camera than,
+               further from the camera than, on the far side of, further away than, farther away than]
+      closest_to: [closest to, nearest to, nearest, nearer to, closer to]
+      farthest_from: [farthest from, furthest from, farthest away from, furthest away from, most distant from]
+      leftmost: [leftmost, on the far left, furthest to the left, farthest to the left, farthest left, furthest left,
+                 on the extreme left, at the left end, all the way on the left, on the left, the left one, the left,
+                 left side of the table, on the left side of the table, left edge of the table]
+      rightmost: [rightmost, on the far right, furthest to the right, farthest to the right, farthest right,
+                  furthest right, on the extreme right, at the right end, all the way on the right, on the right,
+                  the right one, the right, right side of the table, on the right side of the table, right edge of the table]
+      frontmost: [frontmost, foremost, the nearest, the closest, closest to the camera, nearest to the camera,
+                  nearest the camera, closest to the viewer, nearest to the viewer, nearest the front, at the front,
+                  in the foreground, in front, the front, near end of the table]
+      backmost: [backmost, rearmost, the farthest, the furthest, at the back, in the back, the back, in the rear,
+                 at the far end, furthest away, farthest away, farthest from the camera, furthest from the camera,
+                 furthest back, farthest back, most distant, in the background]
   calibration: models/calibration.json  # temperatures and candidate share fitted on val (calibrate)
 questions:
   method: listener  # listener: a description the networks ground back to the asked object; paper

@@ -42,14 +42,27 @@ def test_an_ordered_pick_counts_by_its_own_weights_and_older_files_read_them_as_
     r = decision.raw(np.array([1.0, 2.0]), "the biggest cup", "the biggest cup", 0, [0, 1], "plain", False, WORDS,
                      "overrode")
     x = decision.features(p, 0, r)
-    assert list(x[-2:]) == [0.0, 1.0] and r["ordered"] == "overrode"
+    at = decision.FEATURES.index("ordered_agreed")
+    assert list(x[at:at + 2]) == [0.0, 1.0] and r["ordered"] == "overrode"
     old = {"weights": {f: w for f, w in ACT["weights"].items() if not f.startswith("ordered")}, "bias": 0.0,
            "near_nats": 1.0}  # a calibration file from before the ordered picks
     assert decision.confidence(p, 0, r, old) == pytest.approx(decision.confidence(p, 0, r, ACT))
     doubt = {**ACT, "weights": {**ACT["weights"], "ordered_overrode": -2.0}}
     assert decision.confidence(p, 0, r, doubt) < decision.confidence(p, 0, r, ACT)
     legacy = {k: v for k, v in r.items() if k != "ordered"}  # items collected before the field: none
-    assert list(decision.features(p, 0, legacy)[-2:]) == [0.0, 0.0]
+    assert list(decision.features(p, 0, legacy)[at:at + 2]) == [0.0, 0.0]
+
+
+def test_the_geometrys_opinion_counts_by_its_own_weights_and_older_items_have_none():
+    p = np.array([0.6, 0.4])
+    r = decision.raw(np.array([1.0, 2.0]), "the leftmost cup", "the leftmost cup", 0, [0, 1], "relational", False,
+                     WORDS, "", "disagreed")
+    at = decision.FEATURES.index("spatial_agreed")
+    assert list(decision.features(p, 0, r)[at:at + 2]) == [0.0, 1.0]
+    doubt = {**ACT, "weights": {**ACT["weights"], "spatial_disagreed": -2.0}}
+    assert decision.confidence(p, 0, r, doubt) < decision.confidence(p, 0, r, ACT)
+    legacy = {k: v for k, v in r.items() if k != "spatial"}
+    assert list(decision.features(p, 0, legacy)[at:at + 2]) == [0.0, 0.0]
 
 
 def _item(kind, referred, target, p_top, gap, expr="the cup"):

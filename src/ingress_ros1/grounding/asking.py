@@ -7,9 +7,8 @@ from __future__ import annotations
 
 from typing import List, Optional, Tuple
 
-import numpy as np
 
-from . import beliefs, describe, listener, perspective, user_noun
+from . import beliefs, describe, listener, user_noun
 from .referent_phrase import tokenize
 
 
@@ -60,24 +59,13 @@ def _from_beliefs(g, q):
     said = user_noun.head_noun(tokenize(q.own))
     b[asked] = beliefs.with_user_noun(b[asked], said[2] if said else None)
     yield listener.distinct(describe.self_descriptions(b, asked, q.ranked)), False
-    pts = _points(g, q)
+    pts = g.points(q)
     if pts is None:
         return
     u = (q.geo_boxes[:, 0] + q.geo_boxes[:, 2]) / 2  # image centres as the viewpoint sees them
     yield listener.distinct(describe.placed(b, asked, pts, u, float(qc["place_margin_m"]),
                                             float(qc["place_margin_px"])) +
                             describe.nearest(b, asked, pts, float(qc["nearest_margin_m"]))), qc["pipeline_hearings"] > 0
-
-
-def _points(g, q) -> Optional[np.ndarray]:
-    """(N, 3) each region's 3-D centroid in the viewpoint's optical frame, or None without depth."""
-    if q.req.depth is None or q.req.camera is None:
-        return None
-    pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])
-    if q.view == "camera":
-        return pts
-    T = q.req.viewpoints[q.view]
-    return pts @ T[:3, :3].T + T[:3, 3]
 
 
 def _from_captions(g, q, pairs):

@@ -51,11 +51,14 @@ class Query:
     probs: Optional[np.ndarray] = None      # (N,) calibrated P(referred = box)
     ordered: str = ""                       # a pick by ordering R' (size_order, ordinal): "agreed" with the
                                             # networks' first choice, "overrode" it, or "" (none)
+    spatial: str = ""                       # the geometry's pick (spatial_check.py): "agreed" with the answer,
+                                            # "disagreed", or "" (no relation named, or no clear pick)
     decision: Dict = field(default_factory=dict)  # the decision's inputs fixed before calibrating (decision.raw)
     confidence: float = 0.0                 # P(acting is right and the expression singles the object out)
     question: str = ""
     question_words: str = ""                # the asked object's words in the question ("" for the fallback)
     q_idx: int = -1                         # the candidate the question is about
+    memo: Dict = field(default_factory=dict)  # what is computed once per request and shared with its hearings
 
     @property
     def size(self) -> tuple:

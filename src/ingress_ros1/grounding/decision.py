@@ -8,8 +8,9 @@ singles it out, from more than its calibrated probability.
   as well and the expression does not single one out. `near_nats` is fitted on val (val's ambiguous items against
   its unambiguous ones).
 - Is the referred object right? A logistic model on val of P(right) from the calibrated probability, the margin to
-  the runner-up, the kind of expression, the number of objects, and whether a pick by ordering R' (a size word, a
-  counted position) agreed with the networks' own first choice or overrode it.
+  the runner-up, the kind of expression, the number of objects, whether a pick by ordering R' (a size word, a
+  counted position) agreed with the networks' own first choice or overrode it, and whether the geometry's own pick
+  for a superlative ("the leftmost mug": spatial_check.py) agreed with the answer.
 
 The confidence is P(right) when the expression singles the object out, else 0; the robot asks when it is below
 `decision.ask_below`, chosen on val for the stated risk. Both are fitted by `ingress calibrate`
@@ -22,23 +23,25 @@ import numpy as np
 
 # the correctness model's features, in the order of the fitted weights (calibration.json "act")
 FEATURES = ("logit_top", "log_margin", "relational", "plain", "clusters", "log_allowed", "ordered_agreed",
-            "ordered_overrode")
+            "ordered_overrode", "spatial_agreed", "spatial_disagreed")
 MAX_GAPS = 8  # the closest other objects whose loss gaps are kept
 
 
 def raw(cel: np.ndarray, own: str, expr: str, top: int, allowed: Sequence[int], group: str, clusters: bool,
-        relation_words: Sequence[str], ordered: str = "") -> Dict:
+        relation_words: Sequence[str], ordered: str = "", spatial: str = "") -> Dict:
     """What the decision needs besides the probabilities, fixed before calibrating: the S-LSTM's total loss of the
     referent's own words `own` on the closest other allowed objects minus the referred object's (nats, ascending;
     `cel` is per word), whether `expr` places or compares the object (a landmark phrase split off its own words, or
     one of `relation_words`), the group, the paper's verdict, the count, and how a pick by ordering R' (`ordered`:
-    "agreed", "overrode" or "") stood to the networks' first choice."""
+    "agreed", "overrode" or "") stood to the networks' first choice, and the geometry's (`spatial`: "agreed",
+    "disagreed" or "", spatial_check.py) to the answer."""
     others = [i for i in allowed if i != top]
     words = len(own.split()) + 1  # the words and the end of the expression
     gaps = np.sort((np.asarray(cel, float)[others] - float(cel[top])) * words) if others else np.zeros(0)
     relational = own != expr or bool(set(expr.lower().split()) & set(relation_words))
     return {"gaps": [round(float(v), 4) for v in gaps[:MAX_GAPS]], "relation": relational, "group": group,
-            "clusters": bool(clusters), "allowed": len(allowed), "ordered": ordered}
+            "clusters": bool(clusters), "allowed": len(allowed), "ordered": ordered,
+            "spatial": spatial}
 
 
 def singles_out(r: Dict, near_nats: float) -> bool:
@@ -52,10 +55,11 @@ def features(p: np.ndarray, top: int, r: Dict) -> np.ndarray:
     pt = float(np.clip(p[top], 1e-6, 1 - 1e-6))
     rest = np.delete(p, top)
     second = float(np.clip(rest.max() if len(rest) else 0.0, 1e-6, 1.0))
-    ordered = r.get("ordered", "")  # (items collected before ordered picks have none)
+    ordered, spatial = r.get("ordered", ""), r.get("spatial", "")  # (items collected before these have none)
     return np.array([np.log(pt / (1 - pt)), np.log(pt / second), float(r["group"] == "relational"),
                      float(r["group"] == "plain"), float(r["clusters"]), np.log(max(r["allowed"], 1)),
-                     float(ordered == "agreed"), float(ordered == "overrode")])
+                     float(ordered == "agreed"), float(ordered == "overrode"), float(spatial == "agreed"),
+                     float(spatial == "disagreed")])
 
 
 def p_right(x: np.ndarray, act: Dict) -> float:

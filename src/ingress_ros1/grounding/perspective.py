@@ -39,6 +39,18 @@ def centroids(depth: np.ndarray, K: Intrinsics, boxes: np.ndarray, inner: float)
     return out
 
 
+def view_centroids(req, view: str, boxes: np.ndarray, inner: float) -> Optional[np.ndarray]:
+    """(N, 3) each box's centroid (centroids) in the optical frame of the request's viewpoint `view`; None without
+    depth or intrinsics."""
+    if req.depth is None or req.camera is None:
+        return None
+    pts = centroids(req.depth, req.camera, boxes, inner)
+    if view == "camera":
+        return pts
+    T = req.viewpoints[view]
+    return pts @ T[:3, :3].T + T[:3, 3]
+
+
 def to_viewpoint(boxes: np.ndarray, points: np.ndarray, K: Intrinsics, T_view_cam: np.ndarray) -> np.ndarray:
     """Boxes centred where the viewpoint (same intrinsics) sees each centroid, size scaled by distance ratio."""
     out = np.array(boxes, np.float32)

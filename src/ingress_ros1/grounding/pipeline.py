@@ -18,7 +18,7 @@ from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, likely_landmarks, model_priors, pair_cel
 from ..models.pair_features import pair_features
 from . import (asking, baseline, calibration, decision, ordinal, perspective, proposals, questions, referent_phrase,
-               relevancy_clustering, size_order)
+               relevancy_clustering, size_order, spatial_check)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
@@ -87,7 +87,7 @@ class Grounder:
         h = Query(q.req, q.method)
         h.view, h.boxes, h.geo_boxes, h.geom, h.feats, h.captions = q.view, q.boxes, q.geo_boxes, q.geom, q.feats, \
             q.captions
-        h.used, h.expr, h.allowed = q.used, text, list(q.ranked if among is None else among)
+        h.used, h.expr, h.allowed, h.memo = q.used, text, list(q.ranked if among is None else among), q.memo
         self._expression_fit(h)
         self._answer(h)
         return h
@@ -158,7 +158,7 @@ class Grounder:
                                            self.calibration)
         top = q.ranked[0]
         q.decision = decision.raw(q.cel, q.own, q.expr, top, q.allowed, q.group, q.clusters_ambiguous,
-                                  dc["relation_words"], q.ordered)
+                                  dc["relation_words"], q.ordered, q.spatial)
         q.confidence = decision.confidence(q.probs, top, q.decision, self.calibration.act)
         if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
             q.ambiguous = bool(q.confidence < float(dc["ask_below"]) and len(q.allowed) > 1)
@@ -179,6 +179,14 @@ class Grounder:
         relational = lambda r: questions.relational_caption(self, q, r)  # noqa: E731
         q.question_words, q.q_idx, _ = questions.ask_words(ranked, caps, relational, qc)
         q.question = qc["template"].format(q.question_words)
+
+    def points(self, q: Query) -> Optional[np.ndarray]:
+        """(N, 3) the regions' depth centroids in the viewpoint's optical frame (None without depth), computed once
+        per request: the spatial check, the questions and their hearings all read them."""
+        if "points" not in q.memo:
+            q.memo["points"] = perspective.view_centroids(q.req, q.view, q.boxes,
+                                                          self.cfg["perspective"]["centroid_inner"])
+        return q.memo["points"]
 
     def _point(self, q: Query) -> Optional[List[float]]:
         """The referred object's 3-D centroid in the camera frame (m), where depth is known."""
@@ -257,6 +265,9 @@ class Grounder:
             pick = self._ordered_pick(q, marks)  # whether it agrees with the networks is one of the decision's features
             q.ordered = "" if pick is None else "agreed" if ranked and pick == ranked[0] else "overrode"
             ranked, best = ordinal.promote(pick, ranked, best)
+            if pick is None and ranked:  # the geometry's second opinion, for the decision
+                q.spatial = spatial_check.opinion(expr, q.relevant, ranked[0], lambda: self.points(q),
+                                                  self.cfg["decision"]["spatial_check"])
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
     def _ordered_pick(self, q: Query, marks: List[str]) -> Optional[int]:

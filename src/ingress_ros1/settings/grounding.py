@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Tuple
+from typing import Dict, Tuple
 
 from .schema import ConfigError
 
@@ -72,12 +72,31 @@ class RelationalStage:
 
 
 @dataclass(frozen=True)
+class SpatialCheck:
+    """decision/spatial_check: the geometry's own pick for a relational expression (grounding/spatial_check.py)."""
+    use: bool  # whether the decision weighs it (false: as if no expression named a relation)
+    margin_m: float  # the geometry's pick leads the runner-up by at least this along the relation's axis (m)
+    cues: Dict[str, Tuple[str, ...]]  # relation -> the phrases that name it
+
+    def __post_init__(self) -> None:
+        from ..grounding.spatial_check import RELATIONS
+        unknown = sorted(set(self.cues) - set(RELATIONS))
+        if unknown:
+            raise ConfigError(f"config/grounding.yaml: decision/spatial_check/cues: unknown relation {unknown[0]!r} "
+                              f"(known: {', '.join(RELATIONS)})")
+        if self.margin_m < 0:
+            raise ConfigError(f"config/grounding.yaml: decision/spatial_check/margin_m must be >= 0, got "
+                              f"{self.margin_m!r}")
+
+
+@dataclass(frozen=True)
 class Decision:
     """decision: ask or act (grounding/calibration.py)."""
     rule: str  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
     ask_below: float  # ask when the decision's confidence (grounding/decision.py, fitted on val) is below this
     max_wrong_share: float  # ask_below's risk: share of unambiguous val items acted on wrongly
     relation_words: Tuple[str, ...]  # words that place or compare the object (else a bare noun phrase: decision.py)
+    spatial_check: SpatialCheck  # the geometry's second opinion on a relational answer
     calibration: str  # temperatures and candidate share fitted on val (calibrate)
 
 
