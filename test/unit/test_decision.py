@@ -27,6 +27,17 @@ def test_a_bare_noun_phrase_that_fits_another_object_is_not_acted_on():
     assert decision.confidence(p, 0, red, ACT) == pytest.approx(1 / (1 + np.exp(-np.log(0.97 / 0.03))))
 
 
+def test_a_bare_noun_phrase_the_robot_is_sure_fits_only_the_referred_object_is_judged_by_its_probability():
+    p = np.array([0.97, 0.02, 0.01])
+    cups = _raw("the cup", [1.0, 1.1, 4.0])
+    assert decision.doubts_bare(cups)  # the pipeline asks its beliefs
+    sure = {**cups, "sure_single": True}
+    assert decision.singles_out(sure, 1.0) and decision.confidence(p, 0, sure, ACT) > 0.5
+    assert not decision.singles_out({**cups, "sure_single": False}, 1.0)
+    assert not decision.doubts_bare(_raw("the red cup", [1.0, 9.0, 9.0]))  # no other object fits it closely
+    assert not decision.doubts_bare(_raw("the leftmost cup", [1.0, 1.1, 4.0]))  # it places the object
+
+
 def test_a_placed_or_compared_object_is_judged_by_its_probability():
     p = np.array([0.9, 0.1])
     for expr, own in (("the cup on the left", None), ("the bigger cup", None),

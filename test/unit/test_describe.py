@@ -150,3 +150,33 @@ def test_continuations_score_as_the_whole_expressions_do(scene):
         whole = g.slstm.cels(q.feats[[rows[k % 3]] * len(conts)], texts, list(range(len(conts)))).numpy() * \
             np.array([len(t.split()) + 1 for t in texts])
         np.testing.assert_allclose(part[k] - part[k][0], whole - whole[0], atol=1e-3)
+
+
+def test_a_phrase_is_described_by_what_its_words_say_and_never_more():
+    assert beliefs.described("the red cup".split()) == Belief("red", "cup", None, None)
+    assert beliefs.described("the orange tangerine".split()).colour == "orange"
+    assert beliefs.described("the orange".split()) == Belief(None, "orange", "fruit", None)  # the fruit, no colour
+    assert beliefs.described("the green toy".split()) == Belief("green", None, "toy", None)
+    assert beliefs.described("the zesty box".split()).label == "zesty"
+    assert beliefs.described("the shiny thing".split()) == Belief()  # says nothing the robot can check
+
+
+def test_a_bare_phrase_singles_out_only_what_the_robot_is_sure_of():
+    b = [RED_CUP, Belief("blue", "cup", None, ""), UNSURE_RED, Belief("red", "bowl", None, "")]
+    red_cup = "the red cup".split()
+    assert not beliefs.sure_single(red_cup, b, 0, [0, 1, 2, 3])  # region 2 may be a red cup
+    assert beliefs.sure_single(red_cup, b, 0, [0, 1, 3])  # the blue cup and the red bowl cannot be
+    assert not beliefs.sure_single("the cup".split(), b, 0, [0, 1, 3])  # the blue one is a cup too
+    assert not beliefs.sure_single("the blue cup".split(), b, 0, [0, 1, 3])  # not sure the referred one is blue
+    assert not beliefs.sure_single("the thing".split(), b, 0, [0])  # nothing said
+
+
+def test_the_decision_and_the_question_share_one_belief_pass(monkeypatch):
+    g = Grounder()
+    req = self_staged(g).req
+    calls = []
+    real = beliefs.believe
+    monkeypatch.setattr(beliefs, "believe", lambda *a: calls.append(1) or real(*a))
+    res = g.ground(type(req)(req.rgb, "the cup", req.depth, req.camera, req.boxes.copy()))
+    assert res.is_ambiguous and len(calls) == 1
+    assert "sure_single" in res.scores["decision"]

@@ -93,7 +93,7 @@ def act_features(item: Dict, cal: Calibration) -> np.ndarray:
     return decision.features(probs(item, cal), item["referred"], item["scores"]["decision"])
 
 
-NEAR_GRID = tuple(np.round(np.arange(0.0, 6.01, 0.25), 2))  # candidate near_nats (total nats)
+NEAR_GRID = tuple(np.round(np.arange(0.0, decision.SURE_CHECK_NATS + 0.01, 0.25), 2))  # candidate near_nats (nats)
 
 
 def fit_near(items: List[Dict]) -> float:

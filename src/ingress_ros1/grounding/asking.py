@@ -55,7 +55,7 @@ def _heard_by_pipeline(g, q, texts, most: int) -> Optional[str]:
 def _from_beliefs(g, q):
     """(texts, heard by the pipeline) per stage: what no other candidate may be, then a place or a landmark."""
     qc, asked = g.cfg["questions"], q.ranked[0]
-    b = beliefs.believe(g.slstm, q.feats, q.captions, float(qc["sure_share"]), float(qc["maybe_share"]))
+    b = list(g.beliefs(q))
     said = user_noun.head_noun(tokenize(q.own))
     b[asked] = beliefs.with_user_noun(b[asked], said[2] if said else None)
     yield listener.distinct(describe.self_descriptions(b, asked, q.ranked)), False

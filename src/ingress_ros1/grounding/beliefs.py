@@ -21,6 +21,7 @@ _COLOUR = {w: c for c, ws in COLOUR_WORDS.items() for w in ws}
 CATEGORIES = list(NOUNS)
 _CLASS_OF = {c: k for k, members in CLASSES.items() for c in members}
 _CATEGORY_NOUNS = {w for pairs in NOUNS.values() for pair in pairs for w in pair}
+_CLASS_WORDS = {tuple(w.split()): k for k, pairs in CLASS_NOUNS.items() for pair in pairs for w in pair}
 
 
 @dataclass(frozen=True)
@@ -129,6 +130,26 @@ def with_user_noun(b: Belief, category: Optional[str]) -> Belief:
             (b.maybe is not None and category not in b.maybe):
         return b
     return Belief(b.colour, category, _CLASS_OF.get(category), b.label)  # (sure now: no other category it may be)
+
+
+def described(words: Sequence[str]) -> Belief:
+    """What a noun phrase's words say of its object, as a description: its head noun's category (or class), a colour
+    word outside that noun, a label word. Words it cannot read say nothing here, so the description is never more
+    specific than the phrase."""
+    noun = head_noun(words)
+    s, e, cat = noun if noun else (len(words), len(words), None)
+    klass = _CLASS_OF.get(cat) if cat else _CLASS_WORDS.get(tuple(words[s:e]))
+    colour = next((_COLOUR[w] for w in list(words[:s]) + list(words[e:]) if w in _COLOUR), None)
+    label = next((w for w in words if w in BRANDS), None)
+    return Belief(colour, cat, klass, label)
+
+
+def sure_single(words: Sequence[str], beliefs: Sequence[Belief], top: int, allowed: Sequence[int]) -> bool:
+    """Whether the robot is sure that what the noun phrase `words` says (described) fits region `top` and may fit no
+    other of `allowed`: then it singles the object out, however close the networks' losses on the others are."""
+    desc = described(words)
+    return desc.says_something() and surely_fits(desc, beliefs[top]) and \
+        not any(may_fit(desc, beliefs[k]) for k in allowed if k != top)
 
 
 def variants(b: Belief) -> List[Belief]:

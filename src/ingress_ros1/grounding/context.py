@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Dict, Iterator, List, NamedTuple, Optional
+from typing import Any, Callable, Dict, Iterator, List, NamedTuple, Optional
 
 import numpy as np
 import torch
@@ -59,6 +59,12 @@ class Query:
     question_words: str = ""                # the asked object's words in the question ("" for the fallback)
     q_idx: int = -1                         # the candidate the question is about
     memo: Dict = field(default_factory=dict)  # what is computed once per request and shared with its hearings
+
+    def once(self, key: str, make: Callable[[], Any]) -> Any:
+        """make() the first time `key` is asked for in this request (and its hearings, which share the memo)."""
+        if key not in self.memo:
+            self.memo[key] = make()
+        return self.memo[key]
 
     @property
     def size(self) -> tuple:

@@ -25,6 +25,7 @@ import numpy as np
 FEATURES = ("logit_top", "log_margin", "relational", "plain", "clusters", "log_allowed", "ordered_agreed",
             "ordered_overrode", "spatial_agreed", "spatial_disagreed")
 MAX_GAPS = 8  # the closest other objects whose loss gaps are kept
+SURE_CHECK_NATS = 6.0  # the largest near_nats calibrate tries (nats): a bare phrase this close asks the beliefs
 
 
 def raw(cel: np.ndarray, own: str, expr: str, top: int, allowed: Sequence[int], group: str, clusters: bool,
@@ -44,9 +45,16 @@ def raw(cel: np.ndarray, own: str, expr: str, top: int, allowed: Sequence[int], 
             "spatial": spatial}
 
 
+def doubts_bare(r: Dict) -> bool:
+    """Whether the expression is a bare noun phrase whose words fit another object within SURE_CHECK_NATS (raw()):
+    then the pipeline asks its beliefs whether the words may fit another object at all (r["sure_single"])."""
+    return not r["relation"] and bool(r["gaps"]) and r["gaps"][0] <= SURE_CHECK_NATS
+
+
 def singles_out(r: Dict, near_nats: float) -> bool:
-    """False when the expression is a bare noun phrase that fits another object within `near_nats` (raw())."""
-    return r["relation"] or not (r["gaps"] and r["gaps"][0] <= near_nats)
+    """False when the expression is a bare noun phrase that fits another object within `near_nats` (raw()) and the
+    robot is not sure that its words fit the referred object and no other (beliefs.sure_single)."""
+    return r["relation"] or r.get("sure_single", False) or not (r["gaps"] and r["gaps"][0] <= near_nats)
 
 
 def features(p: np.ndarray, top: int, r: Dict) -> np.ndarray:

@@ -17,12 +17,13 @@ from ..models import checkpoint, device
 from ..models import region_features as RF
 from ..models.landmark_prior import landmark_phrases, likely_landmarks, model_priors, pair_cel
 from ..models.pair_features import pair_features
-from . import (asking, baseline, calibration, decision, ordinal, perspective, proposals, questions, referent_phrase,
-               relevancy_clustering, size_order, spatial_check)
+from . import (asking, baseline, beliefs, calibration, decision, ordinal, perspective, proposals, questions,
+               referent_phrase, relevancy_clustering, size_order, spatial_check)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
+from .referent_phrase import tokenize
 from .words import WordMapper, strip_commands
 
 ROOT = paths.ROOT  # the package's files (source tree or install space); model paths in config are relative to it
@@ -159,6 +160,8 @@ class Grounder:
         top = q.ranked[0]
         q.decision = decision.raw(q.cel, q.own, q.expr, top, q.allowed, q.group, q.clusters_ambiguous,
                                   dc["relation_words"], q.ordered, q.spatial)
+        if decision.doubts_bare(q.decision):  # a bare noun phrase close to another object: is the robot sure?
+            q.decision["sure_single"] = beliefs.sure_single(tokenize(q.own), self.beliefs(q), top, q.allowed)
         q.confidence = decision.confidence(q.probs, top, q.decision, self.calibration.act)
         if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
             q.ambiguous = bool(q.confidence < float(dc["ask_below"]) and len(q.allowed) > 1)
@@ -180,13 +183,17 @@ class Grounder:
         q.question_words, q.q_idx, _ = questions.ask_words(ranked, caps, relational, qc)
         q.question = qc["template"].format(q.question_words)
 
+    def beliefs(self, q: Query) -> List[beliefs.Belief]:
+        """What the robot is sure of about each region (beliefs.py), once per request: the decision and questions."""
+        qc = self.cfg["questions"]
+        return q.once("beliefs", lambda: beliefs.believe(self.slstm, q.feats, q.captions, float(qc["sure_share"]),
+                                                         float(qc["maybe_share"])))
+
     def points(self, q: Query) -> Optional[np.ndarray]:
-        """(N, 3) the regions' depth centroids in the viewpoint's optical frame (None without depth), computed once
-        per request: the spatial check, the questions and their hearings all read them."""
-        if "points" not in q.memo:
-            q.memo["points"] = perspective.view_centroids(q.req, q.view, q.boxes,
-                                                          self.cfg["perspective"]["centroid_inner"])
-        return q.memo["points"]
+        """(N, 3) the regions' depth centroids in the viewpoint's optical frame (None without depth), once per request:
+        the spatial check, the questions and their hearings all read them."""
+        inner = self.cfg["perspective"]["centroid_inner"]
+        return q.once("points", lambda: perspective.view_centroids(q.req, q.view, q.boxes, inner))
 
     def _point(self, q: Query) -> Optional[List[float]]:
         """The referred object's 3-D centroid in the camera frame (m), where depth is known."""
