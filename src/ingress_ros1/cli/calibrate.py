@@ -15,7 +15,8 @@ def add_parser(subs) -> str:
                         help="fit the grounding probabilities (temperature scaling) and the ask threshold on val")
     p.add_argument("--data", default=None, help="corpus folder with manifest.jsonl (its val split is used)")
     p.add_argument("--split", default="val", help="split to fit on (never a test split)")
-    p.add_argument("--limit", type=int, default=1500, help="at most this many items (the first of the split)")
+    p.add_argument("--limit", type=int, default=None,
+                   help="at most this many items (the first of the split; default: every item of it)")
     p.add_argument("--out", default="models/calibration.json", help="the fitted file (beside the checkpoints)")
     p.add_argument("--coverage", type=float, default=0.99,
                    help="share of val items whose candidate set holds the target")
@@ -32,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("calibrate on val (or a dev set), never on a test split")
     if not 0 < args.coverage < 1:
         raise InputError("--coverage must be between 0 and 1")
-    if args.limit < 20:
+    if args.limit is not None and args.limit < 20:
         raise InputError("--limit must be at least 20")
     from .. import config
     from ..evaluation.calibration_fit import collect, fit
