@@ -72,7 +72,7 @@ decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
   # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
-  ask_below: 0.8698
+  ask_below: 0.8742
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
   # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
   # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as
@@ -83,15 +83,18 @@ decision:                             # ask or act (grounding/calibration.py)
                    end, side, edge, corner, big, bigger, biggest, large, larger, largest, little, small, smaller,
                    smallest, tall, taller, tallest, short, shorter, shortest, only, distant, distance, greatest,
                    least, most, background, foreground, away, opposite, towards, toward]
-  # the geometry's own pick for a superlative (leftmost, rightmost, frontmost, backmost) among R', by the regions'
-  # depth centroids (grounding/spatial_check.py): it never changes the answer, but whether it agrees with the networks
-  # is one of the decision's features (on val the networks were right on 311 of 347 answers it agreed with, 7 of 21
-  # it did not)
+  # the geometry's own pick for a superlative among R' (leftmost, rightmost, frontmost, backmost) or for a relation to
+  # a landmark (left/right of, in front of, behind, nearest to, farthest from), by the regions' depth centroids
+  # (grounding/spatial_check.py): it never changes the answer, but whether it agrees with the networks is one of the
+  # decision's features (first 1500 val relational items: the networks right on 186 of the 192 landmark-relation
+  # answers it agreed with, 4 of the 21 it did not)
   spatial_check:
     use: true
-    margin_m: 0.04  # its pick must lead the runner-up along the axis by this (m)
-    # phrases that name each relation; where cues overlap the longest one counts. Relations to a landmark get no
-    # verdict: they are named so that "on the left of the bowl" is not read as "on the left"
+    margin_m: 0.04  # its pick must lead the runner-up along the axis (to the landmark) by this (m)
+    landmark_lead: 1.0  # the landmark: the region the S-LSTM fits the landmark phrase to best, by this over the next
+                        # (total nats; 0.5 / 1.0 / 2.0 on the first 1500 val relational items: agreed 211 / 192 / 170,
+                        # disagreed 29 / 21 / 16 with the networks right on 9 / 4 / 2)
+    # phrases that name each relation; where cues overlap the longest one counts
     cues:
       left_of: [left of, to the left of, on the left of, on the left side of, left side of, left hand side of]
       right_of: [right of, to the right of, on the right of, on the right side of, right side of, right hand side of]

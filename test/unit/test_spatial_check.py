@@ -1,7 +1,10 @@
 """The geometry's second opinion on superlatives: which relation the words name, which member of R' the centroids
 pick, and how that stands to the networks' answer, inside the real pipeline too."""
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
+import torch
 
 from ingress_ros1 import config
 from ingress_ros1.evaluation.latency import scene_request
@@ -40,32 +43,58 @@ def test_the_extreme_member_of_r_prime_is_picked_only_when_it_leads_by_the_margi
     assert spatial_check.verdict("rightmost", [1, 2, 3], PTS, 0.04) is None  # 2 cm apart: too close to call
     assert spatial_check.verdict("rightmost", [1, 2], PTS, 0.04) == 2
     assert spatial_check.verdict("leftmost", [0], PTS, 0.04) is None  # nothing to compare with
-    assert spatial_check.verdict("left_of", [0, 1], PTS, 0.04) is None  # to a landmark: no verdict
     unknown = PTS.copy()
     unknown[1] = np.nan
     assert spatial_check.verdict("leftmost", [0, 1], unknown, 0.04) is None
 
 
-def test_the_opinion_compares_the_pick_with_the_answer_and_reads_the_centroids_only_for_a_relation():
-    calls = []
+def test_a_relation_to_a_landmark_picks_the_only_member_clearly_on_its_side_or_the_nearest():
+    assert spatial_check.verdict("left_of", [0, 2, 3], PTS, 0.04, land=1) == 0  # 25 cm left, 20 cm nearer the back
+    assert spatial_check.verdict("right_of", [0, 2, 3], PTS, 0.04, land=1) is None  # two on that side
+    assert spatial_check.verdict("right_of", [0, 3], PTS, 0.04, land=1) == 3
+    assert spatial_check.verdict("behind", [0, 2, 3], PTS, 0.04, land=1) is None  # 0 is 20 cm back but 25 cm across
+    assert spatial_check.verdict("closest_to", [0, 2, 3], PTS, 0.02, land=1) == 3  # 28.8 cm against 32.0
+    assert spatial_check.verdict("closest_to", [0, 2, 3], PTS, 0.04, land=1) is None  # ... not by 4 cm
+    assert spatial_check.verdict("farthest_from", [0, 2, 3], PTS, 0.04, land=1) == 2  # 47 cm away
+    assert spatial_check.verdict("closest_to", [1, 2, 3], PTS, 0.02, land=1) == 3  # the landmark is never the pick
+    assert spatial_check.verdict("closest_to", [0, 2, 3], PTS, 0.02) is None  # no landmark
+    assert spatial_check.landmark(np.array([3.0, 1.0, 2.5]), 1.0) == 1
+    assert spatial_check.landmark(np.array([3.0, 1.0, 1.5]), 1.0) is None  # not clear by the lead
 
-    def points():
-        calls.append(1)
-        return PTS
-    assert spatial_check.opinion("the leftmost cup", [0, 1, 2], 0, points, CFG) == "agreed"
-    assert spatial_check.opinion("the leftmost cup", [0, 1, 2], 1, points, CFG) == "disagreed"
-    assert spatial_check.opinion("the red cup", [0, 1, 2], 1, points, CFG) == "" and len(calls) == 2
-    assert spatial_check.opinion("the cup left of the bowl", [0, 1, 2], 1, points, CFG) == "" and len(calls) == 2
-    assert spatial_check.opinion("the leftmost cup", [0, 1, 2], 1, lambda: None, CFG) == ""  # no depth
-    assert spatial_check.opinion("the leftmost cup", [0, 1, 2], 1, points, {**CFG, "use": False}) == ""
+
+def _fake(expr, relevant, fit=(9.0, 1.0, 9.0, 9.0), pts=PTS, cfg=CFG):
+    """A Grounder and query with what second_opinion reads: the config, the landmark phrase's fit, the centroids."""
+    calls = []
+    g = SimpleNamespace(cfg={"decision": {"spatial_check": cfg}},
+                        slstm=SimpleNamespace(cel=lambda f, text: calls.append(text) or torch.tensor(fit) / 3),
+                        points=lambda q: calls.append("points") or pts)
+    return g, SimpleNamespace(expr=expr, relevant=relevant, feats=None), calls
+
+
+def test_the_opinion_compares_the_pick_with_the_answer_and_computes_only_what_the_relation_needs():
+    g, q, calls = _fake("the leftmost cup", [0, 1, 2])
+    assert spatial_check.second_opinion(g, q, 0, []) == "agreed" and calls == ["points"]
+    assert spatial_check.second_opinion(g, q, 1, []) == "disagreed"
+    g, q, calls = _fake("the red cup", [0, 1, 2])
+    assert spatial_check.second_opinion(g, q, 1, []) == "" and calls == []
+    g, q, calls = _fake("the cup left of the bowl", [0, 2, 3])
+    assert spatial_check.second_opinion(g, q, 0, ["the bowl"]) == "agreed" and calls == ["the bowl", "points"]
+    g, q, calls = _fake("the cup left of the bowl", [0, 2, 3], fit=(9.0, 1.0, 1.5, 9.0))
+    assert spatial_check.second_opinion(g, q, 0, ["the bowl"]) == "" and calls == ["the bowl"]  # landmark unclear
+    g, q, _ = _fake("the leftmost cup", [0, 1, 2], pts=None)
+    assert spatial_check.second_opinion(g, q, 1, []) == ""  # no depth
+    g, q, _ = _fake("the leftmost cup", [0, 1, 2], cfg={**CFG, "use": False})
+    assert spatial_check.second_opinion(g, q, 1, []) == ""
 
 
 def test_a_cue_for_an_unknown_relation_is_refused_at_start():
     from ingress_ros1.settings.grounding import SpatialCheck
     with pytest.raises(ConfigError, match="unknown relation 'upmost'"):
-        SpatialCheck(True, 0.04, {"upmost": ("on top",)})
+        SpatialCheck(True, 0.04, 1.0, {"upmost": ("on top",)})
     with pytest.raises(ConfigError, match="margin_m must be >= 0, got -1"):
-        SpatialCheck(True, -1, {})
+        SpatialCheck(True, -1, 1.0, {})
+    with pytest.raises(ConfigError, match="landmark_lead must be >= 0, got -2"):
+        SpatialCheck(True, 0.04, -2, {})
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +108,7 @@ def test_the_pipeline_weighs_the_geometrys_pick_against_its_answer_and_reads_cen
     base = ask("the leftmost cup")
     top = base.referred_idx
     other = next(i for i in base.relevant_idxs if i != top)
-    assert ask("the red cup left of the bowl").scores["decision"]["spatial"] == ""  # to a landmark: no opinion
+    assert ask("the red cup next to the bowl").scores["decision"]["spatial"] == ""  # a relation it does not read
     calls = []
     real = perspective.view_centroids
     monkeypatch.setattr(perspective, "view_centroids", lambda *a: calls.append(1) or real(*a))

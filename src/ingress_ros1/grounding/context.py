@@ -59,6 +59,7 @@ class Query:
     question_words: str = ""                # the asked object's words in the question ("" for the fallback)
     q_idx: int = -1                         # the candidate the question is about
     memo: Dict = field(default_factory=dict)  # what is computed once per request and shared with its hearings
+    hearing: bool = False                   # a question's hearing (Grounder.reheard): only its ranking is read
 
     def once(self, key: str, make: Callable[[], Any]) -> Any:
         """make() the first time `key` is asked for in this request (and its hearings, which share the memo)."""

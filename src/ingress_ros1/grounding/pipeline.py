@@ -88,7 +88,8 @@ class Grounder:
         h = Query(q.req, q.method)
         h.view, h.boxes, h.geo_boxes, h.geom, h.feats, h.captions = q.view, q.boxes, q.geo_boxes, q.geom, q.feats, \
             q.captions
-        h.used, h.expr, h.allowed, h.memo = q.used, text, list(q.ranked if among is None else among), q.memo
+        h.used, h.expr, h.memo, h.hearing = q.used, text, q.memo, True
+        h.allowed = list(q.ranked if among is None else among)
         self._expression_fit(h)
         self._answer(h)
         return h
@@ -272,9 +273,8 @@ class Grounder:
             pick = self._ordered_pick(q, marks)  # whether it agrees with the networks is one of the decision's features
             q.ordered = "" if pick is None else "agreed" if ranked and pick == ranked[0] else "overrode"
             ranked, best = ordinal.promote(pick, ranked, best)
-            if pick is None and ranked:  # the geometry's second opinion, for the decision
-                q.spatial = spatial_check.opinion(expr, q.relevant, ranked[0], lambda: self.points(q),
-                                                  self.cfg["decision"]["spatial_check"])
+            if pick is None and ranked and not q.hearing:  # the geometry's second opinion, for the decision
+                q.spatial = spatial_check.second_opinion(self, q, ranked[0], marks)
         q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
     def _ordered_pick(self, q: Query, marks: List[str]) -> Optional[int]:

@@ -1,16 +1,18 @@
-"""A second opinion on a superlative answer from the geometry alone: which member of R' "the leftmost mug", "the cup
-on the right", "the nearest ball" or "the book at the back" picks by the regions' depth centroids.
+"""A second opinion on a relational answer from the geometry alone: which member of R' "the leftmost mug", "the cup
+on the right", "the nearest ball", "the cup left of the bowl" or "the book farthest from the plate" picks by the
+regions' depth centroids.
 
 It never changes the answer, but whether the two agree says something about whether the answer is right that the
 networks' own scores do not: the decision (decision.py) weighs it. The relation is found by cue phrases (config
-decision.spatial_check.cues); a verdict needs the extreme member of R' to lead the runner-up by `margin_m` along
-the axis. Relations to a landmark ("left of the bowl", "nearest to the plate") get no verdict: on val the landmark
-prior rarely singles out one region, and where it did the geometry disagreed with right answers as often as with
-wrong ones (docs/experiments/grounding.md).
+decision.spatial_check.cues). A relation to a landmark needs the landmark: the region the S-LSTM fits the landmark
+phrase to best ("the bowl" of "left of the bowl", as it grounds a self-referential expression), by `landmark_lead`
+nats over the next (the networks' own landmark prior singles one out too rarely: docs/experiments/grounding.md). A
+verdict needs a clear pick: the extreme member of R' (nearest, farthest) ahead of the runner-up by `margin_m`, or for
+"left of" (right of, in front of, behind) the only member on that side, by `margin_m` and more along than across.
 """
 from __future__ import annotations
 
-from typing import Callable, Dict, Optional, Sequence
+from typing import Dict, Optional, Sequence
 
 import numpy as np
 
@@ -18,8 +20,10 @@ from ..models.vocab import tokenize
 
 # relation -> (axis of the viewpoint's optical frame: 0 = x right, 2 = z away; sign: +1 the larger coordinate wins)
 EXTREME = {"leftmost": (0, -1), "rightmost": (0, 1), "frontmost": (2, -1), "backmost": (2, 1)}
-# relations to a landmark: named only so that their words are not read as a superlative ("on the left of the bowl")
-TO_LANDMARK = ("left_of", "right_of", "in_front_of", "behind", "closest_to", "farthest_from")
+# relations to a landmark: to its side (axis and sign as above), or by distance (+1: the farthest wins)
+DIRECTIONAL = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (2, -1), "behind": (2, 1)}
+DISTANCE = {"closest_to": -1, "farthest_from": 1}
+TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE)
 RELATIONS = tuple(EXTREME) + TO_LANDMARK
 
 
@@ -39,24 +43,53 @@ def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[str]:
     return kept.pop() if len(kept) == 1 else None
 
 
-def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float) -> Optional[int]:
-    """The member of `relevant` furthest the way `rel` names when it leads the runner-up by `margin_m` along that
-    axis, else None. `pts`: (N, 3) centroids in the viewpoint's optical frame (NaN: unknown, no verdict)."""
-    members = [int(i) for i in relevant]
-    if rel not in EXTREME or len(members) < 2 or not np.isfinite(pts[members]).all():
+def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float,
+            land: Optional[int] = None) -> Optional[int]:
+    """The member of `relevant` that the relation `rel` picks, or None where the geometry does not single one out.
+    `pts`: (N, 3) centroids in the viewpoint's optical frame (NaN: unknown, no verdict); `land`: the landmark region,
+    for a relation to one (it is never its own pick)."""
+    members = [int(i) for i in relevant if i != land]
+    if len(members) < 2 or not np.isfinite(pts[members]).all() or \
+            (rel in TO_LANDMARK and (land is None or not np.isfinite(pts[land]).all())):
         return None
-    axis, sign = EXTREME[rel]
-    key = sign * pts[members, axis]
+    if rel in EXTREME:
+        axis, sign = EXTREME[rel]
+        return _winner(members, sign * pts[members, axis], margin_m)
+    if rel in DISTANCE:
+        d = np.linalg.norm(pts[members][:, [0, 2]] - pts[land, [0, 2]], axis=1)
+        return _winner(members, DISTANCE[rel] * d, margin_m)
+    axis, sign = DIRECTIONAL[rel]
+    along = sign * (pts[members, axis] - pts[land, axis])
+    across = np.abs(pts[members, 2 - axis] - pts[land, 2 - axis])
+    clear = [m for m, a, x in zip(members, along, across) if a >= margin_m and a > x]
+    return clear[0] if len(clear) == 1 and int((along > 0).sum()) == 1 else None
+
+
+def _winner(members: Sequence[int], key: np.ndarray, margin: float) -> Optional[int]:
+    """The member with the largest key when it leads the runner-up by `margin`, else None."""
     order = np.argsort(-key, kind="stable")
-    return members[int(order[0])] if key[order[0]] - key[order[1]] >= margin_m else None
+    return members[int(order[0])] if key[order[0]] - key[order[1]] >= margin else None
 
 
-def opinion(expression: str, relevant: Sequence[int], answer: int, points: Callable[[], Optional[np.ndarray]],
-            cfg: Dict) -> str:
-    """"agreed" or "disagreed" where the geometry's pick (verdict) stands to the networks' `answer`, "" where the
-    expression names no superlative or the geometry picks none. `points()` gives the centroids (asked for only for a
-    superlative); `cfg`: config decision.spatial_check."""
-    rel = parse(expression, cfg["cues"]) if cfg["use"] else None
-    pts = points() if rel in EXTREME else None
-    pick = None if pts is None else verdict(rel, relevant, pts, float(cfg["margin_m"]))
+def landmark(fit: np.ndarray, lead: float) -> Optional[int]:
+    """The region with the lowest total loss `fit` of the landmark phrase when it leads the next by `lead`, or None."""
+    order = np.argsort(fit, kind="stable")
+    return int(order[0]) if len(order) > 1 and fit[order[1]] - fit[order[0]] >= lead else None
+
+
+def second_opinion(g, q, answer: int, marks: Sequence[str]) -> str:
+    """"agreed" or "disagreed" where the geometry's pick (verdict) stands to the networks' `answer` for the relational
+    query `q` of the Grounder `g` (`marks`: its landmark phrases), "" where it names no relation this reads or the
+    geometry picks none. The centroids (g.points) and the landmark phrase's fit are computed only for such a
+    relation."""
+    cfg = g.cfg["decision"]["spatial_check"]
+    rel = parse(q.expr, cfg["cues"]) if cfg["use"] else None
+    land = None
+    if rel in TO_LANDMARK:
+        if not marks:
+            return ""
+        fit = g.slstm.cel(q.feats, marks[-1]).numpy() * (len(tokenize(marks[-1])) + 1)  # per word -> total
+        land = landmark(fit, float(cfg["landmark_lead"]))
+    pts = g.points(q) if rel and (land is not None or rel in EXTREME) else None
+    pick = None if pts is None else verdict(rel, q.relevant, pts, float(cfg["margin_m"]), land)
     return "" if pick is None else "agreed" if pick == answer else "disagreed"

@@ -76,6 +76,7 @@ class SpatialCheck:
     """decision/spatial_check: the geometry's own pick for a relational expression (grounding/spatial_check.py)."""
     use: bool  # whether the decision weighs it (false: as if no expression named a relation)
     margin_m: float  # the geometry's pick leads the runner-up by at least this along the relation's axis (m)
+    landmark_lead: float  # the landmark: the S-LSTM's best fit of the landmark phrase, by this over the next (nats)
     cues: Dict[str, Tuple[str, ...]]  # relation -> the phrases that name it
 
     def __post_init__(self) -> None:
@@ -84,9 +85,10 @@ class SpatialCheck:
         if unknown:
             raise ConfigError(f"config/grounding.yaml: decision/spatial_check/cues: unknown relation {unknown[0]!r} "
                               f"(known: {', '.join(RELATIONS)})")
-        if self.margin_m < 0:
-            raise ConfigError(f"config/grounding.yaml: decision/spatial_check/margin_m must be >= 0, got "
-                              f"{self.margin_m!r}")
+        for key in ("margin_m", "landmark_lead"):
+            if getattr(self, key) < 0:
+                raise ConfigError(f"config/grounding.yaml: decision/spatial_check/{key} must be >= 0, got "
+                                  f"{getattr(self, key)!r}")
 
 
 @dataclass(frozen=True)
