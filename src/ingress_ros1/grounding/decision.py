@@ -5,12 +5,13 @@ singles it out, from more than its calibrated probability.
   networks, yet a person would ask. An expression that neither places nor compares the object (none of
   `decision.relation_words`: "left", "nearest", "bigger", ...) is a bare noun phrase; when the S-LSTM's total loss of
   its words on another allowed object is within `near_nats` of the referred object's, those words fit that object
-  as well and the expression does not single one out. `near_nats` is fitted on val (val's ambiguous items against
-  its unambiguous ones).
+  as well and the expression does not single one out, unless the robot is sure that what the words name fits the
+  referred object and may fit no other (beliefs.sure_single). `near_nats` is fitted on val (val's ambiguous items
+  against its unambiguous ones).
 - Is the referred object right? A logistic model on val of P(right) from the calibrated probability, the margin to
   the runner-up, the kind of expression, the number of objects, whether a pick by ordering R' (a size word, a
   counted position) agreed with the networks' own first choice or overrode it, and whether the geometry's own pick
-  for a superlative ("the leftmost mug": spatial_check.py) agreed with the answer.
+  for a spatial relation ("the leftmost mug", "the cup left of the bowl": spatial_check.py) agreed with the answer.
 
 The confidence is P(right) when the expression singles the object out, else 0; the robot asks when it is below
 `decision.ask_below`, chosen on val for the stated risk. Both are fitted by `ingress calibrate`

@@ -21,9 +21,9 @@ from . import (asking, baseline, beliefs, calibration, decision, ordinal, perspe
                referent_phrase, relevancy_clustering, size_order, spatial_check)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
+from .referent_phrase import tokenize
 from .types import GroundingRequest, GroundingResult
 from .validation import check_indices, check_request
-from .referent_phrase import tokenize
 from .words import WordMapper, strip_commands
 
 ROOT = paths.ROOT  # the package's files (source tree or install space); model paths in config are relative to it
