@@ -94,6 +94,9 @@ decision:                             # ask or act (grounding/calibration.py)
     landmark_lead: 1.0  # the landmark: the region the S-LSTM fits the landmark phrase to best, by this over the next
                         # (total nats; 0.5 / 1.0 / 2.0 on the first 1500 val relational items: agreed 211 / 192 / 170,
                         # disagreed 29 / 21 / 16 with the networks right on 9 / 4 / 2)
+    # a landmark phrase ending in one of these names the scene, not an object: "at the back of the table" stays a
+    # superlative, and "left of the table" gets no opinion
+    scene_words: [table, camera, viewer, robot, me, you, front, back, edge, side, end, middle, centre, center]
     # phrases that name each relation; where cues overlap the longest one counts
     cues:
       left_of: [left of, to the left of, on the left of, on the left side of, left side of, left hand side of]

@@ -1,6 +1,8 @@
 """The ask-or-act decision (grounding/decision.py) and its fit on val (evaluation/calibration_fit.py): a bare noun
 phrase that fits another object nearly as well is not acted on however sure the networks are, a placed or compared
 object is judged by its probability, and calibrate fits the margin and the model from val items."""
+import json
+
 import numpy as np
 import pytest
 
@@ -105,3 +107,23 @@ def test_calibrate_fits_the_margin_and_the_model_on_val_items():
     f = calibration_fit.figures(items, cal, tau)
     assert f["ambiguous_asked"] == 1.0 and f["wrong_without_asking"] <= 0.02
     assert 0 < f["asked"] < 1
+
+
+def test_a_calibration_whose_margin_the_beliefs_never_check_is_refused(tmp_path):
+    from ingress_ros1.errors import InputError
+    f = tmp_path / "calibration.json"
+    f.write_text(json.dumps({"t_self": 1, "t_relational": 1, "t_plain": 1, "candidate_share": 0.9,
+                             "act": {**ACT, "near_nats": decision.SURE_CHECK_NATS + 1}}))
+    with pytest.raises(InputError, match="near_nats 7.0 is above 6.0"):
+        Calibration.load(f)
+
+
+def test_calibrate_fits_on_the_whole_split_unless_told_and_refuses_a_tiny_limit(capsys):
+    import argparse
+    from ingress_ros1.cli import calibrate
+    from ingress_ros1.errors import InputError
+    p = argparse.ArgumentParser()
+    calibrate.add_parser(p.add_subparsers())
+    assert p.parse_args(["calibrate", "--data", "x"]).limit is None
+    with pytest.raises(InputError, match="--limit must be at least 20"):
+        calibrate.run(p.parse_args(["calibrate", "--data", "x", "--limit", "5"]))

@@ -159,6 +159,7 @@ def test_a_phrase_is_described_by_what_its_words_say_and_never_more():
     assert beliefs.described("the green toy".split()) == Belief("green", None, "toy", None)
     assert beliefs.described("the zesty box".split()).label == "zesty"
     assert beliefs.described("the shiny thing".split()) == Belief()  # says nothing the robot can check
+    assert beliefs.described("the cup that is not red".split()) == Belief()  # a denial: nothing is read
 
 
 def test_a_bare_phrase_singles_out_only_what_the_robot_is_sure_of():

@@ -8,7 +8,7 @@ import torch
 
 from ingress_ros1 import config
 from ingress_ros1.evaluation.latency import scene_request
-from ingress_ros1.grounding import perspective, spatial_check
+from ingress_ros1.grounding import describe, perspective, spatial_check
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
 from ingress_ros1.settings.schema import ConfigError
@@ -30,7 +30,18 @@ CFG = config.load("grounding")["decision"]["spatial_check"]
     ("the cup left of the bowl and right of the plate", None),
 ])
 def test_the_cue_phrases_name_one_relation_the_longest_cue_winning(expr, rel):
-    assert spatial_check.parse(expr, CFG["cues"]) == rel
+    found = spatial_check.parse(expr, CFG["cues"])
+    assert (found and found[0]) == rel
+
+
+def test_the_landmark_is_the_first_phrase_after_the_cue_that_names_an_object():
+    words = CFG["scene_words"]
+    expr = "the cup left of the bowl next to the plate"
+    rel, end = spatial_check.parse(expr, CFG["cues"])
+    assert rel == "left_of" and spatial_check.landmark_after(expr, end, ["the bowl next to the plate", "the plate"],
+                                                             words) == "the bowl next to the plate"
+    expr = "the apple at the back of the table"
+    assert spatial_check.landmark_after(expr, spatial_check.parse(expr, CFG["cues"])[1], ["the table"], words) is None
 
 
 PTS = np.array([[-0.20, 0, 0.9], [0.05, 0, 0.7], [0.30, 0, 1.1], [0.32, 0, 0.8]], float)  # x right, z away (m)
@@ -81,6 +92,10 @@ def test_the_opinion_compares_the_pick_with_the_answer_and_computes_only_what_th
     assert spatial_check.second_opinion(g, q, 0, ["the bowl"]) == "agreed" and calls == ["the bowl", "points"]
     g, q, calls = _fake("the cup left of the bowl", [0, 2, 3], fit=(9.0, 1.0, 1.5, 9.0))
     assert spatial_check.second_opinion(g, q, 0, ["the bowl"]) == "" and calls == ["the bowl"]  # landmark unclear
+    g, q, calls = _fake("the nearest cup to the bowl", [0, 1, 2])
+    assert spatial_check.second_opinion(g, q, 1, ["the bowl"]) == "" and calls == []  # relative to the bowl: not read
+    g, q, calls = _fake("the cup closest to the camera", [0, 1, 2])
+    assert spatial_check.second_opinion(g, q, 1, ["the camera"]) == "agreed" and calls == ["points"]
     g, q, _ = _fake("the leftmost cup", [0, 1, 2], pts=None)
     assert spatial_check.second_opinion(g, q, 1, []) == ""  # no depth
     g, q, _ = _fake("the leftmost cup", [0, 1, 2], cfg={**CFG, "use": False})
@@ -90,11 +105,15 @@ def test_the_opinion_compares_the_pick_with_the_answer_and_computes_only_what_th
 def test_a_cue_for_an_unknown_relation_is_refused_at_start():
     from ingress_ros1.settings.grounding import SpatialCheck
     with pytest.raises(ConfigError, match="unknown relation 'upmost'"):
-        SpatialCheck(True, 0.04, 1.0, {"upmost": ("on top",)})
+        SpatialCheck(True, 0.04, 1.0, (), {"upmost": ("on top",)})
     with pytest.raises(ConfigError, match="margin_m must be >= 0, got -1"):
-        SpatialCheck(True, -1, 1.0, {})
+        SpatialCheck(True, -1, 1.0, (), {})
     with pytest.raises(ConfigError, match="landmark_lead must be >= 0, got -2"):
-        SpatialCheck(True, 0.04, -2, {})
+        SpatialCheck(True, 0.04, -2, (), {})
+    with pytest.raises(ConfigError, match="the cue ' ' has no words"):
+        SpatialCheck(True, 0.04, 1.0, (), {"leftmost": (" ",)})
+    with pytest.raises(ConfigError, match="'on the left' names both leftmost and left_of"):
+        SpatialCheck(True, 0.04, 1.0, (), {"leftmost": ("on the left",), "left_of": ("on the left",)})
 
 
 @pytest.fixture(scope="module")
@@ -112,8 +131,10 @@ def test_the_pipeline_weighs_the_geometrys_pick_against_its_answer_and_reads_cen
     calls = []
     real = perspective.view_centroids
     monkeypatch.setattr(perspective, "view_centroids", lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setattr(describe, "self_descriptions", lambda *a: [])  # the question goes on to a place
     for pick, said in ((top, "agreed"), (other, "disagreed")):
         monkeypatch.setattr(spatial_check, "verdict", lambda *a, p=pick: p)
         res = ask("the leftmost cup")
         assert res.scores["decision"]["spatial"] == said and res.referred_idx == top  # the answer stays
-    assert len(calls) == 2  # once per request, however many hearings its question had
+        assert res.is_ambiguous and res.question_words.endswith(("left", "right", "front", "back"))  # a placed one
+    assert len(calls) == 2  # once per request: the check and the question's places read the same centroids

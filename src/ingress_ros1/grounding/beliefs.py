@@ -21,6 +21,7 @@ _COLOUR = {w: c for c, ws in COLOUR_WORDS.items() for w in ws}
 CATEGORIES = list(NOUNS)
 _CLASS_OF = {c: k for k, members in CLASSES.items() for c in members}
 _CATEGORY_NOUNS = {w for pairs in NOUNS.values() for pair in pairs for w in pair}
+_DENIALS = {"not", "no", "without", "other", "except", "but", "non"}  # words after which a colour may be denied
 _CLASS_WORDS = {tuple(w.split()): k for k, pairs in CLASS_NOUNS.items() for pair in pairs for w in pair}
 
 
@@ -135,7 +136,10 @@ def with_user_noun(b: Belief, category: Optional[str]) -> Belief:
 def described(words: Sequence[str]) -> Belief:
     """What a noun phrase's words say of its object, as a description: its head noun's category (or class), a colour
     word outside that noun, a label word. Words it cannot read say nothing here, so the description is never more
-    specific than the phrase."""
+    specific than the phrase; a phrase that denies or excepts something ("the cup that is not red") says nothing at
+    all. (A colour given to a part, "the cup with the red lid", is read as the object's.)"""
+    if set(words) & _DENIALS:
+        return Belief()
     noun = head_noun(words)
     s, e, cat = noun if noun else (len(words), len(words), None)
     klass = _CLASS_OF.get(cat) if cat else _CLASS_WORDS.get(tuple(words[s:e]))

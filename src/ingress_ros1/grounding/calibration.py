@@ -13,6 +13,9 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from ..errors import InputError
+from .decision import SURE_CHECK_NATS
+
 log = logging.getLogger("ingress.calibration")
 # which temperature: the self stage, the relational stage (w = 2), plain (w = 25)
 GROUPS = ("self", "relational", "plain")
@@ -41,6 +44,9 @@ class Calibration:
             log.warning("no calibration file at %s: temperatures 1 (run ./ingress calibrate)", path)
             return Calibration(fitted={})
         d = json.loads(Path(path).read_text())
+        if d.get("act") and float(d["act"]["near_nats"]) > SURE_CHECK_NATS:
+            raise InputError(f"{path}: near_nats {d['act']['near_nats']} is above {SURE_CHECK_NATS}, the largest "
+                             "gap at which the pipeline asks its beliefs (grounding/decision.py): re-run calibrate")
         if not d.get("act"):
             log.warning("%s has no decision model: the robot asks by the referred object's probability alone "
                         "(re-run ./ingress calibrate)", path)

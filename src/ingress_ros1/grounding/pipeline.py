@@ -192,7 +192,7 @@ class Grounder:
 
     def points(self, q: Query) -> Optional[np.ndarray]:
         """(N, 3) the regions' depth centroids in the viewpoint's optical frame (None without depth), once per request:
-        the spatial check, the questions and their hearings all read them."""
+        the spatial check and the question both read them."""
         inner = self.cfg["perspective"]["centroid_inner"]
         return q.once("points", lambda: perspective.view_centroids(q.req, q.view, q.boxes, inner))
 

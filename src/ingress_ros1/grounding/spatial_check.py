@@ -9,10 +9,11 @@ phrase to best ("the bowl" of "left of the bowl", as it grounds a self-referenti
 nats over the next (the networks' own landmark prior singles one out too rarely: docs/experiments/grounding.md). A
 verdict needs a clear pick: the extreme member of R' (nearest, farthest) ahead of the runner-up by `margin_m`, or for
 "left of" (right of, in front of, behind) the only member on that side, by `margin_m` and more along than across.
+Distances are measured on the table as the camera sees it (x and z of the optical frame; height is left out).
 """
 from __future__ import annotations
 
-from typing import Dict, Optional, Sequence
+from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -27,20 +28,34 @@ TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE)
 RELATIONS = tuple(EXTREME) + TO_LANDMARK
 
 
-def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[str]:
-    """The one relation the expression's cue phrases name, or None: none, or cues of two different relations. A cue
-    inside a longer one of another relation does not count ("on the left" in "on the left of")."""
-    text = " " + " ".join(tokenize(expression)) + " "
-    spans = []  # (start, end, relation) of every cue found, by character
+def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str, int]]:
+    """(relation, the word after its cue) for the one relation the expression's cue phrases name, or None: none,
+    or cues of two different relations. A cue inside a longer one of another relation does not count ("on the left"
+    in "on the left of")."""
+    toks = tokenize(expression)
+    spans = []  # (start, end, relation) of every cue found, in words
     for rel, phrases in cues.items():
         for ph in phrases:
-            p = " " + " ".join(tokenize(ph)) + " "
-            at = text.find(p)
-            while at >= 0:
-                spans.append((at, at + len(p), rel))
-                at = text.find(p, at + 1)
-    kept = {r for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)}
-    return kept.pop() if len(kept) == 1 else None
+            p = tokenize(ph)
+            spans += [(k, k + len(p), rel) for k in range(len(toks) - len(p) + 1) if toks[k:k + len(p)] == p]
+    kept = [(b, r) for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)]
+    if len({r for _, r in kept}) != 1:
+        return None
+    end, rel = min(kept)  # (where a relation is said twice, its first cue)
+    return rel, end
+
+
+def landmark_after(expression: str, end: int, marks: Sequence[str], scene_words: Sequence[str]) -> Optional[str]:
+    """The first landmark phrase of `marks` that starts at or after word `end` of the expression and does not name the
+    scene itself (its last word in `scene_words`: "the table", "the camera"), or None."""
+    toks = tokenize(expression)
+    for m in marks:
+        w = tokenize(m)
+        if w[-1] in scene_words:
+            continue
+        if any(toks[k:k + len(w)] == w for k in range(end, len(toks) - len(w) + 1)):
+            return m
+    return None
 
 
 def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float,
@@ -79,17 +94,24 @@ def landmark(fit: np.ndarray, lead: float) -> Optional[int]:
 
 def second_opinion(g, q, answer: int, marks: Sequence[str]) -> str:
     """"agreed" or "disagreed" where the geometry's pick (verdict) stands to the networks' `answer` for the relational
-    query `q` of the Grounder `g` (`marks`: its landmark phrases), "" where it names no relation this reads or the
-    geometry picks none. The centroids (g.points) and the landmark phrase's fit are computed only for such a
-    relation."""
+    query `q` of the Grounder `g` (`marks`: its landmark phrases), "" where it names no relation this reads, or the
+    geometry picks none. A relation to a landmark takes the first landmark phrase after its cue; a superlative with
+    one after it ("the nearest cup to the bowl") is relative to that landmark, which this does not read: no opinion.
+    The centroids (g.points) and the landmark phrase's fit are computed only where they are needed."""
     cfg = g.cfg["decision"]["spatial_check"]
-    rel = parse(q.expr, cfg["cues"]) if cfg["use"] else None
+    found = parse(q.expr, cfg["cues"]) if cfg["use"] else None
+    if found is None:
+        return ""
+    rel, end = found
+    mark = landmark_after(q.expr, end, marks, cfg["scene_words"])
     land = None
     if rel in TO_LANDMARK:
-        if not marks:
+        if mark is None:
             return ""
-        fit = g.slstm.cel(q.feats, marks[-1]).numpy() * (len(tokenize(marks[-1])) + 1)  # per word -> total
+        fit = g.slstm.cel(q.feats, mark).numpy() * (len(tokenize(mark)) + 1)  # per word -> total
         land = landmark(fit, float(cfg["landmark_lead"]))
-    pts = g.points(q) if rel and (land is not None or rel in EXTREME) else None
+    elif mark is not None:
+        return ""
+    pts = g.points(q) if land is not None or rel in EXTREME else None
     pick = None if pts is None else verdict(rel, q.relevant, pts, float(cfg["margin_m"]), land)
     return "" if pick is None else "agreed" if pick == answer else "disagreed"

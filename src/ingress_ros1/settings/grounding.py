@@ -77,6 +77,7 @@ class SpatialCheck:
     use: bool  # whether the decision weighs it (false: as if no expression named a relation)
     margin_m: float  # the geometry's pick leads the runner-up by at least this along the relation's axis (m)
     landmark_lead: float  # the landmark: the S-LSTM's best fit of the landmark phrase, by this over the next (nats)
+    scene_words: Tuple[str, ...]  # a landmark phrase ending in one of these names the scene, not an object
     cues: Dict[str, Tuple[str, ...]]  # relation -> the phrases that name it
 
     def __post_init__(self) -> None:
@@ -85,6 +86,18 @@ class SpatialCheck:
         if unknown:
             raise ConfigError(f"config/grounding.yaml: decision/spatial_check/cues: unknown relation {unknown[0]!r} "
                               f"(known: {', '.join(RELATIONS)})")
+        from ..grounding.referent_phrase import tokenize
+        seen: Dict[Tuple[str, ...], str] = {}
+        for rel, phrases in self.cues.items():
+            for ph in phrases:
+                words = tuple(tokenize(ph))
+                if not words:
+                    raise ConfigError(f"config/grounding.yaml: decision/spatial_check/cues/{rel}: the cue {ph!r} has "
+                                      "no words")
+                if seen.get(words, rel) != rel:
+                    raise ConfigError(f"config/grounding.yaml: decision/spatial_check/cues: {ph!r} names both "
+                                      f"{seen[words]} and {rel}")
+                seen[words] = rel
         for key in ("margin_m", "landmark_lead"):
             if getattr(self, key) < 0:
                 raise ConfigError(f"config/grounding.yaml: decision/spatial_check/{key} must be >= 0, got "
