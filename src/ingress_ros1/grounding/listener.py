@@ -12,7 +12,6 @@ import numpy as np
 import torch
 
 from ..models.landmark_prior import likely_landmarks
-from . import perspective
 
 
 _DOUBLED = re.compile(r"\b(\w+)\s+\1\b", re.I)
@@ -81,10 +80,10 @@ def nearest(g, q, phrases: Sequence[str], near_nats: Optional[float], margin_m: 
     q.ranked[0] is closer, by at least `margin_m` (3-D centroids from depth), to another region than every other
     allowed region the phrase fits nearly as well (pools_of) is; the landmark is named by its caption, which no other
     region shares, and is the closest such region. None without depth. `pools` as for positional."""
-    if q.req.depth is None or q.req.camera is None:
+    pts = g.points(q)  # (in the viewpoint's frame: the distances are the camera's)
+    if pts is None:
         return []
     r, caps = q.ranked[0], q.captions
-    pts = perspective.centroids(q.req.depth, q.req.camera, q.boxes, g.cfg["perspective"]["centroid_inner"])
     dist = lambda a, b: float(np.linalg.norm(pts[a] - pts[b]))  # noqa: E731  (NaN without depth: never closer)
     out = []
     for t, pool in pools_of(g, q, phrases, near_nats) if pools is None else pools:

@@ -37,7 +37,7 @@ def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str
     for rel, phrases in cues.items():
         for ph in phrases:
             p = tokenize(ph)
-            spans += [(k, k + len(p), rel) for k in range(len(toks) - len(p) + 1) if toks[k:k + len(p)] == p]
+            spans += [(k, k + len(p), rel) for k in _starts(toks, p)]
     kept = [(b, r) for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)]
     if len({r for _, r in kept}) != 1:
         return None
@@ -53,9 +53,15 @@ def landmark_after(expression: str, end: int, marks: Sequence[str], scene_words:
         w = tokenize(m)
         if w[-1] in scene_words:
             continue
-        if any(toks[k:k + len(w)] == w for k in range(end, len(toks) - len(w) + 1)):
+        if _starts(toks, w, end):
             return m
     return None
+
+
+def _starts(toks: Sequence[str], words: Sequence[str], first: int = 0) -> list:
+    """Every word index from `first` on at which `words` is said in `toks`."""
+    n = len(words)
+    return [k for k in range(first, len(toks) - n + 1) if list(toks[k:k + n]) == list(words)]
 
 
 def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float,

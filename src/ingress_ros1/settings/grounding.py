@@ -86,7 +86,7 @@ class SpatialCheck:
         if unknown:
             raise ConfigError(f"config/grounding.yaml: decision/spatial_check/cues: unknown relation {unknown[0]!r} "
                               f"(known: {', '.join(RELATIONS)})")
-        from ..grounding.referent_phrase import tokenize
+        from ..models.vocab import tokenize
         seen: Dict[Tuple[str, ...], str] = {}
         for rel, phrases in self.cues.items():
             for ph in phrases:
