@@ -33,6 +33,7 @@ def test_a_bare_noun_phrase_the_robot_is_sure_fits_only_the_referred_object_is_j
     p = np.array([0.97, 0.02, 0.01])
     cups = _raw("the cup", [1.0, 1.1, 4.0])
     assert decision.doubts_bare(cups)  # the pipeline asks its beliefs
+    assert not decision.doubts_bare(cups, {**ACT, "near_nats": 0.2})  # beyond the fitted margin the gap rule acts
     sure = {**cups, "sure_single": True}
     assert decision.singles_out(sure, 1.0) and decision.confidence(p, 0, sure, ACT) > 0.5
     assert not decision.singles_out({**cups, "sure_single": False}, 1.0)

@@ -29,6 +29,8 @@ def collect(grounder, dataset: str, split: Optional[str] = "val", limit: Optiona
     out = []
     dc = grounder.cfg["decision"]
     ask, dc["ask_below"] = dc["ask_below"], 0.0  # the scores do not depend on it; no question needs generating
+    # without a decision model the pipeline asks its beliefs about every bare phrase calibrate's margins may cover
+    act, grounder.calibration.act = grounder.calibration.act, None
     try:
         for rec in tqdm(records, desc="grounding for calibration", disable=not progress, unit="expr"):
             rgb, depth, cam = store.get(rec)
@@ -36,7 +38,7 @@ def collect(grounder, dataset: str, split: Optional[str] = "val", limit: Optiona
             out.append({"id": rec.id, "kind": rec.kind, "target": rec.target, "fits": rec.fits, "n": len(rec.boxes),
                         "referred": res.referred_idx, "relevant": res.relevant_idxs, "scores": res.scores})
     finally:
-        dc["ask_below"] = ask
+        dc["ask_below"], grounder.calibration.act = ask, act
     return out
 
 

@@ -46,10 +46,13 @@ def raw(cel: np.ndarray, own: str, expr: str, top: int, allowed: Sequence[int], 
             "spatial": spatial}
 
 
-def doubts_bare(r: Dict) -> bool:
-    """Whether the expression is a bare noun phrase whose words fit another object within SURE_CHECK_NATS (raw()):
-    then the pipeline asks its beliefs whether the words may fit another object at all (r["sure_single"])."""
-    return not r["relation"] and bool(r["gaps"]) and r["gaps"][0] <= SURE_CHECK_NATS
+def doubts_bare(r: Dict, act: Optional[Dict] = None) -> bool:
+    """Whether the expression is a bare noun phrase whose words fit another object within the fitted model's
+    near_nats (raw(); beyond it the gap rule already lets the robot act), or without a model within every margin
+    calibrate may try: then the pipeline asks its beliefs whether the words may fit another object at all
+    (r["sure_single"])."""
+    within = float(act["near_nats"]) if act else SURE_CHECK_NATS
+    return not r["relation"] and bool(r["gaps"]) and r["gaps"][0] <= within
 
 
 def singles_out(r: Dict, near_nats: float) -> bool:

@@ -161,7 +161,7 @@ class Grounder:
         top = q.ranked[0]
         q.decision = decision.raw(q.cel, q.own, q.expr, top, q.allowed, q.group, q.clusters_ambiguous,
                                   dc["relation_words"], q.ordered, q.spatial)
-        if decision.doubts_bare(q.decision):  # a bare noun phrase close to another object: is the robot sure?
+        if decision.doubts_bare(q.decision, self.calibration.act):  # a bare phrase close to another: is it sure?
             q.decision["sure_single"] = beliefs.sure_single(tokenize(q.own), self.beliefs(q), top, q.allowed)
         q.confidence = decision.confidence(q.probs, top, q.decision, self.calibration.act)
         if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
