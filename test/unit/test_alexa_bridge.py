@@ -192,7 +192,8 @@ def test_bad_requests_get_an_http_error_and_nothing_is_published(pki, bridge, ca
     elif case == "no_signature":
         h = signed(pki, body, sha1=False, sha256=False)
     elif case in ("stale_timestamp", "future_timestamp"):
-        off = dt.timedelta(seconds=151)
+        # The envelope writes whole seconds, so 151 s ahead could arrive as 150.x s: keep well clear of the 150 s limit.
+        off = dt.timedelta(seconds=160)
         body = envelope(ts=dt.datetime.utcnow() + (-off if case == "stale_timestamp" else off))
         h = signed(pki, body)
     elif case == "wrong_app":
