@@ -114,6 +114,10 @@ def test_the_pipeline_hears_a_description_as_a_fresh_request_over_the_offered_ca
         fresh = g.ground(req)
         assert heard.ranked[0] == fresh.referred_idx and heard.ranked[0] in q.ranked, text
         np.testing.assert_allclose(heard.probs, fresh.probabilities, atol=1e-5)
+        # only the offered regions' fit is computed for a hearing; theirs is the fresh request's
+        others = [i for i in range(len(q.boxes)) if i not in q.ranked]
+        assert np.isnan(heard.cel[others]).all()
+        np.testing.assert_allclose(heard.cel[q.ranked], np.asarray(fresh.cel)[q.ranked], atol=1e-5)
 
 
 def test_a_placed_description_the_pipeline_sends_elsewhere_is_never_asked(scene, monkeypatch):

@@ -79,7 +79,16 @@ def _fake(expr, relevant, fit=(9.0, 1.0, 9.0, 9.0), pts=PTS, cfg=CFG):
     g = SimpleNamespace(cfg={"decision": {"spatial_check": cfg}},
                         slstm=SimpleNamespace(cel=lambda f, text: calls.append(text) or torch.tensor(fit) / 3),
                         points=lambda q: calls.append("points") or pts)
-    return g, SimpleNamespace(expr=expr, relevant=relevant, feats=None), calls
+    return g, SimpleNamespace(expr=expr, relevant=relevant, feats=None, memo={}, boxes=np.zeros((len(fit), 4))), calls
+
+
+def test_the_landmark_fit_the_prior_scored_is_read_not_scored_again():
+    g, q, calls = _fake("the cup left of the bowl", [0, 2, 3])
+    q.memo[spatial_check.FITS] = {"the bowl": torch.tensor([9.0, 1.0, 9.0, 9.0, 0.5]) / 3}  # the image's row last
+    assert spatial_check.second_opinion(g, q, 0, ["the bowl"]) == "agreed" and calls == ["points"]
+    calls.clear()  # the kept fit decides: here no region leads on it, so there is no landmark and no opinion
+    q.memo[spatial_check.FITS] = {"the bowl": torch.tensor([9.0, 1.0, 1.2, 9.0, 0.5]) / 3}
+    assert spatial_check.second_opinion(g, q, 0, ["the bowl"]) == "" and calls == []
 
 
 def test_the_opinion_compares_the_pick_with_the_answer_and_computes_only_what_the_relation_needs():

@@ -15,10 +15,10 @@ from .. import config, paths
 from ..errors import InputError
 from ..models import checkpoint, device
 from ..models import region_features as RF
-from ..models.landmark_prior import landmark_phrases, likely_landmarks, model_priors, pair_cel
+from ..models.landmark_prior import landmark_phrases, model_priors
 from ..models.pair_features import pair_features
-from . import (asking, baseline, beliefs, calibration, decision, ordinal, perspective, proposals, questions,
-               referent_phrase, relevancy_clustering, size_order, spatial_check)
+from . import (asking, baseline, beliefs, calibration, decision, perspective, proposals, questions, referent_phrase,
+               relational_stage, relevancy_clustering)
 from .context import Pairs, Query
 from .meteor import meteor, warm_up
 from .referent_phrase import tokenize
@@ -132,7 +132,11 @@ class Grounder:
     def _expression_fit(self, q: Query) -> None:
         """The referent's own phrase of q.expr and the S-LSTM's CEL of it on every region."""
         q.own = self._own_phrase(q.expr)
-        q.cel = self.slstm.cel(q.feats, q.own).numpy()
+        if q.hearing:  # only its ranking over the allowed regions is read: the rest stay unscored (NaN)
+            q.cel = np.full(len(q.boxes), np.nan, np.float32)
+            q.cel[q.allowed] = self.slstm.cel(q.feats[q.allowed], q.own).numpy()
+        else:
+            q.cel = self.slstm.cel(q.feats, q.own).numpy()
 
     def _cluster(self, q: Query) -> None:
         """R': the relevant cluster (ingress), or every allowed region by CEL (s-ingress, exhaustive)."""
@@ -150,7 +154,7 @@ class Grounder:
         elif q.method == "s-ingress" or len(q.relevant) == 1:
             q.ranked = q.relevant
         else:
-            self._relational(q)
+            relational_stage.relational(self, q)
 
     def _decide(self, q: Query) -> None:
         sc, dc = self.cfg["self_stage"], self.cfg["decision"]
@@ -242,59 +246,12 @@ class Grounder:
         fc[torch.from_numpy(np.array(ctxs) < 0)] = self._whole(q.req.rgb, W, H)
         return Pairs(refs, ctxs, self.rlstm.condition(q.feats[refs], fc, sp), fc)
 
-    def _relational(self, q: Query) -> None:
-        """The relational stage: the referents of the top cluster of pairs, best pair first, whether there are
-        several, and each referent's best pair score."""
-        rc, expr = self.cfg["relational_stage"], q.expr
-        ctx_set = q.relevant if rc["context_regions"] == "relevant" else list(range(len(q.boxes)))
-        prior = self._context_priors(q.feats, self._whole(q.req.rgb, *q.size), [expr])[0]
-        ctx_set = likely_landmarks(ctx_set, prior, float(rc["landmark_margin"]))
-        marks = landmark_phrases(expr, self.rlstm.landmark_markers)
-        if marks and rc["size_landmark"] and q.method == "ingress":  # "nearest to the smallest box": that one
-            ctx_set = size_order.landmark(marks[-1], ctx_set, size_order.areas(q.geom), float(rc["size_min_ratio"]))
-        p = self._pairs(q, q.relevant, ctx_set, q.relevant)
-        # log p(E | R, Rc) from the R-LSTM (+ its landmark prior on Rc), plus the S-LSTM's log p(E' | R) of the first
-        # stage (E' = the referent's own phrase, _own_phrase), weighted by the kind of expression: plain, with a
-        # landmark phrase, or with a relation but no landmark
-        rp = self.cfg["referent_phrase"]  # plain: "the small red cup", nothing for the R-LSTM to add but noise
-        plain = not referent_phrase.names_a_relation(expr, rp["stop_words"] + rp["position_words"])
-        w = rc["self_weight_plain"] if plain else rc["self_weight"] if marks else rc["self_weight_no_landmark"]
-        pair_prior = None if prior is None else prior[torch.from_numpy(np.array(p.ctxs))]  # -1 (the image) is the last
-        cel = pair_cel(self.rlstm, self.slstm, p.cond, p.fc, p.ctxs, expr, pair_prior).numpy() + \
-            w * q.cel[np.array(p.refs)]
-        met = np.zeros(len(p.refs)) if rc["meteor_weight"] == 0 else \
-            np.array([meteor(c, expr) for c in self.rlstm.captions(p.cond)])  # weight 0: no pair captions decoded
-        top = relevancy_clustering.relevant(cel, met, rc["cel_scale"], rc["meteor_weight"], rc["min_cluster_gap"])
-        ranked: List[int] = list(dict.fromkeys(p.refs[k] for k in top))  # the top cluster's referents, best pair first
-        best: Dict[int, float] = {}  # each referent's best pair score, for its probability (calibration.py)
-        for r, v in zip(p.refs, relevancy_clustering.score(cel, met, rc["cel_scale"], rc["meteor_weight"])):
-            best[r] = max(best.get(r, -np.inf), float(v))
-        if q.method == "ingress":  # exhaustive: R' is every object, nothing to count or compare in
-            pick = self._ordered_pick(q, marks)  # whether it agrees with the networks is one of the decision's features
-            q.ordered = "" if pick is None else "agreed" if ranked and pick == ranked[0] else "overrode"
-            ranked, best = ordinal.promote(pick, ranked, best)
-            if pick is None and ranked and not q.hearing:  # the geometry's second opinion, for the decision
-                q.spatial = spatial_check.second_opinion(self, q, ranked[0], marks)
-        q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
-
-    def _ordered_pick(self, q: Query, marks: List[str]) -> Optional[int]:
-        """The member of R' that a counted position (ordinal.py) or a size word of the referent's own phrase said
-        before the landmark phrases `marks` (size_order.py) names, by ordering R', where config turns them on; None:
-        none, or not told."""
-        rc = self.cfg["relational_stage"]
-        counted = ordinal.parse(q.expr) if rc["counted_positions"] else None
-        if counted is not None:
-            return ordinal.pick(counted, q.relevant, q.geo_boxes, float(rc["counted_min_gap_px"]))
-        sign = size_order.parse(q.own, size_order.before_landmark(q.expr, marks)) if rc["size_order"] else None
-        return None if sign is None else \
-            size_order.pick(sign, q.relevant, size_order.areas(q.geom), float(rc["size_min_ratio"]))
-
-    def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor,
-                        exprs: List[str]) -> List[Optional[torch.Tensor]]:
+    def _context_priors(self, feats: torch.Tensor, whole: torch.Tensor, exprs: List[str],
+                        fits: Optional[Dict[str, torch.Tensor]] = None) -> List[Optional[torch.Tensor]]:
         """The landmark prior of every region as a context, then of the whole image ((N + 1,), None when the R-LSTM
         was trained without one), for each expression: all in one S-LSTM pass."""
         if self.rlstm.landmark_prior <= 0:
             return [None] * len(exprs)
         image = torch.zeros(len(feats) + 1, dtype=torch.bool)
         image[-1] = True
-        return model_priors(self.rlstm, self.slstm, torch.cat([feats, whole[None]]), exprs, image)
+        return model_priors(self.rlstm, self.slstm, torch.cat([feats, whole[None]]), exprs, image, fits)

@@ -26,6 +26,7 @@ DIRECTIONAL = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (2, -1), "
 DISTANCE = {"closest_to": -1, "farthest_from": 1}
 TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE)
 RELATIONS = tuple(EXTREME) + TO_LANDMARK
+FITS = "phrase_fits"  # q.memo key: landmark phrase -> its mean per-word S-LSTM loss on each region (and the image)
 
 
 def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str, int]]:
@@ -92,6 +93,14 @@ def _winner(members: Sequence[int], key: np.ndarray, margin: float) -> Optional[
     return members[int(order[0])] if key[order[0]] - key[order[1]] >= margin else None
 
 
+def phrase_fit(g, q, phrase: str) -> np.ndarray:
+    """(N,) the S-LSTM's total loss (nats) of `phrase` on every region: from the landmark prior's pass where that
+    scored it (q.memo[FITS], relational_stage.py), else one pass of its own."""
+    kept = q.memo.get(FITS, {}).get(phrase)
+    mean = kept[:len(q.boxes)].numpy() if kept is not None else g.slstm.cel(q.feats, phrase).numpy()
+    return mean * (len(tokenize(phrase)) + 1)  # per word (and <eos>) -> total
+
+
 def landmark(fit: np.ndarray, lead: float) -> Optional[int]:
     """The region with the lowest total loss `fit` of the landmark phrase when it leads the next by `lead`, or None."""
     order = np.argsort(fit, kind="stable")
@@ -114,7 +123,7 @@ def second_opinion(g, q, answer: int, marks: Sequence[str]) -> str:
     if rel in TO_LANDMARK:
         if mark is None:
             return ""
-        fit = g.slstm.cel(q.feats, mark).numpy() * (len(tokenize(mark)) + 1)  # per word -> total
+        fit = phrase_fit(g, q, mark)
         land = landmark(fit, float(cfg["landmark_lead"]))
     elif mark is not None:
         return ""

@@ -12,7 +12,7 @@ landmark_prior > 0 has the prior added to its pair losses in training, and groun
 the weight, markers, loss bound and penalty travel in its checkpoint."""
 from __future__ import annotations
 
-from typing import List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 import torch
@@ -50,8 +50,10 @@ def landmark_prior(slstm, f: torch.Tensor, expression: str, markers: Sequence[st
 
 @torch.no_grad()
 def landmark_priors(slstm, f: torch.Tensor, expressions: Sequence[str], markers: Sequence[str], max_loss: float,
-                    image_rows: Optional[torch.Tensor] = None, none_penalty: float = 0.0) -> List[torch.Tensor]:
-    """landmark_prior of each expression, the landmark phrases of all of them scored in one padded S-LSTM pass."""
+                    image_rows: Optional[torch.Tensor] = None, none_penalty: float = 0.0,
+                    fits: Optional[Dict[str, torch.Tensor]] = None) -> List[torch.Tensor]:
+    """landmark_prior of each expression, the landmark phrases of all of them scored in one padded S-LSTM pass; with
+    `fits`, each phrase's mean per-word loss on every row of `f` is also put there (the spatial check reads it)."""
     phrases = [landmark_phrases(e, markers) for e in expressions]
     flat = [p for ps in phrases for p in ps]
     none = torch.full((len(f),), float(none_penalty))
@@ -62,6 +64,8 @@ def landmark_priors(slstm, f: torch.Tensor, expressions: Sequence[str], markers:
         S, M = len(flat), len(f)
         loss = slstm.lm.score(f.repeat_interleave(S, 0), inp.repeat(M, 1), tgt.repeat(M, 1)).view(M, S)
         loss = loss.cpu()  # scores on the CPU, whichever device the networks run on (models/device.py)
+        if fits is not None:
+            fits.update((p, loss[:, k]) for k, p in enumerate(flat))
         k = 0
         for i, ps in enumerate(phrases):
             if ps:
@@ -77,11 +81,11 @@ def model_prior(rlstm, slstm, f: torch.Tensor, expression: str, image_rows: torc
     return model_priors(rlstm, slstm, f, [expression], image_rows)[0]
 
 
-def model_priors(rlstm, slstm, f: torch.Tensor, expressions: Sequence[str],
-                 image_rows: torch.Tensor) -> List[torch.Tensor]:
-    """model_prior of each expression, in one S-LSTM pass."""
+def model_priors(rlstm, slstm, f: torch.Tensor, expressions: Sequence[str], image_rows: torch.Tensor,
+                 fits: Optional[Dict[str, torch.Tensor]] = None) -> List[torch.Tensor]:
+    """model_prior of each expression, in one S-LSTM pass (`fits`: as landmark_priors)."""
     return landmark_priors(slstm, f, expressions, rlstm.landmark_markers, float(rlstm.landmark_max_loss), image_rows,
-                           float(rlstm.landmark_none_penalty))
+                           float(rlstm.landmark_none_penalty), fits)
 
 
 @torch.no_grad()
