@@ -133,6 +133,25 @@ def test_pybullet_data_models_stand_where_the_spec_puts_them(world, category):
         assert np.hypot((lo[0] + hi[0]) / 2 - 0.1, (lo[1] + hi[1]) / 2 + 0.05) < 0.015, (category, size, lo, hi)
 
 
+@pytest.mark.parametrize("category", ["teddy bear", "mug"])
+def test_the_shape_centre_turns_with_the_object_and_stays_on_its_shape(world, category):
+    """The teddy's body origin lies ~2 cm off its shape: a turn about the shape's centre moves the origin, not the
+    centre (bench-pick measures placements there)."""
+    from ingress_ros1.world.scene import ObjectSpec
+    world.load(SceneSpec(0, [ObjectSpec(category, "white", "large", 0.1, -0.05, 0.3)]))
+    b, cid = world.bodies[0], world.client
+    lo, hi = (np.array(v) for v in pb.getAABB(b, -1, physicsClientId=cid))
+    c0 = world.shape_centre(b)
+    assert np.abs(c0 - (lo + hi) / 2).max() < 0.004, (c0, lo, hi)
+    pos, q = (np.array(v) for v in pb.getBasePositionAndOrientation(b, physicsClientId=cid))
+    turn = np.array(pb.getMatrixFromQuaternion(pb.getQuaternionFromEuler([0, 0, 1.2]))).reshape(3, 3)
+    q2 = pb.multiplyTransforms([0, 0, 0], pb.getQuaternionFromEuler([0, 0, 1.2]), [0, 0, 0], q)[1]
+    pb.resetBasePositionAndOrientation(b, c0 + turn @ (pos - c0), q2, physicsClientId=cid)  # turned about c0
+    np.testing.assert_allclose(world.shape_centre(b), c0, atol=1e-6)
+    moved = np.hypot(*(np.array(pb.getBasePositionAndOrientation(b, physicsClientId=cid)[0]) - pos)[:2])
+    assert (moved > 0.01) == (category == "teddy bear"), moved
+
+
 def test_object_positions_agree_with_depth(world, world_cfg):
     """Back-projecting an object's mask with depth lands its points near the object's known position."""
     world.load(sample_scene(3, 6, world_cfg))

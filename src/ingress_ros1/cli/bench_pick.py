@@ -1,7 +1,8 @@
 """`./ingress bench-pick --scenes N [--json OUT]`: MICO pick success, PutIt error, planning time, timing vs baseline.
 
 One object per seeded scene (index seed mod count); a pick counts when the object rose >= lifted_min and is still
-held after hold_check_time; the object is then put back where it was and the placement error measured.
+held after hold_check_time; the object is then put back where it was and the placement error measured between the
+centre of its shape before the pick and after the placement (SimWorld.shape_centre).
 """
 from __future__ import annotations
 
@@ -56,7 +57,7 @@ def pick_scene(sc, seed: int, put_back: bool = True) -> dict:
     sc.load_seed(seed, fresh=True)
     i = seed % len(sc.truth)
     o = sc.truth[i]
-    start = sc.T_base_world @ np.r_[sc.position(o.body_id), 1]
+    start = sc.T_base_world @ np.r_[sc.world.shape_centre(o.body_id), 1]  # the shape's centre, not its body origin
     row = {"seed": seed, "object": i, "what": f"{o.size} {o.category}", "visible": o.visible_pixels > 0}
     out = sc.pick(i)
     r = out.result
@@ -70,11 +71,11 @@ def pick_scene(sc, seed: int, put_back: bool = True) -> dict:
         target = np.array([start[0], start[1], 0.0])
         pr = sc.executor.put_it(PutGoal(point=target.tolist()))
         sc.arm.step(1.0)
-        end = sc.T_base_world @ np.r_[sc.position(o.body_id), 1]
+        end = sc.T_base_world @ np.r_[sc.world.shape_centre(o.body_id), 1]
         row.update(placed=pr.success, place_message=pr.message,
                    place_error=round(float(np.hypot(*(end[:2] - target[:2]))), 4) if pr.success else None,
                    place_seen=[round(e, 4) for e in pr.place_errors], pushes=pr.pushes)
-    row["final_xyz"] = [round(float(v), 4) for v in sc.position(o.body_id)]
+    row["final_xyz"] = [round(float(v), 4) for v in sc.world.shape_centre(o.body_id)]  # world frame
     return row
 
 

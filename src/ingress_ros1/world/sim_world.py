@@ -59,6 +59,7 @@ class SimWorld:
         self.plane = pb.loadURDF("plane.urdf", physicsClientId=self.client)
         self.table = pb.loadURDF(cfg["table_urdf"], [0, 0, 0], physicsClientId=self.client)
         self.bodies: List[int] = []
+        self._local_centres: Dict[int, np.ndarray] = {}  # body -> its shape's centre in its own frame (shape_centre)
         self.spec: Optional[SceneSpec] = None
         self._textures: Dict[str, int] = {}
         self._table_tex = 0  # the table's texture now (world/looks.py TABLE_TEXTURES; 0: the URDF's wood)
@@ -85,7 +86,7 @@ class SimWorld:
         validate(spec)
         for b in self.bodies:
             pb.removeBody(b, physicsClientId=self.client)
-        self.bodies = []
+        self.bodies, self._local_centres = [], {}
         pb.changeVisualShape(self.table, -1, rgbaColor=looks.table_colour(spec.table_rgb, spec.look) + [1],
                              physicsClientId=self.client)
         tex = looks.table_texture(spec.look)
@@ -134,7 +135,18 @@ class SimWorld:
                 pb.changeVisualShape(body, -1, rgbaColor=rgba, physicsClientId=cid)
         pb.changeDynamics(body, -1, lateralFriction=1.0, spinningFriction=0.002, rollingFriction=0.002,
                           physicsClientId=cid)
+        lo, hi = pb.getAABB(body, -1, physicsClientId=cid)
+        pos, q = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+        R = np.array(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
+        self._local_centres[body] = R.T @ ((np.array(lo) + np.array(hi)) / 2 - np.array(pos))
         return body
+
+    def shape_centre(self, body: int) -> np.ndarray:
+        """Where the centre of an object's shape (its bounding box's as spawned) is now, in the world frame. A body's
+        own position is not that: the teddy's and the duck's lie centimetres off their shapes, so that turning them
+        moves their position far more than the object (evaluation only)."""
+        pos, q = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
+        return np.array(pos) + np.array(pb.getMatrixFromQuaternion(q)).reshape(3, 3) @ self._local_centres[body]
 
     def _mesh_file(self, category: str, size: str, variant: int = 0) -> Path:
         tag = size if variant == 0 else f"{size}_v{variant}"
