@@ -128,3 +128,23 @@ def test_calibrate_fits_on_the_whole_split_unless_told_and_refuses_a_tiny_limit(
     assert p.parse_args(["calibrate", "--data", "x"]).limit is None
     with pytest.raises(InputError, match="--limit must be at least 20"):
         calibrate.run(p.parse_args(["calibrate", "--data", "x", "--limit", "5"]))
+
+
+def test_the_words_check_is_two_features_and_items_without_it_read_zero():
+    p = np.array([0.8, 0.2])
+    r = _raw("the blue cup", [1.0, 3.0])
+    at = decision.FEATURES.index("words_sure")
+    assert list(decision.features(p, 0, r)[at:at + 2]) == [0.0, 0.0]  # collected before the check
+    assert list(decision.features(p, 0, {**r, "words": "sure"})[at:at + 2]) == [1.0, 0.0]
+    assert list(decision.features(p, 0, {**r, "words": "contradicted"})[at:at + 2]) == [0.0, 1.0]
+    act = {**ACT, "weights": {**ACT["weights"], "words_contradicted": -3.0}}
+    assert decision.confidence(p, 0, {**r, "words": "contradicted"}, act) < decision.confidence(p, 0, r, act)
+
+
+def test_the_words_are_checked_only_where_that_can_change_whether_the_robot_asks():
+    act = {**ACT, "weights": {**ACT["weights"], "words_sure": 0.5, "words_contradicted": -3.0}}
+    r = _raw("the blue cup", [1.0, 3.0])
+    assert decision.words_can_decide(np.array([0.8, 0.2]), 0, r, None, 0.5)  # no model: always (calibrate)
+    assert decision.words_can_decide(np.array([0.8, 0.2]), 0, r, act, 0.5)  # a contradiction would make it ask
+    assert not decision.words_can_decide(np.array([0.9999, 0.0001]), 0, r, act, 0.5)  # acts either way
+    assert not decision.words_can_decide(np.array([0.2, 0.8]), 0, r, act, 0.9)  # asks either way

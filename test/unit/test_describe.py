@@ -176,6 +176,33 @@ def test_a_bare_phrase_singles_out_only_what_the_robot_is_sure_of():
     assert not beliefs.sure_single("the thing".split(), b, 0, [0])  # nothing said
 
 
+def test_the_words_are_checked_against_what_the_robot_is_sure_of_about_the_answer():
+    assert beliefs.words_agree("the red cup".split(), RED_CUP) == "sure"
+    assert beliefs.words_agree("the cup".split(), RED_CUP) == "sure"
+    assert beliefs.words_agree("the blue cup".split(), RED_CUP) == "contradicted"  # sure it is red
+    assert beliefs.words_agree("the red bowl".split(), RED_CUP) == "contradicted"  # sure it is a cup
+    assert beliefs.words_agree("the red cup".split(), UNSURE_RED) == ""  # red, but maybe not a cup
+    assert beliefs.words_agree("the blue cup".split(), UNSURE_RED) == "contradicted"
+    assert beliefs.words_agree("the shiny thing".split(), RED_CUP) == ""  # nothing said that it reads
+    assert beliefs.words_agree("the cup that is not red".split(), RED_CUP) == ""  # a denial: nothing is read
+
+
+def test_a_request_checks_its_words_against_the_answer_from_that_region_alone(monkeypatch):
+    g = Grounder()
+    q = self_staged(g)
+    g.calibration.act = None  # as calibrate grounds: the check is made wherever the words say something
+    rows = []
+    real = beliefs.believe
+    monkeypatch.setattr(beliefs, "believe", lambda slstm, feats, *a: rows.append(len(feats)) or real(slstm, feats, *a))
+    res = g.ground(type(q.req)(q.req.rgb, "the red cup left of the bowl", q.req.depth, q.req.camera,
+                               q.req.boxes.copy()))
+    top = res.referred_idx
+    alone = real(g.slstm, q.feats[[top]], [q.captions[top]], 0.8, 0.02)[0]
+    assert rows[0] == 1  # the answer's caption variants only, not every region's
+    assert res.scores["decision"]["words"] == beliefs.words_agree("the red cup".split(), alone)
+    assert alone == real(g.slstm, q.feats, q.captions, 0.8, 0.02)[top]  # as the pass over every region has it
+
+
 def test_the_decision_and_the_question_share_one_belief_pass(monkeypatch):
     g = Grounder()
     req = self_staged(g).req

@@ -52,11 +52,13 @@ class Belief:
         return bool(self.colour or self.category or self.klass or self.label)
 
 
-def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share: float) -> List[Belief]:
+def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share: float,
+            labels: bool = True) -> List[Belief]:
     """Each region's Belief from its caption (feats: (N, F) region features): its category (label) is kept where the
     posterior share of the caption's noun (brand) is >= `min_share`, the class where the class's summed share is, and
     the categories it may be where their share is >= `maybe_share`. Each caption's words before the swapped one are run
-    once, then every variant's rest, all regions in one batched S-LSTM pass."""
+    once, then every variant's rest, all regions in one batched S-LSTM pass. Without `labels` a label the caption
+    names is not weighed: the belief says nothing of it (None)."""
     slots, prefixes, conts, which, spans = [], [], [], [], []  # a slot: one word of one caption, swapped
     for r, cap in enumerate(captions):
         w = tokenize(cap)
@@ -66,18 +68,18 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
             s, e, _ = noun
             cat_rows = (len(conts), noun[2])
             _slot(slots, prefixes, conts, which, r, w[:s], [NOUNS[c][0][0].split() + w[e:] for c in CATEGORIES])
-        if lab is not None:
+        if lab is not None and labels:
             lab_rows = (len(conts), w[lab])
             _slot(slots, prefixes, conts, which, r, w[:lab], [[b] + w[lab + 1:] for b in BRANDS])
-        spans.append((next((_COLOUR[x] for x in w if x in _COLOUR), None), cat_rows, lab_rows))
+        spans.append((next((_COLOUR[x] for x in w if x in _COLOUR), None), cat_rows, lab_rows, lab is not None))
     # the words before the swapped one are the same in all its variants: their loss cancels in the share
     loss = slstm.continuation_losses(feats[slots], prefixes, conts, which).numpy() if conts else np.zeros(0)
     out = []
-    for colour, cat_rows, lab_rows in spans:
+    for colour, cat_rows, lab_rows, named in spans:
         category = klass = maybe = None
         # a caption silent on a label: the region has none (the networks name 98 % of val labels); one naming no
         # object at all says nothing of it either
-        label = "" if cat_rows else None
+        label = "" if cat_rows and not named else None
         if cat_rows:
             p = softmax(-loss[cat_rows[0]:cat_rows[0] + len(CATEGORIES)], 1.0)
             said = cat_rows[1]
@@ -154,6 +156,16 @@ def sure_single(words: Sequence[str], beliefs: Sequence[Belief], top: int, allow
     desc = described(words)
     return desc.says_something() and surely_fits(desc, beliefs[top]) and \
         not any(may_fit(desc, beliefs[k]) for k in allowed if k != top)
+
+
+def words_agree(words: Sequence[str], b: Belief) -> str:
+    """"sure" where the robot is sure that all the noun phrase `words` says (described) fits a region believed `b`,
+    "contradicted" where it is sure that something said does not ("the blue plate" of a region it is sure is a
+    bowl), "" where the phrase says nothing it reads, or the robot is not sure either way."""
+    desc = described(words)
+    if not desc.says_something():
+        return ""
+    return "sure" if surely_fits(desc, b) else "contradicted" if not may_fit(desc, b) else ""
 
 
 def variants(b: Belief) -> List[Belief]:

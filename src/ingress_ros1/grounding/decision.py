@@ -24,7 +24,7 @@ import numpy as np
 
 # the correctness model's features, in the order of the fitted weights (calibration.json "act")
 FEATURES = ("logit_top", "log_margin", "relational", "plain", "clusters", "log_allowed", "ordered_agreed",
-            "ordered_overrode", "spatial_agreed", "spatial_disagreed")
+            "ordered_overrode", "spatial_agreed", "spatial_disagreed", "words_sure", "words_contradicted")
 MAX_GAPS = 8  # the closest other objects whose loss gaps are kept
 SURE_CHECK_NATS = 6.0  # the largest near_nats calibrate tries (nats): a bare phrase this close asks the beliefs
 
@@ -67,16 +67,25 @@ def features(p: np.ndarray, top: int, r: Dict) -> np.ndarray:
     pt = float(np.clip(p[top], 1e-6, 1 - 1e-6))
     rest = np.delete(p, top)
     second = float(np.clip(rest.max() if len(rest) else 0.0, 1e-6, 1.0))
-    ordered, spatial = r.get("ordered", ""), r.get("spatial", "")  # (items collected before these have none)
+    # (items collected before these have none)
+    ordered, spatial, words = r.get("ordered", ""), r.get("spatial", ""), r.get("words", "")
     return np.array([np.log(pt / (1 - pt)), np.log(pt / second), float(r["group"] == "relational"),
                      float(r["group"] == "plain"), float(r["clusters"]), np.log(max(r["allowed"], 1)),
                      float(ordered == "agreed"), float(ordered == "overrode"), float(spatial == "agreed"),
-                     float(spatial == "disagreed")])
+                     float(spatial == "disagreed"), float(words == "sure"), float(words == "contradicted")])
 
 
 def p_right(x: np.ndarray, act: Dict) -> float:
     w = np.array([act["weights"].get(f, 0.0) for f in FEATURES], float)  # a feature newer than the fit: 0
     return float(1.0 / (1.0 + np.exp(-float(x @ w + act["bias"]))))
+
+
+def words_can_decide(p: np.ndarray, top: int, r: Dict, act: Optional[Dict], ask_below: float) -> bool:
+    """Whether the words check (r["words"]: "sure", "contradicted", or "" for neither) can change whether the robot
+    asks under the fitted model `act` and threshold `ask_below`; always without a model (calibrate collects it)."""
+    if not act:
+        return True
+    return len({confidence(p, top, {**r, "words": w}, act) < ask_below for w in ("", "sure", "contradicted")}) > 1
 
 
 def confidence(p: np.ndarray, top: int, r: Dict, act: Optional[Dict]) -> float:

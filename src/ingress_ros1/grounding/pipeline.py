@@ -167,6 +167,11 @@ class Grounder:
                                   dc["relation_words"], q.ordered, q.spatial)
         if decision.doubts_bare(q.decision, self.calibration.act):  # a bare phrase close to another: is it sure?
             q.decision["sure_single"] = beliefs.sure_single(tokenize(q.own), self.beliefs(q), top, q.allowed)
+        if not q.hearing:  # what the referent's own words say, against what the robot is sure of about the answer,
+            words, q.decision["words"] = tokenize(q.own), "unchecked"  # where that can change whether it asks
+            if decision.words_can_decide(q.probs, top, q.decision, self.calibration.act, float(dc["ask_below"])):
+                labels = bool(beliefs.described(words).label)  # a label is weighed only where the words name one
+                q.decision["words"] = beliefs.words_agree(words, self.belief(q, top, labels))
         q.confidence = decision.confidence(q.probs, top, q.decision, self.calibration.act)
         if q.method in ("ingress", "exhaustive") and dc["rule"] == "calibrated":
             q.ambiguous = bool(q.confidence < float(dc["ask_below"]) and len(q.allowed) > 1)
@@ -193,6 +198,15 @@ class Grounder:
         qc = self.cfg["questions"]
         return q.once("beliefs", lambda: beliefs.believe(self.slstm, q.feats, q.captions, float(qc["sure_share"]),
                                                          float(qc["maybe_share"])))
+
+    def belief(self, q: Query, r: int, labels: bool = True) -> beliefs.Belief:
+        """What the robot is sure of about region r: from the beliefs of every region where they were computed, else
+        of r alone (a pass over its caption's variants only; without `labels`, its printed label is left unread)."""
+        if "beliefs" in q.memo:
+            return q.memo["beliefs"][r]
+        qc = self.cfg["questions"]
+        return q.once(f"belief {r} {labels}", lambda: beliefs.believe(
+            self.slstm, q.feats[[r]], [q.captions[r]], float(qc["sure_share"]), float(qc["maybe_share"]), labels)[0])
 
     def points(self, q: Query) -> Optional[np.ndarray]:
         """(N, 3) the regions' depth centroids in the viewpoint's optical frame (None without depth), once per request:
