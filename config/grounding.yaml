@@ -68,11 +68,14 @@ relational_stage:
                                       # on val): then the networks decide
   size_landmark: true                 # "... nearest to the smallest box": only the likely landmark of that size
                                       # is paired (size_order.landmark); false = every likely landmark
+  words_switch: true                  # the networks' first choice, where the robot is sure the referent's own
+                                      # words are not true of it, gives way to the best-scored member of R' they
+                                      # surely are true of (relational_stage.words_switch); false = never
 decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
   # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
-  ask_below: 0.8696
+  ask_below: 0.8703
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
   # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
   # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as

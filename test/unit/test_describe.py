@@ -208,7 +208,8 @@ def test_the_decision_and_the_question_share_one_belief_pass(monkeypatch):
     req = self_staged(g).req
     calls = []
     real = beliefs.believe
-    monkeypatch.setattr(beliefs, "believe", lambda *a: calls.append(1) or real(*a))
+    monkeypatch.setattr(beliefs, "believe", lambda slstm, feats, *a: calls.append(len(feats)) or real(slstm, feats, *a))
     res = g.ground(type(req)(req.rgb, "the cup", req.depth, req.camera, req.boxes.copy()))
-    assert res.is_ambiguous and len(calls) == 1
+    # one pass over every region (a words check before it may believe a few members of R' on their own)
+    assert res.is_ambiguous and calls.count(len(req.boxes)) == 1 and sum(calls) < 2 * len(req.boxes)
     assert "sure_single" in res.scores["decision"]

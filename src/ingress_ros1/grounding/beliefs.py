@@ -71,7 +71,7 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
         if lab is not None and labels:
             lab_rows = (len(conts), w[lab])
             _slot(slots, prefixes, conts, which, r, w[:lab], [[b] + w[lab + 1:] for b in BRANDS])
-        spans.append((next((_COLOUR[x] for x in w if x in _COLOUR), None), cat_rows, lab_rows, lab is not None))
+        spans.append((_colour_of(w), cat_rows, lab_rows, lab is not None))
     # the words before the swapped one are the same in all its variants: their loss cancels in the share
     loss = slstm.continuation_losses(feats[slots], prefixes, conts, which).numpy() if conts else np.zeros(0)
     out = []
@@ -94,6 +94,18 @@ def believe(slstm, feats, captions: Sequence[str], min_share: float, maybe_share
             label = lab_rows[1] if p[list(BRANDS).index(lab_rows[1])] >= min_share else None
         out.append(Belief(colour, category, klass, label, maybe))
     return out
+
+
+def _colour_of(words: Sequence[str]) -> Optional[str]:
+    """The colour name of the first colour word (a caption's colour, as a Belief holds it)."""
+    return next((_COLOUR[x] for x in words if x in _COLOUR), None)
+
+
+def colour_clash(desc: Belief, caption: str) -> bool:
+    """Whether a region captioned `caption` has a colour other than the one `desc` names: then no belief about it
+    can fit `desc` (may_fit), and none needs computing."""
+    said = _colour_of(tokenize(caption))
+    return bool(desc.colour and said and said != desc.colour)
 
 
 def _slot(slots, prefixes, conts, which, region: int, before: List[str], variants: List[List[str]]) -> None:

@@ -53,6 +53,8 @@ class Query:
                                             # networks' first choice, "overrode" it, or "" (none)
     spatial: str = ""                       # the geometry's pick (spatial_check.py): "agreed" with the answer,
                                             # "disagreed", or "" (no relation named, or no clear pick)
+    switched: bool = False                  # the networks' first choice was set aside: the words are surely not
+                                            # true of it (relational_stage.words_switch)
     decision: Dict = field(default_factory=dict)  # the decision's inputs fixed before calibrating (decision.raw)
     confidence: float = 0.0                 # P(acting is right and the expression singles the object out)
     question: str = ""

@@ -24,7 +24,8 @@ import numpy as np
 
 # the correctness model's features, in the order of the fitted weights (calibration.json "act")
 FEATURES = ("logit_top", "log_margin", "relational", "plain", "clusters", "log_allowed", "ordered_agreed",
-            "ordered_overrode", "spatial_agreed", "spatial_disagreed", "words_sure", "words_contradicted")
+            "ordered_overrode", "spatial_agreed", "spatial_disagreed", "words_sure", "words_contradicted",
+            "words_switched")
 MAX_GAPS = 8  # the closest other objects whose loss gaps are kept
 SURE_CHECK_NATS = 6.0  # the largest near_nats calibrate tries (nats): a bare phrase this close asks the beliefs
 
@@ -72,7 +73,8 @@ def features(p: np.ndarray, top: int, r: Dict) -> np.ndarray:
     return np.array([np.log(pt / (1 - pt)), np.log(pt / second), float(r["group"] == "relational"),
                      float(r["group"] == "plain"), float(r["clusters"]), np.log(max(r["allowed"], 1)),
                      float(ordered == "agreed"), float(ordered == "overrode"), float(spatial == "agreed"),
-                     float(spatial == "disagreed"), float(words == "sure"), float(words == "contradicted")])
+                     float(spatial == "disagreed"), float(words == "sure"), float(words == "contradicted"),
+                     float(r.get("switched", False))])
 
 
 def p_right(x: np.ndarray, act: Dict) -> float:

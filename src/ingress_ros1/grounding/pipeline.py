@@ -165,6 +165,7 @@ class Grounder:
         top = q.ranked[0]
         q.decision = decision.raw(q.cel, q.own, q.expr, top, q.allowed, q.group, q.clusters_ambiguous,
                                   dc["relation_words"], q.ordered, q.spatial)
+        q.decision["switched"] = q.switched
         if decision.doubts_bare(q.decision, self.calibration.act):  # a bare phrase close to another: is it sure?
             q.decision["sure_single"] = beliefs.sure_single(tokenize(q.own), self.beliefs(q), top, q.allowed)
         if not q.hearing:  # what the referent's own words say, against what the robot is sure of about the answer,
@@ -200,13 +201,21 @@ class Grounder:
                                                          float(qc["maybe_share"])))
 
     def belief(self, q: Query, r: int, labels: bool = True) -> beliefs.Belief:
-        """What the robot is sure of about region r: from the beliefs of every region where they were computed, else
-        of r alone (a pass over its caption's variants only; without `labels`, its printed label is left unread)."""
+        """What the robot is sure of about region r (beliefs_of)."""
+        return self.beliefs_of(q, [r], labels)[0]
+
+    def beliefs_of(self, q: Query, regions: List[int], labels: bool = True) -> List[beliefs.Belief]:
+        """What the robot is sure of about each of `regions`: from the beliefs of every region where they were
+        computed, else from one pass over those of them not yet believed (their captions' variants only; without
+        `labels`, a printed label is left unread), each kept for the rest of the request."""
         if "beliefs" in q.memo:
-            return q.memo["beliefs"][r]
-        qc = self.cfg["questions"]
-        return q.once(f"belief {r} {labels}", lambda: beliefs.believe(
-            self.slstm, q.feats[[r]], [q.captions[r]], float(qc["sure_share"]), float(qc["maybe_share"]), labels)[0])
+            return [q.memo["beliefs"][r] for r in regions]
+        kept, qc = q.memo.setdefault(f"beliefs labels={labels}", {}), self.cfg["questions"]
+        new = [r for r in dict.fromkeys(regions) if r not in kept]
+        if new:
+            kept.update(zip(new, beliefs.believe(self.slstm, q.feats[new], [q.captions[r] for r in new],
+                                                 float(qc["sure_share"]), float(qc["maybe_share"]), labels)))
+        return [kept[r] for r in regions]
 
     def points(self, q: Query) -> Optional[np.ndarray]:
         """(N, 3) the regions' depth centroids in the viewpoint's optical frame (None without depth), once per request:

@@ -10,9 +10,10 @@ import numpy as np
 import torch
 
 from ..models.landmark_prior import landmark_phrases, likely_landmarks, pair_cel
-from . import ordinal, referent_phrase, relevancy_clustering, size_order, spatial_check
+from . import beliefs, ordinal, referent_phrase, relevancy_clustering, size_order, spatial_check
 from .context import Query
 from .meteor import meteor
+from .referent_phrase import tokenize
 
 
 def relational(g, q: Query) -> None:
@@ -47,8 +48,10 @@ def relational(g, q: Query) -> None:
         pick = ordered_pick(g, q, marks)  # whether it agrees with the networks is one of the decision's features
         q.ordered = "" if pick is None else "agreed" if ranked and pick == ranked[0] else "overrode"
         ranked, best = ordinal.promote(pick, ranked, best)
-        if pick is None and ranked and not q.hearing:  # the geometry's second opinion, for the decision
-            q.spatial = spatial_check.second_opinion(g, q, ranked[0], marks)
+        if pick is None and ranked and not q.hearing:
+            if rc["words_switch"]:  # not an object the words surely do not fit, where another surely fits
+                ranked = words_switch(g, q, ranked, best)
+            q.spatial = spatial_check.second_opinion(g, q, ranked[0], marks)  # for the decision
     q.ranked, q.ambiguous, q.rel_scores, q.group = ranked, len(ranked) > 1, best, "plain" if plain else "relational"
 
 
@@ -64,3 +67,24 @@ def ordered_pick(g, q: Query, marks: List[str]) -> Optional[int]:
     return None if sign is None else \
         size_order.pick(sign, q.relevant, size_order.areas(q.geom), float(rc["size_min_ratio"]))
 
+
+def words_switch(g, q: Query, ranked: List[int], best: Dict[int, float]) -> List[int]:
+    """`ranked` with the best-scored other member of R' first where the robot is sure the referent's own words are
+    not true of ranked[0] ("the blue cup" of a region it is sure is red) and sure they are of that member
+    (beliefs.words_agree; q.switched records it). Its pair score stays as it was, so its probability tells the
+    decision how far the networks preferred the other. A colour the caption contradicts needs no network pass."""
+    words = tokenize(q.own)
+    desc = beliefs.described(words)
+    if not desc.says_something():
+        return ranked
+    labels, top = bool(desc.label), ranked[0]  # a label is weighed only where the words name one
+    others = [k for k in sorted(best, key=lambda k: -best[k]) if k != top and not
+              beliefs.colour_clash(desc, q.captions[k])]
+    if not others or (not beliefs.colour_clash(desc, q.captions[top]) and
+                      beliefs.words_agree(words, g.belief(q, top, labels)) != "contradicted"):
+        return ranked
+    for r, b in zip(others, g.beliefs_of(q, others, labels)):  # one pass over all of them
+        if beliefs.words_agree(words, b) == "sure":
+            q.switched = True
+            return [r] + [k for k in ranked if k != r]
+    return ranked

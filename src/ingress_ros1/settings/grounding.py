@@ -69,6 +69,7 @@ class RelationalStage:
     size_order: bool  # "the biggest apple": R' ordered by metric box size picks the object (size_order.py)
     size_min_ratio: float  # ... unless the runner-up's size is within this factor of the pick's
     size_landmark: bool  # "nearest to the smallest box": only the likely landmark of that size is paired
+    words_switch: bool  # the first choice gives way where its words are surely not true of it
 
 
 @dataclass(frozen=True)
