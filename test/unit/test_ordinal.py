@@ -81,3 +81,20 @@ def test_only_the_two_stage_method_counts_within_r_prime(cups, monkeypatch):
     counted = len(seen)
     ask("exhaustive")
     assert counted >= 1 and len(seen) == counted  # the exhaustive method's R' is every object: it does not count
+
+
+def test_a_count_counts_what_is_on_the_table_rejected_objects_too():
+    """A correction after "no" ("the second cup from the left") counts every cup on the table, the rejected one too;
+    a count that names the rejected one picks nothing."""
+    from types import SimpleNamespace
+    from ingress_ros1.grounding import relational_stage
+    rc = {"counted_positions": True, "counted_min_gap_px": 8.0, "size_order": False}
+    g = SimpleNamespace(cfg={"relational_stage": rc})
+    boxes = np.array([[0, 0, 20, 20], [40, 0, 60, 20], [80, 0, 100, 20]], float)  # left to right
+    q = SimpleNamespace(expr="the second cup from the left", relevant=[1, 2], counted_among=[0, 1, 2],
+                        geo_boxes=boxes, own="the cup")  # region 0 was offered and rejected
+    assert relational_stage.ordered_pick(g, q, []) == 1
+    q.expr = "the third cup from the right"
+    assert relational_stage.ordered_pick(g, q, []) is None
+    q.expr, q.counted_among = "the second cup from the left", []  # a query without exclusions counts R'
+    assert relational_stage.ordered_pick(g, q, []) == 2

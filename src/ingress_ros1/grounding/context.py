@@ -33,6 +33,7 @@ class Query:
     used: Optional[WordsUsed] = None        # how the words were mapped (words.py)
     boxes: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), np.float32))  # regions, given or proposed
     geo_boxes: Optional[np.ndarray] = None  # the boxes as the viewpoint sees them (perspective.apply)
+    present: List[int] = field(default_factory=list)  # the candidate regions, excluded ones too
     allowed: List[int] = field(default_factory=list)  # regions that may be the answer (candidates, not excluded)
     geom: Optional[np.ndarray] = None       # (N, GEOM_DIM) region geometry
     feats: Optional[torch.Tensor] = None    # (N, F) region features (one batched CNN pass)
@@ -42,6 +43,7 @@ class Query:
     captions: List[str] = field(default_factory=list)  # S-LSTM caption per region
     met: Optional[np.ndarray] = None        # (N,) METEOR(caption, own) per region
     relevant: List[int] = field(default_factory=list)  # the relevant cluster R'
+    counted_among: List[int] = field(default_factory=list)  # R' of `present`: what a counted position counts
     ranked: List[int] = field(default_factory=list)    # the answer's candidates, best first
     ambiguous: bool = False                 # whether to ask
     clusters_ambiguous: bool = False        # the paper's rule's verdict (top cluster holds several referents)

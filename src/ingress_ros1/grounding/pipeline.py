@@ -68,7 +68,8 @@ class Grounder:
         excl = set(check_indices("excluded", q.req.excluded_idxs, n))
         if n == 0:
             return q.empty("no objects found")
-        q.allowed = [i for i in (cands or range(n)) if i not in excl]
+        q.present = list(cands or range(n))
+        q.allowed = [i for i in q.present if i not in excl]
         if not q.allowed:
             return q.empty("every candidate object has been excluded")
         q.geo_boxes = perspective.apply(q.view, q.boxes, q.req.depth, q.req.camera, q.req.viewpoints,
@@ -90,6 +91,7 @@ class Grounder:
             q.captions
         h.used, h.expr, h.memo, h.hearing = q.used, text, q.memo, True
         h.allowed = list(q.ranked if among is None else among)
+        h.present = h.allowed if among is None else list(q.present)  # a count is heard as it was made: of the table
         self._expression_fit(h)
         self._answer(h)
         return h
@@ -132,21 +134,28 @@ class Grounder:
     def _expression_fit(self, q: Query) -> None:
         """The referent's own phrase of q.expr and the S-LSTM's CEL of it on every region."""
         q.own = self._own_phrase(q.expr)
-        if q.hearing:  # only its ranking over the allowed regions is read: the rest stay unscored (NaN)
+        if q.hearing:  # only its ranking over the regions it hears over is read: the rest stay unscored (NaN)
             q.cel = np.full(len(q.boxes), np.nan, np.float32)
-            q.cel[q.allowed] = self.slstm.cel(q.feats[q.allowed], q.own).numpy()
+            q.cel[q.present] = self.slstm.cel(q.feats[q.present], q.own).numpy()
         else:
             q.cel = self.slstm.cel(q.feats, q.own).numpy()
 
     def _cluster(self, q: Query) -> None:
         """R': the relevant cluster (ingress), or every allowed region by CEL (s-ingress, exhaustive)."""
-        sc, a = self.cfg["self_stage"], np.array(q.allowed)
+        a = np.array(q.allowed)
         if q.method in ("s-ingress", "exhaustive"):
             q.relevant = list(a[np.argsort(q.cel[a], kind="stable")])
             return
-        top = [q.allowed[i] for i in relevancy_clustering.relevant(q.cel[a], q.met[a], sc["cel_scale"],
-                                                                    sc["meteor_weight"], sc["min_cluster_gap"])]
-        q.relevant = relevancy_clustering.within(top, q.cel, float(sc["max_cel_gap"]))
+        q.relevant = self._relevant(q, q.allowed)
+        # a count ("the third plate from the right") is of what is on the table, rejected objects too
+        q.counted_among = q.relevant if q.present == q.allowed else self._relevant(q, q.present)
+
+    def _relevant(self, q: Query, regions: List[int]) -> List[int]:
+        """The relevant cluster of `regions` by the self stage's scores."""
+        sc, a = self.cfg["self_stage"], np.array(regions)
+        top = [regions[i] for i in relevancy_clustering.relevant(q.cel[a], q.met[a], sc["cel_scale"],
+                                                                  sc["meteor_weight"], sc["min_cluster_gap"])]
+        return relevancy_clustering.within(top, q.cel, float(sc["max_cel_gap"]))
 
     def _relational_stage(self, q: Query) -> None:
         if q.method == "baseline":

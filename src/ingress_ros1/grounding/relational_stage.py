@@ -61,8 +61,9 @@ def ordered_pick(g, q: Query, marks: List[str]) -> Optional[int]:
     not told."""
     rc = g.cfg["relational_stage"]
     counted = ordinal.parse(q.expr) if rc["counted_positions"] else None
-    if counted is not None:
-        return ordinal.pick(counted, q.relevant, q.geo_boxes, float(rc["counted_min_gap_px"]))
+    if counted is not None:  # counted among what is on the table; a count that names a rejected object: none
+        pick = ordinal.pick(counted, q.counted_among or q.relevant, q.geo_boxes, float(rc["counted_min_gap_px"]))
+        return pick if pick in q.relevant else None
     sign = size_order.parse(q.own, size_order.before_landmark(q.expr, marks)) if rc["size_order"] else None
     return None if sign is None else \
         size_order.pick(sign, q.relevant, size_order.areas(q.geom), float(rc["size_min_ratio"]))
