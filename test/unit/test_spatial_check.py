@@ -145,5 +145,6 @@ def test_the_pipeline_weighs_the_geometrys_pick_against_its_answer_and_reads_cen
         monkeypatch.setattr(spatial_check, "verdict", lambda *a, p=pick: p)
         res = ask("the leftmost cup")
         assert res.scores["decision"]["spatial"] == said and res.referred_idx == top  # the answer stays
-        assert res.is_ambiguous and res.question_words.endswith(("left", "right", "front", "back"))  # a placed one
+        placed = res.question_words.endswith(("left", "right", "front", "back"))
+        assert res.is_ambiguous and (placed or " nearest to " in res.question_words)  # the place stage's words
     assert len(calls) == 2  # once per request: the check and the question's places read the same centroids
