@@ -75,7 +75,7 @@ decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
   # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
-  ask_below: 0.8703
+  ask_below: 0.8632
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
   # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
   # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as
@@ -108,20 +108,30 @@ decision:                             # ask or act (grounding/calibration.py)
                     closer to the viewer than, on the near side of]
       behind: [behind, in back of, beyond, further back than, farther back than, farther from the camera than,
                further from the camera than, on the far side of, further away than, farther away than]
-      closest_to: [closest to, nearest to, nearest, nearer to, closer to]
-      farthest_from: [farthest from, furthest from, farthest away from, furthest away from, most distant from]
+      closest_to: [closest to, nearest to, nearest, nearer to, closer to, at the smallest distance from,
+                   at the shortest distance from, least distant from]
+      farthest_from: [farthest from, furthest from, farthest away from, furthest away from, most distant from,
+                      at the greatest distance from, at the largest distance from]
+      # next to a landmark: read as the member of R' nearest to it (an object said to be next to the landmark is
+      # nearer to it than the others its words may be taken for)
+      near: [next to, beside, near, near to, close to, adjacent to, alongside, neighbouring, close by,
+             in the vicinity of]
       leftmost: [leftmost, on the far left, furthest to the left, farthest to the left, farthest left, furthest left,
                  on the extreme left, at the left end, all the way on the left, on the left, the left one, the left,
-                 left side of the table, on the left side of the table, left edge of the table]
+                 left side of the table, on the left side of the table, left edge of the table,
+                 closest to the left edge, nearest to the left edge, nearest the left edge, closest to the left side,
+                 nearest to the left side, nearest the left side]
       rightmost: [rightmost, on the far right, furthest to the right, farthest to the right, farthest right,
                   furthest right, on the extreme right, at the right end, all the way on the right, on the right,
-                  the right one, the right, right side of the table, on the right side of the table, right edge of the table]
+                  the right one, the right, right side of the table, on the right side of the table, right edge of the table,
+                  closest to the right edge, nearest to the right edge, nearest the right edge, closest to the right side,
+                  nearest to the right side, nearest the right side]
       frontmost: [frontmost, foremost, the nearest, the closest, closest to the camera, nearest to the camera,
                   nearest the camera, closest to the viewer, nearest to the viewer, nearest the front, at the front,
                   in the foreground, in front, the front, near end of the table]
       backmost: [backmost, rearmost, the farthest, the furthest, at the back, in the back, the back, in the rear,
                  at the far end, furthest away, farthest away, farthest from the camera, furthest from the camera,
-                 furthest back, farthest back, most distant, in the background]
+                 furthest back, farthest back, most distant, in the background, at the very back]
   calibration: models/calibration.json  # temperatures and candidate share fitted on val (calibrate)
 questions:
   method: listener  # listener: a description the networks ground back to the asked object; paper

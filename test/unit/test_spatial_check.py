@@ -25,8 +25,15 @@ CFG = config.load("grounding")["decision"]["spatial_check"]
     ("the cup to the left of the bowl", "left_of"), ("the cup on the left side of the bowl", "left_of"),
     ("the cup nearest the bowl", "closest_to"), ("the mug furthest away from the plate", "farthest_from"),
     ("the cup in front of the box", "in_front_of"), ("the cup in front", "frontmost"),
+    ("the ball next to the box", "near"), ("the ball adjacent to the box", "near"),
+    ("the mug at the smallest distance from the plate", "closest_to"),
+    ("the mug at the greatest distance from the plate", "farthest_from"),
+    # an edge of the table is no landmark: the object nearest to it is the extreme one
+    ("the duck closest to the left edge of the table", "leftmost"), ("the jar nearest the right side", "rightmost"),
+    ("the cup on the near side of the box", "in_front_of"),  # "near" inside a longer cue does not count
+    ("the cup left of the bowl next to the plate", "left_of"),  # "next to" yields: it places the landmark
     # none, or two that disagree
-    ("the red cup", None), ("the ball next to the box", None),
+    ("the red cup", None),
     ("the cup left of the bowl and right of the plate", None),
 ])
 def test_the_cue_phrases_name_one_relation_the_longest_cue_winning(expr, rel):
@@ -69,6 +76,7 @@ def test_a_relation_to_a_landmark_picks_the_only_member_clearly_on_its_side_or_t
     assert spatial_check.verdict("farthest_from", [0, 2, 3], PTS, 0.04, land=1) == 2  # 47 cm away
     assert spatial_check.verdict("closest_to", [1, 2, 3], PTS, 0.02, land=1) == 3  # the landmark is never the pick
     assert spatial_check.verdict("closest_to", [0, 2, 3], PTS, 0.02) is None  # no landmark
+    assert spatial_check.verdict("near", [0, 2, 3], PTS, 0.02, land=1) == 3  # next to it: the nearest member
     assert spatial_check.landmark(np.array([3.0, 1.0, 2.5]), 1.0) == 1
     assert spatial_check.landmark(np.array([3.0, 1.0, 1.5]), 1.0) is None  # not clear by the lead
 

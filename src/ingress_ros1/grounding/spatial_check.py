@@ -1,6 +1,6 @@
 """A second opinion on a relational answer from the geometry alone: which member of R' "the leftmost mug", "the cup
-on the right", "the nearest ball", "the cup left of the bowl" or "the book farthest from the plate" picks by the
-regions' depth centroids.
+on the right", "the nearest ball", "the cup left of the bowl", "the book farthest from the plate" or "the ball next
+to the box" (the member nearest to the box) picks by the regions' depth centroids.
 
 It never changes the answer, but whether the two agree says something about whether the answer is right that the
 networks' own scores do not: the decision (decision.py) weighs it. The relation is found by cue phrases (config
@@ -23,8 +23,9 @@ from ..models.vocab import tokenize
 EXTREME = {"leftmost": (0, -1), "rightmost": (0, 1), "frontmost": (2, -1), "backmost": (2, 1)}
 # relations to a landmark: to its side (axis and sign as above), or by distance (+1: the farthest wins)
 DIRECTIONAL = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (2, -1), "behind": (2, 1)}
-DISTANCE = {"closest_to": -1, "farthest_from": 1}
+DISTANCE = {"closest_to": -1, "farthest_from": 1, "near": -1}  # next to a landmark: its nearest member of R'
 TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE)
+YIELDING = ("near",)  # where another relation is named too, it is the one read ("left of the bowl next to the plate")
 RELATIONS = tuple(EXTREME) + TO_LANDMARK
 FITS = "phrase_fits"  # q.memo key: landmark phrase -> its mean per-word S-LSTM loss on each region (and the image)
 
@@ -32,7 +33,7 @@ FITS = "phrase_fits"  # q.memo key: landmark phrase -> its mean per-word S-LSTM 
 def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str, int]]:
     """(relation, the word after its cue) for the one relation the expression's cue phrases name, or None: none,
     or cues of two different relations. A cue inside a longer one of another relation does not count ("on the left"
-    in "on the left of")."""
+    in "on the left of"), nor one of YIELDING beside another relation."""
     toks = tokenize(expression)
     spans = []  # (start, end, relation) of every cue found, in words
     for rel, phrases in cues.items():
@@ -40,6 +41,8 @@ def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str
             p = tokenize(ph)
             spans += [(k, k + len(p), rel) for k in _starts(toks, p)]
     kept = [(b, r) for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)]
+    if len({r for _, r in kept}) > 1:  # "next to" beside another relation most often places its landmark
+        kept = [(b, r) for b, r in kept if r not in YIELDING]
     if len({r for _, r in kept}) != 1:
         return None
     end, rel = min(kept)  # (where a relation is said twice, its first cue)
