@@ -75,7 +75,7 @@ decision:                             # ask or act (grounding/calibration.py)
   rule: calibrated  # calibrated: ask when the decision's confidence < ask_below; clusters: the paper's rule
   # ask when the confidence (grounding/decision.py: P(acting on the referred object is right and the expression
   # singles it out), fitted on val by calibrate) is below this; chosen on val by calibrate for max_wrong_share
-  ask_below: 0.8632
+  ask_below: 0.8647
   max_wrong_share: 0.02  # ask_below's risk: share of unambiguous val items acted on wrongly
   # words that place, compare or single out ("only") the object: an expression without any (and without a landmark
   # phrase) is a bare noun phrase, which does not single out the object when its words fit another one nearly as
@@ -116,6 +116,7 @@ decision:                             # ask or act (grounding/calibration.py)
       # nearer to it than the others its words may be taken for)
       near: [next to, beside, near, near to, close to, adjacent to, alongside, neighbouring, close by,
              in the vicinity of]
+      between: [between, in between, flanked by, in the gap between, in the space between, sandwiched between]
       leftmost: [leftmost, on the far left, furthest to the left, farthest to the left, farthest left, furthest left,
                  on the extreme left, at the left end, all the way on the left, on the left, the left one, the left,
                  left side of the table, on the left side of the table, left edge of the table,

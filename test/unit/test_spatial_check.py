@@ -8,7 +8,7 @@ import torch
 
 from ingress_ros1 import config
 from ingress_ros1.evaluation.latency import scene_request
-from ingress_ros1.grounding import describe, perspective, spatial_check
+from ingress_ros1.grounding import decision, describe, perspective, spatial_check
 from ingress_ros1.grounding.pipeline import Grounder
 from ingress_ros1.grounding.types import GroundingRequest
 from ingress_ros1.settings.schema import ConfigError
@@ -32,6 +32,7 @@ CFG = config.load("grounding")["decision"]["spatial_check"]
     ("the duck closest to the left edge of the table", "leftmost"), ("the jar nearest the right side", "rightmost"),
     ("the cup on the near side of the box", "in_front_of"),  # "near" inside a longer cue does not count
     ("the cup left of the bowl next to the plate", "left_of"),  # "next to" yields: it places the landmark
+    ("the cup between the bowl and the plate", "between"), ("the mug in between the jar and the box", "between"),
     # none, or two that disagree
     ("the red cup", None),
     ("the cup left of the bowl and right of the plate", None),
@@ -77,6 +78,10 @@ def test_a_relation_to_a_landmark_picks_the_only_member_clearly_on_its_side_or_t
     assert spatial_check.verdict("closest_to", [1, 2, 3], PTS, 0.02, land=1) == 3  # the landmark is never the pick
     assert spatial_check.verdict("closest_to", [0, 2, 3], PTS, 0.02) is None  # no landmark
     assert spatial_check.verdict("near", [0, 2, 3], PTS, 0.02, land=1) == 3  # next to it: the nearest member
+    row = np.array([[-0.20, 0, 0.9], [0.05, 0, 0.92], [0.30, 0, 0.9], [0.32, 0, 0.7]], float)
+    # between 0 and 2: 1 lies 2 cm off the stretch joining them, 3 is 20 cm beyond its end
+    assert spatial_check.verdict("between", [1, 3], row, 0.04, land=0, land2=2) == 1
+    assert spatial_check.verdict("between", [1, 3], row, 0.04, land=0) is None  # one landmark of two
     assert spatial_check.landmark(np.array([3.0, 1.0, 2.5]), 1.0) == 1
     assert spatial_check.landmark(np.array([3.0, 1.0, 1.5]), 1.0) is None  # not clear by the lead
 
@@ -149,10 +154,14 @@ def test_the_pipeline_weighs_the_geometrys_pick_against_its_answer_and_reads_cen
     real = perspective.view_centroids
     monkeypatch.setattr(perspective, "view_centroids", lambda *a: calls.append(1) or real(*a))
     monkeypatch.setattr(describe, "self_descriptions", lambda *a: [])  # the question goes on to a place
+    sure = {}
     for pick, said in ((top, "agreed"), (other, "disagreed")):
         monkeypatch.setattr(spatial_check, "verdict", lambda *a, p=pick: p)
         res = ask("the leftmost cup")
         assert res.scores["decision"]["spatial"] == said and res.referred_idx == top  # the answer stays
-        placed = res.question_words.endswith(("left", "right", "front", "back"))
-        assert res.is_ambiguous and (placed or " nearest to " in res.question_words)  # the place stage's words
+        sure[said] = decision.confidence(np.asarray(res.probabilities), top, res.scores["decision"],
+                                         grounder.calibration.act)
+    assert sure["agreed"] > sure["disagreed"]  # the geometry's word counts
+    assert res.is_ambiguous  # it disagreed: ask, in the place stage's words
+    assert res.question_words.endswith(("left", "right", "front", "back")) or " nearest to " in res.question_words
     assert len(calls) == 2  # once per request: the check and the question's places read the same centroids

@@ -1,6 +1,7 @@
 """A second opinion on a relational answer from the geometry alone: which member of R' "the leftmost mug", "the cup
 on the right", "the nearest ball", "the cup left of the bowl", "the book farthest from the plate" or "the ball next
-to the box" (the member nearest to the box) picks by the regions' depth centroids.
+to the box" (the member nearest to the box) or "the cup between the bowl and the plate" (nearest to the stretch
+joining them) picks by the regions' depth centroids.
 
 It never changes the answer, but whether the two agree says something about whether the answer is right that the
 networks' own scores do not: the decision (decision.py) weighs it. The relation is found by cue phrases (config
@@ -24,7 +25,8 @@ EXTREME = {"leftmost": (0, -1), "rightmost": (0, 1), "frontmost": (2, -1), "back
 # relations to a landmark: to its side (axis and sign as above), or by distance (+1: the farthest wins)
 DIRECTIONAL = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (2, -1), "behind": (2, 1)}
 DISTANCE = {"closest_to": -1, "farthest_from": 1, "near": -1}  # next to a landmark: its nearest member of R'
-TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE)
+BETWEEN = "between"  # the member of R' nearest to the stretch of table joining two landmarks ("... and ...")
+TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE) + (BETWEEN,)
 YIELDING = ("near",)  # where another relation is named too, it is the one read ("left of the bowl next to the plate")
 RELATIONS = tuple(EXTREME) + TO_LANDMARK
 FITS = "phrase_fits"  # q.memo key: landmark phrase -> its mean per-word S-LSTM loss on each region (and the image)
@@ -69,14 +71,17 @@ def _starts(toks: Sequence[str], words: Sequence[str], first: int = 0) -> list:
 
 
 def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float,
-            land: Optional[int] = None) -> Optional[int]:
+            land: Optional[int] = None, land2: Optional[int] = None) -> Optional[int]:
     """The member of `relevant` that the relation `rel` picks, or None where the geometry does not single one out.
-    `pts`: (N, 3) centroids in the viewpoint's optical frame (NaN: unknown, no verdict); `land`: the landmark region,
-    for a relation to one (it is never its own pick)."""
-    members = [int(i) for i in relevant if i != land]
+    `pts`: (N, 3) centroids in the viewpoint's optical frame (NaN: unknown, no verdict); `land` (and `land2`, for
+    between): the landmark regions, for a relation to one (never a pick themselves)."""
+    lands = [k for k in (land, land2) if k is not None]
+    members = [int(i) for i in relevant if i not in lands]
     if len(members) < 2 or not np.isfinite(pts[members]).all() or \
-            (rel in TO_LANDMARK and (land is None or not np.isfinite(pts[land]).all())):
+            (rel in TO_LANDMARK and (len(lands) != 1 + (rel == BETWEEN) or not np.isfinite(pts[lands]).all())):
         return None
+    if rel == BETWEEN:
+        return _winner(members, -_to_segment(pts[members][:, [0, 2]], pts[land, [0, 2]], pts[land2, [0, 2]]), margin_m)
     if rel in EXTREME:
         axis, sign = EXTREME[rel]
         return _winner(members, sign * pts[members, axis], margin_m)
@@ -88,6 +93,13 @@ def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float,
     across = np.abs(pts[members, 2 - axis] - pts[land, 2 - axis])
     clear = [m for m, a, x in zip(members, along, across) if a >= margin_m and a > x]
     return clear[0] if len(clear) == 1 and int((along > 0).sum()) == 1 else None
+
+
+def _to_segment(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(M,) the distance of each point of `p` (M, 2) from the segment a-b (m)."""
+    ab = b - a
+    s = np.clip((p - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+    return np.linalg.norm(p - (a + s[:, None] * ab), axis=1)
 
 
 def _winner(members: Sequence[int], key: np.ndarray, margin: float) -> Optional[int]:
@@ -122,14 +134,16 @@ def second_opinion(g, q, answer: int, marks: Sequence[str]) -> str:
         return ""
     rel, end = found
     mark = landmark_after(q.expr, end, marks, cfg["scene_words"])
-    land = None
+    lands = []
     if rel in TO_LANDMARK:
-        if mark is None:
+        parts = [] if mark is None else mark.split(" and ", 1) if rel == BETWEEN else [mark]
+        if len(parts) != 1 + (rel == BETWEEN):
+            return ""  # no landmark phrase after the cue, or between one and nothing
+        lands = [landmark(phrase_fit(g, q, part), float(cfg["landmark_lead"])) for part in parts]
+        if None in lands or len(set(lands)) != len(lands):
             return ""
-        fit = phrase_fit(g, q, mark)
-        land = landmark(fit, float(cfg["landmark_lead"]))
     elif mark is not None:
         return ""
-    pts = g.points(q) if land is not None or rel in EXTREME else None
-    pick = None if pts is None else verdict(rel, q.relevant, pts, float(cfg["margin_m"]), land)
+    pts = g.points(q) if lands or rel in EXTREME else None
+    pick = None if pts is None else verdict(rel, q.relevant, pts, float(cfg["margin_m"]), *lands)
     return "" if pick is None else "agreed" if pick == answer else "disagreed"
