@@ -105,9 +105,11 @@ decision:                             # ask or act (grounding/calibration.py)
       left_of: [left of, to the left of, on the left of, on the left side of, left side of, left hand side of]
       right_of: [right of, to the right of, on the right of, on the right side of, right side of, right hand side of]
       in_front_of: [in front of, closer to the camera than, nearer to the camera than, nearer to the viewer than,
-                    closer to the viewer than, on the near side of]
+                    closer to the viewer than, on the near side of, closer to me than, nearer to me than,
+                    between the camera and, between the viewer and, between me and]
       behind: [behind, in back of, beyond, further back than, farther back than, farther from the camera than,
-               further from the camera than, on the far side of, further away than, farther away than]
+               further from the camera than, on the far side of, further away than, farther away than,
+               on the other side of, farther from me than, further from me than]
       closest_to: [closest to, nearest to, nearest, nearer to, closer to, at the smallest distance from,
                    at the shortest distance from, least distant from]
       farthest_from: [farthest from, furthest from, farthest away from, furthest away from, most distant from,

@@ -33,6 +33,8 @@ CFG = config.load("grounding")["decision"]["spatial_check"]
     ("the cup on the near side of the box", "in_front_of"),  # "near" inside a longer cue does not count
     ("the cup left of the bowl next to the plate", "left_of"),  # "next to" yields: it places the landmark
     ("the cup between the bowl and the plate", "between"), ("the mug in between the jar and the box", "between"),
+    ("the cup between the camera and the bowl", "in_front_of"),  # the camera is no landmark: in front of the bowl
+    ("the ball on the other side of the box", "behind"), ("the jar between me and the plate", "in_front_of"),
     # none, or two that disagree
     ("the red cup", None),
     ("the cup left of the bowl and right of the plate", None),
