@@ -201,6 +201,20 @@ def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, mon
     assert scene.executor.held is None
 
 
+def test_an_object_that_leaves_the_fingers_as_it_is_set_down_is_placed(scene, monkeypatch):
+    """The hold is checked once the arm is over the target: an object still held there and out of the fingers only
+    after the last few centimetres down is on the table at the target. PutIt opens, backs away and reports it
+    placed, saying so."""
+    assert scene.pick(CAN).held
+    checks = []
+    monkeypatch.setattr(scene.executor, "holding", lambda g: checks.append(g) or len(checks) == 1)
+    phases = []
+    res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]), phases.append)
+    assert res.success and "left the fingers as it was set down" in res.message, res.message
+    assert len(checks) == 2 and phases.index("lowering") < phases.index("opening") < phases.index("retreating")
+    assert scene.executor.held is None
+
+
 def test_a_plate_that_slipped_out_on_the_way_is_found_and_pushed_onto_the_target(sc):
     """Bench scene 74: the large plate slips out of the rim pinch while the arm carries it and lands ~16 cm short.
     PutIt does not open over nothing: it says so, and the placement check finds the plate and pushes it there."""

@@ -104,8 +104,14 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
         return Result(False, str(e), planning_time=time.perf_counter() - t0, failure=planning_failure(e))
     res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
                  plan.baseline + retreat.baseline, target)
-    err = M.run(ex, plan, feedback, cancelled)
+    k = next(i for i, (phase, _) in enumerate(plan.steps) if phase == "lowering")
+    err = M.run(ex, Plan(plan.steps[:k]), feedback, cancelled)
     dropped = not err and not ex.holding(g)  # it slipped out on the way: opening the hand would place nothing
+    let_go = False
+    if not err and not dropped:
+        err = M.run(ex, Plan(plan.steps[k:]), feedback, cancelled)
+        # out of the fingers in the last few centimetres down: it is on the table at the target, as if let go
+        let_go = not err and not ex.holding(g)
     if dropped:
         ex.held = None
     elif not err:
@@ -124,7 +130,8 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
     res.success = True
     seen = (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
             f"push{'es' if res.pushes != 1 else ''})") if res.place_errors else ""
-    res.message = ("placed after it slipped out of the hand on the way" if dropped else "placed") + seen + res.message
+    res.message = ("placed after it slipped out of the hand on the way" if dropped else
+                   "placed (it left the fingers as it was set down)" if let_go else "placed") + seen + res.message
     feedback("done")
     return res
 
