@@ -102,8 +102,10 @@ decision:                             # ask or act (grounding/calibration.py)
     scene_words: [table, camera, viewer, robot, me, you, front, back, edge, side, end, middle, centre, center]
     # phrases that name each relation; where cues overlap the longest one counts
     cues:
-      left_of: [left of, to the left of, on the left of, on the left side of, left side of, left hand side of]
-      right_of: [right of, to the right of, on the right of, on the right side of, right side of, right hand side of]
+      left_of: [left of, to the left of, on the left of, on the left side of, left side of, left hand side of,
+                left edge of]
+      right_of: [right of, to the right of, on the right of, on the right side of, right side of, right hand side of,
+                 right edge of]
       in_front_of: [in front of, closer to the camera than, nearer to the camera than, nearer to the viewer than,
                     closer to the viewer than, on the near side of, closer to me than, nearer to me than,
                     between the camera and, between the viewer and, between me and]

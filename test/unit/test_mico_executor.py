@@ -192,12 +192,14 @@ def test_a_blocked_move_out_of_the_view_leaves_the_placement_standing(sc, monkey
 
 
 def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, monkeypatch):
-    """PutIt checks the hold before opening: an object lost during the move over the target fails the action with
-    a message (instead of "placed"), and the hand counts as empty."""
+    """PutIt checks the hold over the target, before lowering: an object lost during the move there fails the
+    action with a message (instead of "placed"), the arm does not go down, and the hand counts as empty."""
     assert scene.pick(CAN).held
     monkeypatch.setattr(scene.executor, "holding", lambda g: False)
-    res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]))
+    phases = []
+    res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]), phases.append)
     assert not res.success and res.failure is Failure.SLIPPED and "slipped out of the hand" in res.message
+    assert "moving above the target" in phases and "lowering" not in phases and "opening" not in phases
     assert scene.executor.held is None
 
 

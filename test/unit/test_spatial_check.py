@@ -32,6 +32,8 @@ CFG = config.load("grounding")["decision"]["spatial_check"]
     ("the duck closest to the left edge of the table", "leftmost"), ("the jar nearest the right side", "rightmost"),
     ("the cup on the near side of the box", "in_front_of"),  # "near" inside a longer cue does not count
     ("the cup left of the bowl next to the plate", "left_of"),  # "next to" yields: it places the landmark
+    ("the ball beside the leftmost cup", None),  # "leftmost" names beside's own landmark: no reading
+    ("the cup nearest the left edge of the plate", None),  # an object's edge is a landmark, not the table's side
     ("the cup between the bowl and the plate", "between"), ("the mug in between the jar and the box", "between"),
     ("the cup between the camera and the bowl", "in_front_of"),  # the camera is no landmark: in front of the bowl
     ("the ball on the other side of the box", "behind"), ("the jar between me and the plate", "in_front_of"),
@@ -80,8 +82,8 @@ def test_a_relation_to_a_landmark_picks_the_only_member_clearly_on_its_side_or_t
     assert spatial_check.verdict("closest_to", [1, 2, 3], PTS, 0.02, land=1) == 3  # the landmark is never the pick
     assert spatial_check.verdict("closest_to", [0, 2, 3], PTS, 0.02) is None  # no landmark
     assert spatial_check.verdict("near", [0, 2, 3], PTS, 0.02, land=1) == 3  # next to it: the nearest member
-    row = np.array([[-0.20, 0, 0.9], [0.05, 0, 0.92], [0.30, 0, 0.9], [0.32, 0, 0.7]], float)
-    # between 0 and 2: 1 lies 2 cm off the stretch joining them, 3 is 20 cm beyond its end
+    row = np.array([[-0.20, 0, 0.9], [0.05, 0, 0.92], [0.30, 0, 0.9], [0.60, 0, 0.9]], float)
+    # between 0 and 2: 1 lies 2 cm off the stretch joining them; 3 is on the same line, 30 cm beyond its end
     assert spatial_check.verdict("between", [1, 3], row, 0.04, land=0, land2=2) == 1
     assert spatial_check.verdict("between", [1, 3], row, 0.04, land=0) is None  # one landmark of two
     assert spatial_check.landmark(np.array([3.0, 1.0, 2.5]), 1.0) == 1
@@ -95,6 +97,26 @@ def _fake(expr, relevant, fit=(9.0, 1.0, 9.0, 9.0), pts=PTS, cfg=CFG):
                         slstm=SimpleNamespace(cel=lambda f, text: calls.append(text) or torch.tensor(fit) / 3),
                         points=lambda q: calls.append("points") or pts)
     return g, SimpleNamespace(expr=expr, relevant=relevant, feats=None, memo={}, boxes=np.zeros((len(fit), 4))), calls
+
+
+def test_between_reads_two_landmarks_joined_by_one_and():
+    row = np.array([[-0.20, 0, 0.9], [0.05, 0, 0.92], [0.30, 0, 0.9], [0.60, 0, 0.9]], float)
+    fits = {"the bowl": [1.0, 9.0, 9.0, 9.0], "the plate": [9.0, 9.0, 1.0, 9.0]}
+    calls = []
+    g = SimpleNamespace(cfg={"decision": {"spatial_check": CFG}}, points=lambda q: row,
+                        slstm=SimpleNamespace(cel=lambda f, text: calls.append(text) or torch.tensor(fits[text]) / 3))
+    q = SimpleNamespace(expr="the cup between the bowl and the plate", relevant=[1, 3], feats=None, memo={},
+                        boxes=np.zeros((4, 4)))
+    marks = ["the bowl and the plate", "the plate"]
+    assert spatial_check.second_opinion(g, q, 1, marks) == "agreed" and calls == ["the bowl", "the plate"]
+    assert spatial_check.second_opinion(g, q, 3, marks) == "disagreed"
+    calls.clear()  # "and" said twice: which one joins the two landmarks is not read
+    q.expr = "the cup between the red and white bowl and the plate"
+    marks = ["the red and white bowl and the plate", "white bowl and the plate", "the plate"]
+    assert spatial_check.second_opinion(g, q, 1, marks) == "" and calls == []
+    fits["the plate"] = fits["the bowl"]  # both phrases fit the same region: not two landmarks
+    q.expr = "the cup between the bowl and the plate"
+    assert spatial_check.second_opinion(g, q, 1, ["the bowl and the plate", "the plate"]) == ""
 
 
 def test_the_landmark_fit_the_prior_scored_is_read_not_scored_again():

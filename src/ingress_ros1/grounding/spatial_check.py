@@ -42,12 +42,15 @@ def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str
         for ph in phrases:
             p = tokenize(ph)
             spans += [(k, k + len(p), rel) for k in _starts(toks, p)]
-    kept = [(b, r) for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)]
-    if len({r for _, r in kept}) > 1:  # "next to" beside another relation most often places its landmark
-        kept = [(b, r) for b, r in kept if r not in YIELDING]
-    if len({r for _, r in kept}) != 1:
+    kept = [(a, b, r) for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)]
+    others = [a for a, _, r in kept if r not in YIELDING]
+    # "next to" after another relation places that relation's landmark ("left of the bowl next to the plate"); before
+    # it, the other relation may lie inside its own landmark ("the ball beside the leftmost cup"): no opinion then
+    if others and all(a > min(others) for a, _, r in kept if r in YIELDING):
+        kept = [k for k in kept if k[2] not in YIELDING]
+    if len({r for *_, r in kept}) != 1:
         return None
-    end, rel = min(kept)  # (where a relation is said twice, its first cue)
+    _, end, rel = min(kept)  # (where a relation is said twice, its first cue)
     return rel, end
 
 
@@ -136,9 +139,10 @@ def second_opinion(g, q, answer: int, marks: Sequence[str]) -> str:
     mark = landmark_after(q.expr, end, marks, cfg["scene_words"])
     lands = []
     if rel in TO_LANDMARK:
-        parts = [] if mark is None else mark.split(" and ", 1) if rel == BETWEEN else [mark]
+        parts = [] if mark is None else mark.split(" and ") if rel == BETWEEN else [mark]
         if len(parts) != 1 + (rel == BETWEEN):
-            return ""  # no landmark phrase after the cue, or between one and nothing
+            return ""  # no landmark phrase after the cue; between one and nothing, or where "and" is said twice
+            # ("between the red and white bowl and the plate": which "and" joins the two is not read)
         lands = [landmark(phrase_fit(g, q, part), float(cfg["landmark_lead"])) for part in parts]
         if None in lands or len(set(lands)) != len(lands):
             return ""

@@ -26,6 +26,7 @@ if TYPE_CHECKING:
     from .executor import Executor
 
 DROPPED = "the object slipped out of the hand on the way to the target: nothing was put down there"
+LOWERING = "lowering"  # the plan's phase that sets the object down: the hold is checked before it
 
 
 def resolve_place(ex: "Executor", goal: PutGoal) -> np.ndarray:
@@ -48,8 +49,9 @@ def resolve_place(ex: "Executor", goal: PutGoal) -> np.ndarray:
 
 def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
            cancelled: Cancelled = lambda: False) -> Result:
-    """Move above the target, lower until the held object is just above the surface, open, retreat up; an object
-    held by its rim is then looked at again and pushed onto the target if it landed off it (check_placement)."""
+    """Move above the target, check the hold, lower until the held object is just above the surface, open, retreat
+    up; an object held by its rim is then looked at again and pushed onto the target if it landed off it
+    (check_placement). Lost before the lowering it has slipped out on the way; lost during it, it is placed."""
     t0 = time.perf_counter()
     feedback("planning")
     try:
@@ -89,7 +91,7 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
                     raise PlanningError(f"above the target: {r.reason}")
                 M.transit(ex, plan, "moving above the target", q0, r.q, g.tcp_floor)
                 line = M.line(ex, r.q, above, p, R, "lowering")
-                M.timed(ex, plan, "lowering", line, g.tcp_floor)
+                M.timed(ex, plan, LOWERING, line, g.tcp_floor)
                 retreat = Plan()
                 # back out the way the hand came down (a side grasp: up and back)
                 away = p + [0, 0, float(ex.cfg["pregrasp_height"])] - R[:, 2] * 0.05 if g.kind == "side" else above
@@ -104,13 +106,14 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
         return Result(False, str(e), planning_time=time.perf_counter() - t0, failure=planning_failure(e))
     res = Result(False, "", g, None, time.perf_counter() - t0, plan.duration + retreat.duration,
                  plan.baseline + retreat.baseline, target)
-    k = next(i for i, (phase, _) in enumerate(plan.steps) if phase == "lowering")
+    k = next(i for i, (phase, _) in enumerate(plan.steps) if phase == LOWERING)  # every plan above has one
     err = M.run(ex, Plan(plan.steps[:k]), feedback, cancelled)
     dropped = not err and not ex.holding(g)  # it slipped out on the way: opening the hand would place nothing
     let_go = False
     if not err and not dropped:
         err = M.run(ex, Plan(plan.steps[k:]), feedback, cancelled)
-        # out of the fingers in the last few centimetres down: it is on the table at the target, as if let go
+        # held over the target, out of the fingers on the way down onto it (pregrasp_height): it is down at the
+        # target, as if let go
         let_go = not err and not ex.holding(g)
     if dropped:
         ex.held = None
