@@ -133,10 +133,12 @@ decision:                             # ask or act (grounding/calibration.py)
                   nearest to the right side, nearest the right side]
       frontmost: [frontmost, foremost, the nearest, the closest, closest to the camera, nearest to the camera,
                   nearest the camera, closest to the viewer, nearest to the viewer, nearest the front, at the front,
-                  in the foreground, in front, the front, near end of the table]
+                  in the foreground, in front, the front, near end of the table, closest to me, nearest to me,
+                  nearest me, in front of me, near the camera, close to the camera, next to the camera]
       backmost: [backmost, rearmost, the farthest, the furthest, at the back, in the back, the back, in the rear,
                  at the far end, furthest away, farthest away, farthest from the camera, furthest from the camera,
-                 furthest back, farthest back, most distant, in the background, at the very back]
+                 furthest back, farthest back, most distant, in the background, at the very back, farthest from me,
+                 furthest from me, farthest away from me, furthest away from me]
   calibration: models/calibration.json  # temperatures and candidate share fitted on val (calibrate)
 questions:
   method: listener  # listener: a description the networks ground back to the asked object; paper

@@ -32,6 +32,8 @@ CFG = config.load("grounding")["decision"]["spatial_check"]
     ("the duck closest to the left edge of the table", "leftmost"), ("the jar nearest the right side", "rightmost"),
     ("the cup on the near side of the box", "in_front_of"),  # "near" inside a longer cue does not count
     ("the cup left of the bowl next to the plate", "left_of"),  # "next to" yields: it places the landmark
+    ("the mug closest to me", "frontmost"), ("the cup next to the camera", "frontmost"),
+    ("the ball furthest from me", "backmost"),
     ("the ball beside the leftmost cup", None),  # "leftmost" names beside's own landmark: no reading
     ("the cup nearest the left edge of the plate", None),  # an object's edge is a landmark, not the table's side
     ("the cup between the bowl and the plate", "between"), ("the mug in between the jar and the box", "between"),
