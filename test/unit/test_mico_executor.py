@@ -213,6 +213,7 @@ def test_an_object_that_leaves_the_fingers_as_it_is_set_down_is_placed(scene, mo
     phases = []
     res = scene.executor.put_it(PutGoal(point=[0.40, -0.05, 0.0]), phases.append)
     assert res.success and "left the fingers as it was set down" in res.message, res.message
+    assert "where it lies is not checked" in res.message  # a can held by the pads is not looked at again
     assert len(checks) == 2 and phases.index("lowering") < phases.index("opening") < phases.index("retreating")
     assert scene.executor.held is None
 

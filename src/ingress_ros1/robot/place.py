@@ -122,7 +122,8 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
         if not err:
             ex.held = None
             err = M.run(ex, retreat, feedback, cancelled)
-    if not err and g.kind in ex.cfg["place_check_grasps"] and ex.view is not None:
+    looks = g.kind in ex.cfg["place_check_grasps"] and ex.view is not None
+    if not err and looks:
         # a dropped plate lies on the table somewhere near: the check may still find it and push it there
         err = check_placement(ex, res, target, ex.held_size, feedback, cancelled)
     if not err and dropped and not (res.place_errors and res.place_errors[-1] <= float(ex.cfg["place_tolerance"])):
@@ -133,8 +134,10 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
     res.success = True
     seen = (f" (seen {100 * res.place_errors[-1]:.1f} cm from the target after {res.pushes} "
             f"push{'es' if res.pushes != 1 else ''})") if res.place_errors else ""
+    unseen = "" if looks else "; where it lies is not checked"
     res.message = ("placed after it slipped out of the hand on the way" if dropped else
-                   "placed (it left the fingers as it was set down)" if let_go else "placed") + seen + res.message
+                   f"placed (it left the fingers as it was set down{unseen})" if let_go else "placed") + seen + \
+        res.message
     feedback("done")
     return res
 
