@@ -205,8 +205,8 @@ def test_an_object_that_slipped_out_on_the_way_is_reported_not_placed(scene, mon
 
 def test_an_object_that_leaves_the_fingers_as_it_is_set_down_is_placed(scene, monkeypatch):
     """The hold is checked once the arm is over the target: an object still held there and out of the fingers only
-    after the last few centimetres down is on the table at the target. PutIt opens, backs away and reports it
-    placed, saying so."""
+    on the way down onto it is on the table at the target. PutIt opens, backs away and reports it placed, saying
+    so."""
     assert scene.pick(CAN).held
     checks = []
     monkeypatch.setattr(scene.executor, "holding", lambda g: checks.append(g) or len(checks) == 1)

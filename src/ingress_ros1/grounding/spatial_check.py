@@ -14,6 +14,8 @@ Distances are measured on the table as the camera sees it (x and z of the optica
 """
 from __future__ import annotations
 
+from collections import defaultdict
+from functools import lru_cache
 from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
@@ -27,7 +29,7 @@ DIRECTIONAL = {"left_of": (0, -1), "right_of": (0, 1), "in_front_of": (2, -1), "
 DISTANCE = {"closest_to": -1, "farthest_from": 1, "near": -1}  # next to a landmark: its nearest member of R'
 BETWEEN = "between"  # the member of R' nearest to the stretch of table joining two landmarks ("... and ...")
 TO_LANDMARK = tuple(DIRECTIONAL) + tuple(DISTANCE) + (BETWEEN,)
-YIELDING = ("near",)  # where another relation is named too, it is the one read ("left of the bowl next to the plate")
+YIELDING = ("near",)  # where another relation is named before it, that one is read ("left of the bowl next to ...")
 RELATIONS = tuple(EXTREME) + TO_LANDMARK
 FITS = "phrase_fits"  # q.memo key: landmark phrase -> its mean per-word S-LSTM loss on each region (and the image)
 
@@ -37,11 +39,14 @@ def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str
     or cues of two different relations. A cue inside a longer one of another relation does not count ("on the left"
     in "on the left of"), nor one of YIELDING beside another relation."""
     toks = tokenize(expression)
+    at = defaultdict(list)  # word -> where the expression says it: a cue is tried only where its first word is
+    for k, w in enumerate(toks):
+        at[w].append(k)
     spans = []  # (start, end, relation) of every cue found, in words
     for rel, phrases in cues.items():
         for ph in phrases:
-            p = tokenize(ph)
-            spans += [(k, k + len(p), rel) for k in _starts(toks, p)]
+            p = _cue_words(ph)
+            spans += [(k, k + len(p), rel) for k in at.get(p[0], ()) if tuple(toks[k:k + len(p)]) == p]
     kept = [(a, b, r) for a, b, r in spans if not any(a2 <= a and b <= b2 and b2 - a2 > b - a for a2, b2, _ in spans)]
     others = [a for a, _, r in kept if r not in YIELDING]
     # "next to" after another relation places that relation's landmark ("left of the bowl next to the plate"); before
@@ -52,6 +57,17 @@ def parse(expression: str, cues: Dict[str, Sequence[str]]) -> Optional[Tuple[str
         return None
     _, end, rel = min(kept)  # (where a relation is said twice, its first cue)
     return rel, end
+
+
+@lru_cache(maxsize=None)
+def _cue_words(phrase: str) -> Tuple[str, ...]:
+    """A cue phrase's words, tokenized once: parse reads every cue on every relational query."""
+    return tuple(tokenize(phrase))
+
+
+def landmarks_named(rel: str) -> int:
+    """How many landmarks the relation `rel` is relative to: none (a superlative), two (between) or one."""
+    return 0 if rel in EXTREME else 2 if rel == BETWEEN else 1
 
 
 def landmark_after(expression: str, end: int, marks: Sequence[str], scene_words: Sequence[str]) -> Optional[str]:
@@ -81,7 +97,7 @@ def verdict(rel: str, relevant: Sequence[int], pts: np.ndarray, margin_m: float,
     lands = [k for k in (land, land2) if k is not None]
     members = [int(i) for i in relevant if i not in lands]
     if len(members) < 2 or not np.isfinite(pts[members]).all() or \
-            (rel in TO_LANDMARK and (len(lands) != 1 + (rel == BETWEEN) or not np.isfinite(pts[lands]).all())):
+            (rel in TO_LANDMARK and (len(lands) != landmarks_named(rel) or not np.isfinite(pts[lands]).all())):
         return None
     if rel == BETWEEN:
         return _winner(members, -_to_segment(pts[members][:, [0, 2]], pts[land, [0, 2]], pts[land2, [0, 2]]), margin_m)
@@ -140,7 +156,7 @@ def second_opinion(g, q, answer: int, marks: Sequence[str]) -> str:
     lands = []
     if rel in TO_LANDMARK:
         parts = [] if mark is None else mark.split(" and ") if rel == BETWEEN else [mark]
-        if len(parts) != 1 + (rel == BETWEEN):
+        if len(parts) != landmarks_named(rel):
             return ""  # no landmark phrase after the cue; between one and nothing, or where "and" is said twice
             # ("between the red and white bowl and the plate": which "and" joins the two is not read)
         lands = [landmark(phrase_fit(g, q, part), float(cfg["landmark_lead"])) for part in parts]

@@ -90,7 +90,7 @@ def put_it(ex: "Executor", goal: PutGoal, feedback: Feedback = lambda s: None,
                 if r.q is None:
                     raise PlanningError(f"above the target: {r.reason}")
                 M.transit(ex, plan, "moving above the target", q0, r.q, g.tcp_floor)
-                line = M.line(ex, r.q, above, p, R, "lowering")
+                line = M.line(ex, r.q, above, p, R, LOWERING)
                 M.timed(ex, plan, LOWERING, line, g.tcp_floor)
                 retreat = Plan()
                 # back out the way the hand came down (a side grasp: up and back)
